@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package handpick needs to build, test and run. Idempotent: packages
+# already present are skipped and `apt-get update` runs at most once per call.
+# Works as root or through sudo. Nothing else is ever installed by hand.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git ca-certificates
+  cyclonedds-dev cyclonedds-tools
+  libeigen3-dev libprotobuf-dev protobuf-compiler
+  libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev zlib1g-dev
+  liborocos-kdl-dev
+  libzstd-dev liblz4-dev libgpiod-dev
+  iproute2 openssl procps
+)
+
+sudo_cmd=()
+if [[ $(id -u) != 0 ]]; then
+  command -v sudo >/dev/null || { echo "install-deps: run as root or install sudo" >&2; exit 2; }
+  sudo_cmd=(sudo)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"

@@ -1,0 +1,6 @@
+# Robot-side programs: the server, hardware backends, setup tools.
+foreach(dir hardware tools server)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

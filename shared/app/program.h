@@ -1,0 +1,43 @@
+// What every handpick program shares: the common flags and one boundary that turns errors
+// into messages and documented exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+#include <google/protobuf/message.h>
+
+namespace handpick::app {
+
+// Exit codes of every handpick program.
+enum ExitCode : int {
+  kExitOk = 0,           // success
+  kExitFailure = 1,      // the work failed at run time (device lost, peer gone, ...)
+  kExitUsage = 2,        // bad command line or invalid configuration
+  kExitUnreachable = 3,  // handpick-kinematics: the target has no admissible solution
+};
+
+// Flags every program takes.
+struct CommonFlags {
+  std::string config_file;   // --config FILE; empty = built-in defaults
+  bool print_config = false;  // --print-config: print the effective config and exit
+  std::string log_level = "info";
+};
+
+// Adds --config, --print-config, --log-level and --version to `app`.
+void AddCommonFlags(CLI::App& app, CommonFlags& flags);
+
+// Parses the command line, applies --log-level, then runs `body`. CLI errors, configuration
+// errors and any exception escaping `body` become one clear message on stderr and an exit code.
+int RunProgram(CLI::App& app, int argc, char** argv, CommonFlags& flags,
+               const std::function<int()>& body);
+
+// Prints `config` in text format on stdout (for --print-config) and returns kExitOk.
+int PrintConfig(const google::protobuf::Message& config);
+
+// The project's version string, e.g. "0.1.0".
+const char* Version();
+
+}  // namespace handpick::app

@@ -1,0 +1,238 @@
+#include "shared/config/config_loader.h"
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/io/tokenizer.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "handpick/config/options.pb.h"
+
+extern const char kRobotDefaultsText[];
+extern const char kOperatorDefaultsText[];
+
+namespace handpick::config {
+namespace {
+
+using google::protobuf::FieldDescriptor;
+using google::protobuf::Message;
+using google::protobuf::Reflection;
+using google::protobuf::TextFormat;
+
+constexpr char kDefaultsName[] = "<built-in defaults>";
+
+// Collects the parser's complaints as issues of one file.
+class IssueCollector : public google::protobuf::io::ErrorCollector {
+ public:
+  IssueCollector(const std::string& file, std::vector<ConfigIssue>* issues)
+      : file_(file), issues_(issues) {}
+  void AddError(int line, int column, const std::string& message) override {
+    issues_->push_back({file_, line + 1, column + 1, "", message});
+  }
+  void AddWarning(int line, int column, const std::string& message) override {
+    AddError(line, column, "warning treated as error: " + message);
+  }
+
+ private:
+  const std::string& file_;
+  std::vector<ConfigIssue>* issues_;
+};
+
+// Where a field stands in the validated file, and how to name it.
+struct FieldContext {
+  const std::string& file;
+  const TextFormat::ParseInfoTree* locations;
+  std::string path;
+  std::vector<ConfigIssue>* issues;
+
+  void Report(const FieldDescriptor* field, const std::string& reason) const {
+    ConfigIssue issue{file, 0, 0, path + field->name(), reason};
+    if (locations != nullptr) {
+      const auto where = locations->GetLocation(field, field->is_repeated() ? 0 : -1);
+      if (where.line >= 0) {
+        issue.line = where.line + 1;
+        issue.column = where.column + 1;
+      }
+    }
+    issues->push_back(std::move(issue));
+  }
+};
+
+std::string FormatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::optional<double> NumericValue(const Message& message, const FieldDescriptor* field) {
+  const Reflection* r = message.GetReflection();
+  switch (field->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_DOUBLE: return r->GetDouble(message, field);
+    case FieldDescriptor::CPPTYPE_FLOAT: return r->GetFloat(message, field);
+    case FieldDescriptor::CPPTYPE_INT32: return r->GetInt32(message, field);
+    case FieldDescriptor::CPPTYPE_INT64: return static_cast<double>(r->GetInt64(message, field));
+    case FieldDescriptor::CPPTYPE_UINT32: return r->GetUInt32(message, field);
+    case FieldDescriptor::CPPTYPE_UINT64: return static_cast<double>(r->GetUInt64(message, field));
+    default: return std::nullopt;
+  }
+}
+
+void CheckBounds(const Message& message, const FieldDescriptor* field, const FieldContext& ctx) {
+  const auto value = NumericValue(message, field);
+  if (!value) return;
+  const auto& options = field->options();
+  const std::string unit_suffix = options.HasExtension(unit) ? " " + options.GetExtension(unit) : "";
+  if (!std::isfinite(*value)) {
+    ctx.Report(field, "value " + FormatNumber(*value) + " is not a finite number; give a number");
+    return;
+  }
+  if (options.HasExtension(min) && *value < options.GetExtension(min)) {
+    ctx.Report(field, "value " + FormatNumber(*value) + unit_suffix + " is below the minimum " +
+                          FormatNumber(options.GetExtension(min)) + unit_suffix);
+  }
+  if (options.HasExtension(max) && *value > options.GetExtension(max)) {
+    ctx.Report(field, "value " + FormatNumber(*value) + unit_suffix + " is above the maximum " +
+                          FormatNumber(options.GetExtension(max)) + unit_suffix);
+  }
+  if (options.HasExtension(greater_than) && *value <= options.GetExtension(greater_than)) {
+    ctx.Report(field, "value " + FormatNumber(*value) + unit_suffix + " must be greater than " +
+                          FormatNumber(options.GetExtension(greater_than)) + unit_suffix);
+  }
+}
+
+// For each set field named min_X (or X_min), the matching max_X must not be smaller.
+void CheckOrderedPairs(const Message& message, const FieldContext& ctx) {
+  const auto* descriptor = message.GetDescriptor();
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    const FieldDescriptor* low = descriptor->field(i);
+    const std::string& name = low->name();
+    std::string high_name;
+    if (name.rfind("min_", 0) == 0) high_name = "max_" + name.substr(4);
+    else if (name.size() > 4 && name.compare(name.size() - 4, 4, "_min") == 0)
+      high_name = name.substr(0, name.size() - 4) + "_max";
+    const FieldDescriptor* high = high_name.empty() ? nullptr : descriptor->FindFieldByName(high_name);
+    if (high == nullptr || low->is_repeated() || high->is_repeated()) continue;
+    const auto lo = NumericValue(message, low);
+    const auto hi = NumericValue(message, high);
+    if (lo && hi && *lo > *hi) {
+      ctx.Report(low, "minimum " + FormatNumber(*lo) + " is greater than " + ctx.path + high_name +
+                          " " + FormatNumber(*hi) + "; swap them or fix one");
+    }
+  }
+}
+
+void ValidateMessage(const Message& message, const FieldContext& ctx) {
+  const Reflection* r = message.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  r->ListFields(message, &fields);
+  for (const FieldDescriptor* field : fields) {
+    if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE) {
+      if (!field->is_repeated()) CheckBounds(message, field, ctx);
+      continue;
+    }
+    const int count = field->is_repeated() ? r->FieldSize(message, field) : 1;
+    for (int i = 0; i < count; ++i) {
+      const Message& child = field->is_repeated() ? r->GetRepeatedMessage(message, field, i)
+                                                  : r->GetMessage(message, field);
+      const auto* child_locations =
+          ctx.locations ? ctx.locations->GetTreeForNested(field, field->is_repeated() ? i : -1)
+                        : nullptr;
+      std::string child_path = ctx.path + field->name();
+      if (field->is_repeated()) child_path += "[" + std::to_string(i) + "]";
+      ValidateMessage(child, {ctx.file, child_locations, child_path + ".", ctx.issues});
+    }
+  }
+  CheckOrderedPairs(message, ctx);
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ConfigError({{path.string(), 0, 0, "",
+                        "cannot open the configuration file; check the path given to --config"}});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::string ConfigIssue::ToString() const {
+  std::string out = file;
+  if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+  out += ": ";
+  if (!field.empty()) out += field + ": ";
+  return out + reason;
+}
+
+static std::string JoinIssues(const std::vector<ConfigIssue>& issues) {
+  std::string text = "invalid configuration (" + std::to_string(issues.size()) + " problem" +
+                     (issues.size() == 1 ? "" : "s") + "):";
+  for (const auto& issue : issues) text += "\n  " + issue.ToString();
+  return text;
+}
+
+ConfigError::ConfigError(std::vector<ConfigIssue> issues)
+    : std::runtime_error(JoinIssues(issues)), issues_(std::move(issues)) {}
+
+std::vector<ConfigIssue> ParseText(std::string_view text, const std::string& file, Message* out,
+                                   TextFormat::ParseInfoTree* locations) {
+  std::vector<ConfigIssue> issues;
+  IssueCollector collector(file, &issues);
+  TextFormat::Parser parser;
+  parser.RecordErrorsTo(&collector);
+  parser.WriteLocationsTo(locations);
+  parser.AllowPartialMessage(false);
+  if (!parser.ParseFromString(std::string(text), out) && issues.empty()) {
+    issues.push_back({file, 0, 0, "", "could not be parsed as protobuf text format"});
+  }
+  return issues;
+}
+
+std::vector<ConfigIssue> Validate(const Message& message, const std::string& file,
+                                  const TextFormat::ParseInfoTree* locations) {
+  std::vector<ConfigIssue> issues;
+  ValidateMessage(message, {file, locations, "", &issues});
+  return issues;
+}
+
+void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
+              Message* out) {
+  auto issues = ParseText(defaults_text, kDefaultsName, out, nullptr);
+  if (!issues.empty()) throw ConfigError(std::move(issues));
+  TextFormat::ParseInfoTree locations;
+  std::string file = kDefaultsName;
+  if (path) {
+    file = path->string();
+    std::unique_ptr<Message> user(out->New());
+    issues = ParseText(ReadFile(*path), file, user.get(), &locations);
+    if (!issues.empty()) throw ConfigError(std::move(issues));
+    out->MergeFrom(*user);
+  }
+  issues = Validate(*out, file, path ? &locations : nullptr);
+  if (!issues.empty()) throw ConfigError(std::move(issues));
+}
+
+RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path) {
+  RobotConfig config;
+  LoadOver(kRobotDefaultsText, path, &config);
+  return config;
+}
+
+OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path) {
+  OperatorConfig config;
+  LoadOver(kOperatorDefaultsText, path, &config);
+  return config;
+}
+
+std::string ToText(const Message& message) {
+  std::string text;
+  TextFormat::Printer printer;
+  printer.SetUseShortRepeatedPrimitives(true);
+  printer.PrintToString(message, &text);
+  return text;
+}
+
+}  // namespace handpick::config

@@ -1,0 +1,68 @@
+// Loading of handpick's protobuf text-format configuration files: built-in defaults, a user
+// file merged over them, and validation of every field against the rules in its schema.
+#pragma once
+
+#include <google/protobuf/message.h>
+#include <google/protobuf/text_format.h>
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "handpick/config/operator.pb.h"
+#include "handpick/config/robot.pb.h"
+
+namespace handpick::config {
+
+// One problem found in a configuration: where it is, which field, and why it is refused.
+struct ConfigIssue {
+  std::string file;    // the file's path, or "<built-in defaults>"
+  int line = 0;        // 1-based; 0 when the position is unknown
+  int column = 0;      // 1-based; 0 when the position is unknown
+  std::string field;   // dotted path such as "arm.elbow.min_deg"; empty for syntax errors
+  std::string reason;  // what is wrong and what would be accepted
+
+  // "FILE:LINE:COL: field: reason".
+  std::string ToString() const;
+};
+
+// Thrown at start-up when a configuration cannot be used; what() lists every issue found.
+class ConfigError : public std::runtime_error {
+ public:
+  explicit ConfigError(std::vector<ConfigIssue> issues);
+  const std::vector<ConfigIssue>& issues() const { return issues_; }
+
+ private:
+  std::vector<ConfigIssue> issues_;
+};
+
+// Parses `text` (called `file` in messages) into `out`, replacing its contents; unknown fields,
+// repeated singular fields and syntax errors are issues. `locations` receives field positions.
+std::vector<ConfigIssue> ParseText(std::string_view text, const std::string& file,
+                                   google::protobuf::Message* out,
+                                   google::protobuf::TextFormat::ParseInfoTree* locations);
+
+// Checks every set field of `message` recursively: numbers finite and inside the schema's
+// (min)/(max)/(greater_than) bounds, and every min_X ≤ max_X pair ordered. Issues point at
+// `file` and, when `locations` knows the field, its line.
+std::vector<ConfigIssue> Validate(const google::protobuf::Message& message, const std::string& file,
+                                  const google::protobuf::TextFormat::ParseInfoTree* locations);
+
+// Fills `out` with `defaults_text`, merges the file at `path` over it when given, and
+// validates the result. Throws ConfigError listing every issue (unreadable file included).
+void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
+              google::protobuf::Message* out);
+
+// The robot configuration: built-in defaults (the seed's arm, simulated) merged with `path`.
+RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path);
+
+// The operator-station configuration: built-in defaults (scripted operator) merged with `path`.
+OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path);
+
+// The text format of `message`, every set field included: what --print-config shows.
+std::string ToText(const google::protobuf::Message& message);
+
+}  // namespace handpick::config

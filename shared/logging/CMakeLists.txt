@@ -1,0 +1,1 @@
+handpick_library(handpick_logging SOURCES logging.cc DEPS spdlog::spdlog fmt::fmt)

@@ -1,0 +1,154 @@
+// Loading and validation of configuration files: defaults, merging, and every error path.
+#include "shared/config/config_loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace handpick::config {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+class ConfigLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("handpick-config-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path Write(const std::string& text) {
+    const auto path = dir_ / "config.pbtxt";
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  // The message of the ConfigError thrown by loading `text` as a robot config.
+  std::string RobotError(const std::string& text) {
+    try {
+      LoadRobotConfig(Write(text));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected a ConfigError for:\n" << text;
+    return "";
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(ConfigLoaderTest, NoFileGivesTheSeedArmOnSimulatedHardware) {
+  const RobotConfig config = LoadRobotConfig(std::nullopt);
+  EXPECT_EQ(config.robot_id(), "arm-1");
+  EXPECT_DOUBLE_EQ(config.arm().waist().d_m(), 0.053);
+  EXPECT_DOUBLE_EQ(config.arm().shoulder().a_m(), 0.200);
+  EXPECT_DOUBLE_EQ(config.arm().elbow().a_m(), 0.179);
+  EXPECT_DOUBLE_EQ(config.arm().wrist_pitch().a_m(), 0.140);
+  EXPECT_DOUBLE_EQ(config.arm().waist().alpha_deg(), 90);
+  EXPECT_DOUBLE_EQ(config.arm().elbow().min_deg(), -150);
+  EXPECT_EQ(config.servo_bus().backend(), "sim");
+  EXPECT_DOUBLE_EQ(config.control().loop_rate_hz(), 100);
+}
+
+TEST_F(ConfigLoaderTest, NoFileGivesTheScriptedOperatorAndSeedMapping) {
+  const OperatorConfig config = LoadOperatorConfig(std::nullopt);
+  EXPECT_EQ(config.hand().source().source(), "scripted");
+  EXPECT_DOUBLE_EQ(config.hand().mapping().box().center_y_mm(), 200);
+  EXPECT_DOUBLE_EQ(config.hand().mapping().workspace().waist_left_deg(), 150);
+  EXPECT_DOUBLE_EQ(config.hand().mapping().workspace().min_radius_m(), 0.24);
+}
+
+TEST_F(ConfigLoaderTest, FileOverridesOnlyTheFieldsItSets) {
+  const RobotConfig config = LoadRobotConfig(Write("arm { elbow { min_deg: -140 } }\n"));
+  EXPECT_DOUBLE_EQ(config.arm().elbow().min_deg(), -140);
+  EXPECT_DOUBLE_EQ(config.arm().elbow().max_deg(), 0);
+  EXPECT_DOUBLE_EQ(config.arm().elbow().a_m(), 0.179);
+}
+
+TEST_F(ConfigLoaderTest, UnknownFieldIsRefusedWithFileLineAndName) {
+  const std::string error = RobotError("robot_id: \"a\"\narm {\n  elbo { min_deg: 1 }\n}\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("config.pbtxt:3:"), HasSubstr("elbo")));
+}
+
+TEST_F(ConfigLoaderTest, OutOfRangeValueNamesFieldLineAndBound) {
+  const std::string error = RobotError("control {\n  loop_rate_hz: -5\n}\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("config.pbtxt:2:"), HasSubstr("control.loop_rate_hz"),
+                           HasSubstr("-5"), HasSubstr("greater than 0")));
+}
+
+TEST_F(ConfigLoaderTest, MinAboveMaxIsRefused) {
+  const std::string error = RobotError("arm { shoulder { min_deg: 90 max_deg: 10 } }\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("arm.shoulder.min_deg"), HasSubstr("arm.shoulder.max_deg")));
+}
+
+TEST_F(ConfigLoaderTest, NotANumberIsRefused) {
+  const std::string error = RobotError("arm { correctness_tolerance_m: nan }\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("arm.correctness_tolerance_m"), HasSubstr("not a finite")));
+}
+
+TEST_F(ConfigLoaderTest, EveryViolationIsReportedAtOnce) {
+  try {
+    LoadRobotConfig(Write("control { loop_rate_hz: 0 joint_state_rate_hz: -1 }\n"
+                          "servo_bus { baud: 10 }\n"));
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.issues().size(), 3u) << e.what();
+  }
+}
+
+TEST_F(ConfigLoaderTest, SyntaxErrorGivesLineAndColumn) {
+  const std::string error = RobotError("control {\n  loop_rate_hz 100\n");
+  EXPECT_THAT(error, HasSubstr("config.pbtxt:"));
+}
+
+TEST_F(ConfigLoaderTest, DuplicateSingularFieldIsRefused) {
+  const std::string error = RobotError("robot_id: \"a\"\nrobot_id: \"b\"\n");
+  EXPECT_THAT(error, HasSubstr("robot_id"));
+}
+
+TEST_F(ConfigLoaderTest, MissingFileSaysWhatToCheck) {
+  try {
+    LoadRobotConfig(dir_ / "absent.pbtxt");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("absent.pbtxt"), HasSubstr("cannot open")));
+  }
+}
+
+TEST_F(ConfigLoaderTest, PrintedConfigParsesBackToTheSameMessage) {
+  const RobotConfig config = LoadRobotConfig(std::nullopt);
+  const RobotConfig reloaded = LoadRobotConfig(Write(ToText(config)));
+  EXPECT_EQ(reloaded.SerializeAsString(), config.SerializeAsString());
+}
+
+// Every config file shipped under deploy/config loads and validates.
+TEST(ShippedConfigs, EveryShippedFileLoads) {
+  const char* source_dir = std::getenv("HANDPICK_SOURCE_DIR");
+  ASSERT_NE(source_dir, nullptr) << "run through ctest, which sets HANDPICK_SOURCE_DIR";
+  int loaded = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::filesystem::path(source_dir) / "deploy/config")) {
+    if (entry.path().extension() != ".pbtxt") continue;
+    const std::string name = entry.path().filename().string();
+    SCOPED_TRACE(entry.path().string());
+    if (name.rfind("operator", 0) == 0) {
+      EXPECT_NO_THROW(LoadOperatorConfig(entry.path()));
+    } else if (name.rfind("robot", 0) == 0) {
+      EXPECT_NO_THROW(LoadRobotConfig(entry.path()));
+    } else {
+      ADD_FAILURE() << "shipped config files start with robot or operator: " << name;
+    }
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 2);
+}
+
+}  // namespace
+}  // namespace handpick::config
