@@ -1,0 +1,5 @@
+# The robot's control logic with no middleware and no device I/O: intake checks, motion
+# limiting, safety decisions, the harvest sequence. robot_server wires it to DDS and hardware.
+handpick_library(handpick_robot_core
+  SOURCES motion_limiter.cc target_validator.cc safety_supervisor.cc harvest_sequencer.cc
+  DEPS handpick_config Eigen3::Eigen)

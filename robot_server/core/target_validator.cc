@@ -1,0 +1,77 @@
+#include "robot_server/core/target_validator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace handpick::robot {
+
+std::string_view TargetVerdictName(TargetVerdict verdict) {
+  switch (verdict) {
+    case TargetVerdict::kAccept: return "accepted";
+    case TargetVerdict::kNoHand: return "no hand";
+    case TargetVerdict::kWrongRobot: return "addressed to another robot";
+    case TargetVerdict::kWireVersion: return "incompatible wire version";
+    case TargetVerdict::kNotFinite: return "non-finite value";
+    case TargetVerdict::kDuplicate: return "duplicate sequence number";
+    case TargetVerdict::kOutOfOrder: return "sequence number older than the last accepted";
+    case TargetVerdict::kStale: return "stale source timestamp";
+    case TargetVerdict::kOutsideWorkspace: return "outside the workspace";
+  }
+  return "unknown";
+}
+
+bool IsFaultVerdict(TargetVerdict verdict) {
+  return verdict != TargetVerdict::kAccept && verdict != TargetVerdict::kNoHand &&
+         verdict != TargetVerdict::kWrongRobot;
+}
+
+TargetValidator::TargetValidator(std::string robot_id, std::uint32_t wire_version,
+                                 const config::WorkspaceLimitsConfig& workspace,
+                                 double max_target_age_ms)
+    : robot_id_(std::move(robot_id)),
+      wire_version_(wire_version),
+      workspace_(workspace),
+      max_age_us_(static_cast<std::int64_t>(max_target_age_ms * 1000.0)) {}
+
+bool TargetValidator::InsideWorkspace(const Eigen::Vector3d& p) const {
+  const double radius = std::hypot(p.x(), p.y());
+  const double waist_deg = std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi;
+  return radius >= workspace_.min_radius_m() && radius <= workspace_.max_radius_m() &&
+         p.z() >= workspace_.min_height_m() && p.z() <= workspace_.max_height_m() &&
+         waist_deg >= workspace_.min_waist_deg() && waist_deg <= workspace_.max_waist_deg();
+}
+
+TargetVerdict TargetValidator::Check(const TargetSample& s) {
+  if (s.robot_id != robot_id_) return TargetVerdict::kWrongRobot;
+  if (s.wire_version != wire_version_) return TargetVerdict::kWireVersion;
+  if (has_last_ && s.sequence == last_sequence_) return TargetVerdict::kDuplicate;
+  if (has_last_ && s.sequence < last_sequence_) return TargetVerdict::kOutOfOrder;
+  if (has_last_ && s.source_time_us < newest_time_us_ - max_age_us_) return TargetVerdict::kStale;
+  if (!s.hand_present) {
+    // The sequence still advances so a hand-less sample cannot be replayed later.
+    Remember(s);
+    return TargetVerdict::kNoHand;
+  }
+  if (!s.position_m.allFinite() || !std::isfinite(s.approach_pitch_rad) ||
+      !std::isfinite(s.wrist_twist_rad)) {
+    return TargetVerdict::kNotFinite;
+  }
+  if (!InsideWorkspace(s.position_m)) return TargetVerdict::kOutsideWorkspace;
+  Remember(s);
+  return TargetVerdict::kAccept;
+}
+
+void TargetValidator::Remember(const TargetSample& s) {
+  has_last_ = true;
+  last_sequence_ = s.sequence;
+  newest_time_us_ = std::max(newest_time_us_, s.source_time_us);
+}
+
+void TargetValidator::ResetSession() {
+  has_last_ = false;
+  last_sequence_ = 0;
+  newest_time_us_ = 0;
+}
+
+}  // namespace handpick::robot

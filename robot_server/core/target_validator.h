@@ -1,0 +1,71 @@
+// Checks every incoming target before it may move the arm: pure functions of the sample and
+// of what was accepted before, so each rule is tested alone.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "handpick/config/robot.pb.h"
+
+namespace handpick::robot {
+
+// A target as the robot's intake sees it, independent of the wire format.
+struct TargetSample {
+  std::string_view robot_id;
+  std::uint32_t wire_version = 0;
+  std::uint64_t sequence = 0;
+  std::int64_t source_time_us = 0;   // operator's clock
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // robot base frame
+  double approach_pitch_rad = 0;
+  double wrist_twist_rad = 0;
+  bool hand_present = false;
+};
+
+enum class TargetVerdict : std::uint8_t {
+  kAccept,
+  kNoHand,            // the operator's hand is gone: not an error, nothing to follow
+  kWrongRobot,        // addressed to another robot id
+  kWireVersion,       // sent by an incompatible peer
+  kNotFinite,         // NaN or infinity in a numeric field
+  kDuplicate,         // a sequence number already accepted
+  kOutOfOrder,        // older than the last accepted sequence
+  kStale,             // source time too far behind the newest target seen
+  kOutsideWorkspace,  // position outside the configured workspace limits
+};
+
+// Readable text for a verdict, e.g. "outside the workspace".
+std::string_view TargetVerdictName(TargetVerdict verdict);
+
+// True for verdicts that mean a faulty or hostile sender (reported as faults).
+bool IsFaultVerdict(TargetVerdict verdict);
+
+// Remembers what was accepted, so duplicates, reordering and stale samples are refused.
+class TargetValidator {
+ public:
+  TargetValidator(std::string robot_id, std::uint32_t wire_version,
+                  const config::WorkspaceLimitsConfig& workspace, double max_target_age_ms);
+
+  // Judges `sample`; an accepted one becomes the reference for the next.
+  TargetVerdict Check(const TargetSample& sample);
+  // Forgets the sequence history (a new operator session starts from any sequence).
+  void ResetSession();
+
+  // True when `position_m` lies inside the workspace limits.
+  bool InsideWorkspace(const Eigen::Vector3d& position_m) const;
+
+ private:
+  void Remember(const TargetSample& sample);
+
+  std::string robot_id_;
+  std::uint32_t wire_version_;
+  config::WorkspaceLimitsConfig workspace_;
+  std::int64_t max_age_us_;
+  bool has_last_ = false;
+  std::uint64_t last_sequence_ = 0;
+  std::int64_t newest_time_us_ = 0;
+};
+
+}  // namespace handpick::robot

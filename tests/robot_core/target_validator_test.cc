@@ -1,0 +1,121 @@
+// Every rule of target intake, each alone.
+#include "robot_server/core/target_validator.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace handpick::robot {
+namespace {
+
+constexpr std::uint32_t kWire = 3;
+
+class TargetValidatorTest : public ::testing::Test {
+ protected:
+  TargetValidatorTest() : validator_("arm-1", kWire, Workspace(), 500) {}
+
+  static config::WorkspaceLimitsConfig Workspace() {
+    config::WorkspaceLimitsConfig w;  // proto defaults: 0.22–0.46 m, −0.11–0.29 m, 20–160°
+    return w;
+  }
+
+  TargetSample Good(std::uint64_t seq, std::int64_t t_us = 0) const {
+    TargetSample s;
+    s.robot_id = "arm-1";
+    s.wire_version = kWire;
+    s.sequence = seq;
+    s.source_time_us = t_us == 0 ? static_cast<std::int64_t>(seq) * 10'000 : t_us;
+    s.position_m = {0.0, 0.34, 0.09};
+    s.hand_present = true;
+    return s;
+  }
+
+  TargetValidator validator_;
+};
+
+TEST_F(TargetValidatorTest, AcceptsAGoodTarget) {
+  EXPECT_EQ(validator_.Check(Good(1)), TargetVerdict::kAccept);
+  EXPECT_EQ(validator_.Check(Good(2)), TargetVerdict::kAccept);
+}
+
+TEST_F(TargetValidatorTest, RefusesAnotherRobotsTarget) {
+  TargetSample s = Good(1);
+  s.robot_id = "arm-2";
+  EXPECT_EQ(validator_.Check(s), TargetVerdict::kWrongRobot);
+  EXPECT_FALSE(IsFaultVerdict(TargetVerdict::kWrongRobot));
+}
+
+TEST_F(TargetValidatorTest, RefusesAnIncompatibleWireVersion) {
+  TargetSample s = Good(1);
+  s.wire_version = kWire + 1;
+  EXPECT_EQ(validator_.Check(s), TargetVerdict::kWireVersion);
+}
+
+TEST_F(TargetValidatorTest, RefusesEveryNonFiniteField) {
+  const double values[] = {std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()};
+  std::uint64_t seq = 1;
+  for (double bad : values) {
+    for (int field = 0; field < 5; ++field) {
+      TargetSample s = Good(seq++);
+      if (field < 3) s.position_m[field] = bad;
+      if (field == 3) s.approach_pitch_rad = bad;
+      if (field == 4) s.wrist_twist_rad = bad;
+      EXPECT_EQ(validator_.Check(s), TargetVerdict::kNotFinite) << "field " << field;
+    }
+  }
+}
+
+TEST_F(TargetValidatorTest, RefusesDuplicateAndOlderSequences) {
+  ASSERT_EQ(validator_.Check(Good(5)), TargetVerdict::kAccept);
+  EXPECT_EQ(validator_.Check(Good(5)), TargetVerdict::kDuplicate);
+  EXPECT_EQ(validator_.Check(Good(4)), TargetVerdict::kOutOfOrder);
+  EXPECT_EQ(validator_.Check(Good(6)), TargetVerdict::kAccept);
+}
+
+TEST_F(TargetValidatorTest, RefusesAStaleTimestamp) {
+  ASSERT_EQ(validator_.Check(Good(1, 10'000'000)), TargetVerdict::kAccept);
+  EXPECT_EQ(validator_.Check(Good(2, 10'000'000 - 600'000)), TargetVerdict::kStale);
+  EXPECT_EQ(validator_.Check(Good(3, 10'000'000 - 400'000)), TargetVerdict::kAccept);
+}
+
+TEST_F(TargetValidatorTest, RefusesPointsOutsideEachWorkspaceBound) {
+  const Eigen::Vector3d outside[] = {
+      {0.0, 0.10, 0.09},   // radius too small
+      {0.0, 0.50, 0.09},   // radius too large
+      {0.0, 0.34, -0.20},  // too low
+      {0.0, 0.34, 0.40},   // too high
+      {0.34, -0.01, 0.09}, // waist angle below 20°
+      {-0.34, 0.01, 0.09}, // waist angle above 160°
+  };
+  std::uint64_t seq = 1;
+  for (const auto& p : outside) {
+    TargetSample s = Good(seq++);
+    s.position_m = p;
+    EXPECT_EQ(validator_.Check(s), TargetVerdict::kOutsideWorkspace) << p.transpose();
+  }
+}
+
+TEST_F(TargetValidatorTest, NoHandAdvancesTheSequenceWithoutATarget) {
+  TargetSample s = Good(1);
+  s.hand_present = false;
+  s.position_m.setConstant(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(validator_.Check(s), TargetVerdict::kNoHand);
+  EXPECT_EQ(validator_.Check(Good(1)), TargetVerdict::kDuplicate);
+}
+
+TEST_F(TargetValidatorTest, NewSessionAcceptsLowSequencesAgain) {
+  ASSERT_EQ(validator_.Check(Good(100)), TargetVerdict::kAccept);
+  validator_.ResetSession();
+  EXPECT_EQ(validator_.Check(Good(1)), TargetVerdict::kAccept);
+}
+
+TEST(TargetVerdictNames, EveryVerdictHasText) {
+  for (int v = 0; v <= static_cast<int>(TargetVerdict::kOutsideWorkspace); ++v) {
+    EXPECT_NE(TargetVerdictName(static_cast<TargetVerdict>(v)), "unknown");
+  }
+}
+
+}  // namespace
+}  // namespace handpick::robot
