@@ -8,9 +8,11 @@
 #include <string_view>
 
 #include "handpick/config/robot.pb.h"
-#include "robot_server/core/joint_vector.h"
+#include "shared/kinematics/joint_vector.h"
 
 namespace handpick::robot {
+
+using kinematics::JointVector;
 
 enum class HarvestPhase : std::uint8_t {
   kIdle, kGrip, kCut, kTwist, kRetreat, kToBasket, kRelease, kReturn,

@@ -5,9 +5,11 @@
 #include <array>
 
 #include "handpick/config/robot.pb.h"
-#include "robot_server/core/joint_vector.h"
+#include "shared/kinematics/joint_vector.h"
 
 namespace handpick::robot {
+
+using kinematics::JointVector;
 
 struct JointLimit {
   double max_speed_rad_s = 1;

@@ -35,11 +35,14 @@ TargetValidator::TargetValidator(std::string robot_id, std::uint32_t wire_versio
       max_age_us_(static_cast<std::int64_t>(max_target_age_ms * 1000.0)) {}
 
 bool TargetValidator::InsideWorkspace(const Eigen::Vector3d& p) const {
+  const double tol = workspace_.tolerance_m();
   const double radius = std::hypot(p.x(), p.y());
   const double waist_deg = std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi;
-  return radius >= workspace_.min_radius_m() && radius <= workspace_.max_radius_m() &&
-         p.z() >= workspace_.min_height_m() && p.z() <= workspace_.max_height_m() &&
-         waist_deg >= workspace_.min_waist_deg() && waist_deg <= workspace_.max_waist_deg();
+  const double waist_tol_deg = radius > 0 ? tol / radius * 180.0 / std::numbers::pi : 0;
+  return radius >= workspace_.min_radius_m() - tol && radius <= workspace_.max_radius_m() + tol &&
+         p.z() >= workspace_.min_height_m() - tol && p.z() <= workspace_.max_height_m() + tol &&
+         waist_deg >= workspace_.min_waist_deg() - waist_tol_deg &&
+         waist_deg <= workspace_.max_waist_deg() + waist_tol_deg;
 }
 
 TargetVerdict TargetValidator::Check(const TargetSample& s) {

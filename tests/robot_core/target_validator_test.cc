@@ -15,7 +15,7 @@ class TargetValidatorTest : public ::testing::Test {
   TargetValidatorTest() : validator_("arm-1", kWire, Workspace(), 500) {}
 
   static config::WorkspaceLimitsConfig Workspace() {
-    config::WorkspaceLimitsConfig w;  // proto defaults: 0.22–0.46 m, −0.11–0.29 m, 20–160°
+    config::WorkspaceLimitsConfig w;  // proto defaults: 0.24–0.44 m, −0.09–0.27 m, 30–150°, 5 mm
     return w;
   }
 
@@ -86,8 +86,9 @@ TEST_F(TargetValidatorTest, RefusesPointsOutsideEachWorkspaceBound) {
       {0.0, 0.50, 0.09},   // radius too large
       {0.0, 0.34, -0.20},  // too low
       {0.0, 0.34, 0.40},   // too high
-      {0.34, -0.01, 0.09}, // waist angle below 20°
-      {-0.34, 0.01, 0.09}, // waist angle above 160°
+      {0.34, 0.15, 0.09},  // waist angle 23.8°, below 30°
+      {-0.34, 0.15, 0.09}, // waist angle 156.2°, above 150°
+      {0.0, 0.446, 0.09},  // radius beyond the 5 mm tolerance
   };
   std::uint64_t seq = 1;
   for (const auto& p : outside) {
@@ -95,6 +96,12 @@ TEST_F(TargetValidatorTest, RefusesPointsOutsideEachWorkspaceBound) {
     s.position_m = p;
     EXPECT_EQ(validator_.Check(s), TargetVerdict::kOutsideWorkspace) << p.transpose();
   }
+}
+
+TEST_F(TargetValidatorTest, AcceptsClampedEdgeTargetsWithinTheTolerance) {
+  TargetSample s = Good(1);
+  s.position_m = {0.0, 0.444, 0.274};
+  EXPECT_EQ(validator_.Check(s), TargetVerdict::kAccept);
 }
 
 TEST_F(TargetValidatorTest, NoHandAdvancesTheSequenceWithoutATarget) {

@@ -1,0 +1,416 @@
+#include "robot_server/core/robot_controller.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "shared/config/config_loader.h"
+
+namespace handpick::robot {
+namespace {
+
+using kinematics::DegToRad;
+
+JointVector PoseToJoints(const config::JointPoseDeg& pose) {
+  return JointVector(DegToRad(pose.waist()), DegToRad(pose.shoulder()), DegToRad(pose.elbow()),
+                     DegToRad(pose.wrist_pitch()));
+}
+
+Eigen::Vector3d PointToVector(const config::PointM& p) { return {p.x_m(), p.y_m(), p.z_m()}; }
+
+AbortReason AbortReasonFor(RobotMode mode) {
+  return mode == RobotMode::kEmergencyStop ? AbortReason::kEmergencyStop : AbortReason::kServoFault;
+}
+
+}  // namespace
+
+std::string_view RobotModeName(RobotMode mode) {
+  switch (mode) {
+    case RobotMode::kIdle: return "idle";
+    case RobotMode::kZero: return "zero";
+    case RobotMode::kPickingReady: return "picking-ready";
+    case RobotMode::kFruitDropping: return "fruit-dropping";
+    case RobotMode::kPicking: return "picking";
+    case RobotMode::kSafeStop: return "safe-stop";
+    case RobotMode::kEmergencyStop: return "emergency-stop";
+  }
+  return "unknown";
+}
+
+std::string_view CommandKindName(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::kZeroMode: return "zero";
+    case CommandKind::kPickingReadyMode: return "ready";
+    case CommandKind::kDropMode: return "drop";
+    case CommandKind::kTrackingOn: return "tracking-on";
+    case CommandKind::kTrackingOff: return "tracking-off";
+    case CommandKind::kPick: return "pick";
+    case CommandKind::kSetSpeed: return "speed";
+    case CommandKind::kEmergencyStop: return "e-stop";
+    case CommandKind::kFaultReset: return "fault-reset";
+    case CommandKind::kReArm: return "re-arm";
+    case CommandKind::kSelfCheck: return "self-check";
+  }
+  return "unknown";
+}
+
+RobotController::RobotController(const config::RobotConfig& config, std::uint32_t wire_version)
+    : config_(config),
+      ik_(kinematics::ArmModel::FromConfig(config.arm())),
+      validator_(config.robot_id(), wire_version, config.workspace(),
+                 config.safety().max_target_age_ms()),
+      safety_(config.safety()),
+      feedback_monitor_(config.safety()),
+      limiter_(MotionLimiter::FromConfig(config.motion())),
+      sequencer_(config.harvest()) {
+  const kinematics::IkResult ready =
+      ik_.Solve(PointToVector(config.harvest().ready_position()), JointVector::Zero());
+  if (!ready.ok()) {
+    throw config::ConfigError({{"<robot config>", 0, 0, "harvest.ready_position",
+                                std::string("the arm cannot reach it: ") +
+                                    kinematics::StatusMessage(ready.status)}});
+  }
+  ready_joints_ = ready.joints_rad();
+  basket_joints_ = PoseToJoints(config.harvest().basket_pose());
+  int joint = -1;
+  if (!ik_.model().WithinJointLimits(basket_joints_, &joint)) {
+    throw config::ConfigError({{"<robot config>", 0, 0,
+                                std::string("harvest.basket_pose.") + kinematics::JointName(joint),
+                                "outside that joint's limits in arm { }"}});
+  }
+  status_.speed_scale = config.motion().default_speed_scale();
+}
+
+void RobotController::Start(const JointVector& measured, std::int64_t now_us) {
+  limiter_.Reset(measured);
+  measured_ = measured;
+  status_.mode = RobotMode::kIdle;
+  output_.setpoint = measured;
+  output_.tools = sequencer_.RestTools();
+  previous_link_ = safety_.Evaluate(now_us).link;
+}
+
+TargetVerdict RobotController::OnTarget(const TargetSample& sample, std::int64_t now_us) {
+  const TargetVerdict verdict = validator_.Check(sample);
+  if (verdict == TargetVerdict::kWrongRobot) return verdict;
+  if (IsFaultVerdict(verdict)) {
+    ++status_.targets_rejected;
+    if (status_.targets_rejected == 1 || (status_.targets_rejected & 0xFF) == 0) {
+      events_.Push({EventKind::kFault, FaultCode::kBadTarget, FaultSeverity::kWarning},
+                   "target %llu refused: %.*s (%llu refused so far)",
+                   static_cast<unsigned long long>(sample.sequence),
+                   static_cast<int>(TargetVerdictName(verdict).size()),
+                   TargetVerdictName(verdict).data(),
+                   static_cast<unsigned long long>(status_.targets_rejected));
+    }
+    status_.last_fault = FaultCode::kBadTarget;
+    return verdict;
+  }
+  safety_.OnOperatorSample(now_us);
+  if (verdict == TargetVerdict::kNoHand) {
+    status_.has_target = false;  // the hand is gone: hold, never chase its last position
+    return verdict;
+  }
+  status_.last_target_sequence = sample.sequence;
+  status_.last_target_source_time_us = sample.source_time_us;
+  const SafetyDecision decision = safety_.Evaluate(now_us);
+  if (status_.mode != RobotMode::kPickingReady || !status_.tracking || !decision.tracking_allowed) {
+    return verdict;
+  }
+  const kinematics::IkResult ik =
+      ik_.Solve(kinematics::IkTarget{sample.position_m, sample.approach_pitch_rad}, limiter_.position());
+  if (ik.ok()) {
+    tracking_goal_ = ik.joints_rad();
+    status_.has_target = true;
+  } else if (target_reachable_) {
+    events_.Push({EventKind::kFault, FaultCode::kUnreachableTarget, FaultSeverity::kWarning},
+                 "target %.3f %.3f %.3f m not reachable (%s); holding the last reachable one",
+                 sample.position_m.x(), sample.position_m.y(), sample.position_m.z(),
+                 kinematics::StatusToken(ik.status));
+  }
+  target_reachable_ = ik.ok();
+  return verdict;
+}
+
+CommandResult RobotController::Refuse(CommandKind kind, std::string_view reason,
+                                      std::int64_t now_us) {
+  ControllerEvent event{EventKind::kFault, FaultCode::kCommandRefused, FaultSeverity::kInfo};
+  event.time_us = now_us;
+  events_.Push(event, "command %.*s refused: %.*s", static_cast<int>(CommandKindName(kind).size()),
+               CommandKindName(kind).data(), static_cast<int>(reason.size()), reason.data());
+  return {false, reason};
+}
+
+CommandResult RobotController::SetMode(RobotMode mode, std::int64_t) {
+  status_.mode = mode;
+  status_.tracking = false;
+  status_.has_target = false;
+  return {true, {}};
+}
+
+CommandResult RobotController::OnCommand(CommandKind kind, double value, std::int64_t now_us) {
+  const RobotMode mode = status_.mode;
+  if (kind == CommandKind::kEmergencyStop) {
+    safety_.OnEmergencyStop();
+    StopArm(RobotMode::kEmergencyStop, FaultCode::kEmergencyStop, -1, "emergency stop", now_us);
+    return {true, {}};
+  }
+  if (kind == CommandKind::kFaultReset) {
+    if (!safety_.OnFaultReset(now_us)) {
+      return Refuse(kind, "the operator link must be up to reset faults", now_us);
+    }
+    feedback_monitor_.Reset();
+    if (mode == RobotMode::kEmergencyStop || mode == RobotMode::kSafeStop) {
+      return SetMode(RobotMode::kIdle, now_us);
+    }
+    return {true, {}};
+  }
+  if (kind == CommandKind::kSelfCheck) {
+    RunSelfCheck(now_us);
+    return {true, {}};
+  }
+  if (mode == RobotMode::kEmergencyStop || mode == RobotMode::kSafeStop) {
+    return Refuse(kind, "the arm is stopped; send fault-reset first", now_us);
+  }
+  if (mode == RobotMode::kPicking) {
+    return Refuse(kind, "a pick is running; only emergency stop interrupts it", now_us);
+  }
+  switch (kind) {
+    case CommandKind::kZeroMode: return SetMode(RobotMode::kZero, now_us);
+    case CommandKind::kPickingReadyMode: return SetMode(RobotMode::kPickingReady, now_us);
+    case CommandKind::kDropMode: return SetMode(RobotMode::kFruitDropping, now_us);
+    case CommandKind::kTrackingOn:
+      if (mode != RobotMode::kPickingReady) {
+        return Refuse(kind, "tracking needs picking-ready mode", now_us);
+      }
+      if (!safety_.OnReArm(now_us)) return Refuse(kind, "no operator stream yet", now_us);
+      status_.tracking = true;
+      status_.has_target = false;
+      return {true, {}};
+    case CommandKind::kTrackingOff:
+      status_.tracking = false;
+      status_.has_target = false;
+      return {true, {}};
+    case CommandKind::kPick: return StartPick(now_us);
+    case CommandKind::kSetSpeed:
+      if (!(value > 0 && value <= 1)) return Refuse(kind, "speed must be in (0, 1]", now_us);
+      status_.speed_scale = value;
+      return {true, {}};
+    case CommandKind::kReArm:
+      if (!safety_.OnReArm(now_us)) return Refuse(kind, "the operator link is not up", now_us);
+      status_.has_target = false;
+      return {true, {}};
+    default: return Refuse(kind, "not handled", now_us);
+  }
+}
+
+CommandResult RobotController::OnHarvestGesture(std::int64_t now_us) {
+  return OnCommand(CommandKind::kPick, 0, now_us);
+}
+
+CommandResult RobotController::StartPick(std::int64_t now_us) {
+  if (status_.mode != RobotMode::kPickingReady) {
+    return Refuse(CommandKind::kPick, "picking needs picking-ready mode", now_us);
+  }
+  PickPlan plan;
+  plan.start = limiter_.position();
+  const kinematics::ArmPose pose = ik_.model().ForwardPose(plan.start);
+  const Eigen::Vector2d radial = pose.position_m.head<2>().normalized();
+  Eigen::Vector3d retreat_point = pose.position_m;
+  retreat_point.head<2>() -= config_.harvest().retreat_m() * radial;
+  const kinematics::IkResult retreat =
+      ik_.Solve(kinematics::IkTarget{retreat_point, pose.approach_pitch_rad}, plan.start);
+  if (!retreat.ok()) {
+    return Refuse(CommandKind::kPick, "the gripper cannot back off from here; move out a little",
+                  now_us);
+  }
+  plan.retreat = retreat.joints_rad();
+  plan.basket = basket_joints_;
+  sequencer_.Start(plan, now_us);
+  pick_goal_ = plan.start;
+  status_.mode = RobotMode::kPicking;
+  status_.has_target = false;
+  ++pick_number_;
+  ControllerEvent event{EventKind::kPickStarted, FaultCode::kNone, FaultSeverity::kInfo};
+  event.pick_number = pick_number_;
+  event.time_us = now_us;
+  events_.Push(event, "pick %u started at %.3f %.3f %.3f m", pick_number_, pose.position_m.x(),
+               pose.position_m.y(), pose.position_m.z());
+  return {true, {}};
+}
+
+void RobotController::StopArm(RobotMode mode, FaultCode code, int joint, std::string_view what,
+                              std::int64_t now_us) {
+  if (sequencer_.active()) {
+    EndPick(sequencer_.Abort(AbortReasonFor(mode), limiter_.position(), now_us), now_us);
+  }
+  status_.mode = mode;
+  status_.tracking = false;
+  status_.has_target = false;
+  status_.last_fault = code;
+  ControllerEvent event{EventKind::kFault, code, FaultSeverity::kCritical};
+  event.joint = static_cast<std::int8_t>(joint);
+  event.time_us = now_us;
+  const char* joint_name = joint >= 0 ? kinematics::JointName(joint) : "arm";
+  events_.Push(event, "%s: %.*s; arm stopped, send fault-reset when cleared", joint_name,
+               static_cast<int>(what.size()), what.data());
+}
+
+void RobotController::OnFeedback(const hardware::JointFeedbacks& feedback, std::int64_t now_us) {
+  feedback_ok_ = true;
+  max_tracking_error_rad_ = 0;
+  for (int j = 0; j < kinematics::kJointCount; ++j) {
+    measured_[j] = feedback[j].position_rad;
+    feedback_ok_ = feedback_ok_ && !feedback[j].faulted && !feedback[j].stale;
+    max_tracking_error_rad_ =
+        std::max(max_tracking_error_rad_, std::abs(feedback[j].position_rad - limiter_.position()[j]));
+  }
+  FeedbackMonitor::Verdicts verdicts;
+  const int count = feedback_monitor_.Check(feedback, now_us, &verdicts);
+  for (int i = 0; i < count; ++i) {
+    safety_.OnServoFault();
+    StopArm(RobotMode::kSafeStop, verdicts[i].code, verdicts[i].joint,
+            FaultCodeName(verdicts[i].code), now_us);
+  }
+}
+
+void RobotController::OnToolFault(std::string_view what, std::int64_t now_us) {
+  safety_.OnServoFault();
+  StopArm(RobotMode::kSafeStop, FaultCode::kToolFault, -1, what, now_us);
+}
+
+void RobotController::FollowLinkChanges(const SafetyDecision& decision, std::int64_t now_us) {
+  if (decision.link == previous_link_) return;
+  ControllerEvent event{EventKind::kFault, FaultCode::kOperatorLost, FaultSeverity::kWarning};
+  event.time_us = now_us;
+  if (decision.link == LinkState::kLost) {
+    status_.has_target = false;  // never resume toward a target from before the loss
+    events_.Push(event, "operator stream silent past %.0f ms: holding",
+                 config_.safety().target_deadline_ms());
+  } else if (decision.link == LinkState::kTimedOut) {
+    event.severity = FaultSeverity::kError;
+    events_.Push(event, "operator stream silent past %.0f ms: safe state",
+                 config_.safety().safe_state_after_ms());
+  } else if (decision.link == LinkState::kOk && previous_link_ != LinkState::kNever) {
+    event.severity = FaultSeverity::kInfo;
+    events_.Push(event, "operator stream back; re-arm (or tracking on) to follow again");
+  }
+  if (decision.link != LinkState::kOk) status_.last_fault = FaultCode::kOperatorLost;
+  previous_link_ = decision.link;
+}
+
+bool RobotController::ModeGoal(const SafetyDecision& decision, JointVector* goal) const {
+  switch (status_.mode) {
+    case RobotMode::kZero: *goal = JointVector::Zero(); return true;
+    case RobotMode::kFruitDropping: *goal = basket_joints_; return true;
+    case RobotMode::kPickingReady: break;
+    default: return false;  // idle, stopped: hold where the arm is
+  }
+  if (!status_.tracking) {
+    *goal = ready_joints_;
+    return true;
+  }
+  if (decision.tracking_allowed && status_.has_target) {
+    *goal = tracking_goal_;
+    return true;
+  }
+  if (decision.link != LinkState::kTimedOut) return false;
+  switch (config_.safety().safe_state()) {
+    case config::SAFE_READY_POSE: *goal = ready_joints_; return true;
+    case config::SAFE_ZERO_POSE: *goal = JointVector::Zero(); return true;
+    default: return false;
+  }
+}
+
+void RobotController::EndPick(const HarvestStep& step, std::int64_t now_us) {
+  const bool completed = step.finished == PickOutcome::kCompleted;
+  ControllerEvent event{completed ? EventKind::kPickCompleted : EventKind::kPickAborted,
+                        completed ? FaultCode::kNone : FaultCode::kPickAborted,
+                        completed ? FaultSeverity::kInfo : FaultSeverity::kError};
+  event.pick_number = pick_number_;
+  event.duration_s = sequencer_.last_duration_s();
+  event.time_us = now_us;
+  status_.last_pick_duration_s = sequencer_.last_duration_s();
+  status_.last_pick_time_us = now_us;
+  if (completed) {
+    ++status_.fruits_picked;
+    events_.Push(event, "pick %u completed in %.2f s", pick_number_, event.duration_s);
+  } else {
+    ++status_.picks_aborted;
+    status_.last_fault = FaultCode::kPickAborted;
+    const std::string_view reason = AbortReasonName(step.abort_reason);
+    events_.Push(event, "pick %u aborted after %.2f s: %.*s", pick_number_, event.duration_s,
+                 static_cast<int>(reason.size()), reason.data());
+  }
+  status_.mode = RobotMode::kPickingReady;  // the tracking setting stays as it was
+  if (!completed) status_.tracking = false;
+  status_.has_target = false;
+}
+
+void RobotController::RunPick(const SafetyDecision& decision, std::int64_t now_us, double dt_s) {
+  const bool link_down = decision.link == LinkState::kLost || decision.link == LinkState::kTimedOut;
+  HarvestStep step;
+  if (link_down && config_.safety().pick_on_link_loss() == config::PICK_ABORT) {
+    step = sequencer_.Abort(AbortReason::kLinkLost, limiter_.position(), now_us);
+  } else {
+    const double tolerance = DegToRad(config_.motion().arrival_tolerance_deg());
+    step = sequencer_.Update(now_us, limiter_.Arrived(pick_goal_, tolerance));
+  }
+  pick_goal_ = step.joint_goal;
+  output_.tools = step.tools;
+  if (step.finished != PickOutcome::kNone) EndPick(step, now_us);
+  if (step.finished == PickOutcome::kAborted) {
+    limiter_.Brake(dt_s);
+  } else {
+    limiter_.Step(pick_goal_, dt_s, status_.speed_scale);
+  }
+}
+
+const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
+  const SafetyDecision decision = safety_.Evaluate(now_us);
+  FollowLinkChanges(decision, now_us);
+  status_.safety = decision;
+  if (status_.mode == RobotMode::kPicking) {
+    RunPick(decision, now_us, dt_s);
+  } else {
+    JointVector goal;
+    if (ModeGoal(decision, &goal)) {
+      limiter_.Step(goal, dt_s, status_.speed_scale);
+    } else {
+      limiter_.Brake(dt_s);
+    }
+    // Stopped modes keep the gripper as it is (a held fruit is not dropped); the cutter is off.
+    const bool stopped =
+        status_.mode == RobotMode::kEmergencyStop || status_.mode == RobotMode::kSafeStop;
+    if (!stopped) output_.tools = sequencer_.RestTools();
+    output_.tools.cutter_on = false;
+  }
+  status_.phase = sequencer_.phase();
+  output_.setpoint = limiter_.position();
+  output_.speed_rad_s = limiter_.velocity().cwiseAbs();
+  return output_;
+}
+
+void RobotController::RunSelfCheck(std::int64_t now_us) {
+  constexpr double kMaxFollowingErrorRad = 0.1;  // about 6°: a joint that does not follow
+  const auto pass = [](bool ok) { return ok ? CheckResult::kPass : CheckResult::kFail; };
+  const config::WorkspaceLimitsConfig& w = config_.workspace();
+  bool reachable = true;
+  for (double r : {w.min_radius_m(), w.max_radius_m()}) {
+    for (double z : {w.min_height_m(), w.max_height_m()}) {
+      for (double waist_deg : {w.min_waist_deg(), w.max_waist_deg()}) {
+        const double a = DegToRad(waist_deg);
+        const Eigen::Vector3d corner(r * std::cos(a), r * std::sin(a), z);
+        reachable = reachable && ik_.Solve(corner, ready_joints_).ok();
+      }
+    }
+  }
+  SelfCheck& check = status_.self_check;
+  check.communication = pass(feedback_ok_);
+  check.hand_source = pass(safety_.Evaluate(now_us).link == LinkState::kOk);
+  check.workspace = pass(reachable);
+  check.joint_motion = pass(feedback_ok_ && max_tracking_error_rad_ < kMaxFollowingErrorRad);
+  check.time_us = now_us;
+}
+
+}  // namespace handpick::robot

@@ -1,0 +1,138 @@
+// The robot's whole control logic, free of middleware and devices: intake of targets and
+// commands, IK with the four-step selection, modes (seed §2.8.2), the one-button pick, the
+// safety supervisor and the motion limiter. robot_server feeds it DDS samples and servo
+// feedback and sends its output to the hardware, once per control cycle.
+// Nothing here allocates, blocks or throws after construction.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "handpick/config/robot.pb.h"
+#include "robot_server/core/controller_events.h"
+#include "robot_server/core/feedback_monitor.h"
+#include "robot_server/core/harvest_sequencer.h"
+#include "robot_server/core/motion_limiter.h"
+#include "robot_server/core/safety_supervisor.h"
+#include "robot_server/core/target_validator.h"
+#include "robot_server/hardware/joint_bus_interface.h"
+#include "shared/kinematics/inverse_kinematics.h"
+
+namespace handpick::robot {
+
+enum class RobotMode : std::uint8_t {
+  kIdle,           // holding where the arm is, waiting for a mode command (start-up, after reset)
+  kZero,           // all joints 0°, arm straight up: standby and communication test
+  kPickingReady,   // at the ready point; follows the hand while tracking is on
+  kFruitDropping,  // over the basket
+  kPicking,        // the automatic pick runs; only e-stop interrupts it
+  kSafeStop,       // a servo fault stopped the arm; needs a fault reset
+  kEmergencyStop,  // e-stop latched; needs a fault reset
+};
+std::string_view RobotModeName(RobotMode mode);
+
+enum class CommandKind : std::uint8_t {
+  kZeroMode, kPickingReadyMode, kDropMode, kTrackingOn, kTrackingOff, kPick, kSetSpeed,
+  kEmergencyStop, kFaultReset, kReArm, kSelfCheck,
+};
+std::string_view CommandKindName(CommandKind kind);
+
+struct CommandResult {
+  bool applied = false;
+  std::string_view reason;  // why it was refused; empty when applied
+};
+
+enum class CheckResult : std::uint8_t { kNotRun, kPass, kFail };
+
+// The seed's self-check items (§2.8.3).
+struct SelfCheck {
+  CheckResult communication = CheckResult::kNotRun;  // every servo answers, none faulted
+  CheckResult hand_source = CheckResult::kNotRun;    // operator samples arrive
+  CheckResult workspace = CheckResult::kNotRun;      // every workspace corner is reachable
+  CheckResult joint_motion = CheckResult::kNotRun;   // each joint follows its setpoint
+  std::int64_t time_us = 0;
+};
+
+struct ControllerStatus {
+  RobotMode mode = RobotMode::kIdle;
+  HarvestPhase phase = HarvestPhase::kIdle;
+  bool tracking = false;
+  bool has_target = false;
+  SafetyDecision safety;
+  std::uint32_t fruits_picked = 0;
+  std::uint32_t picks_aborted = 0;
+  double last_pick_duration_s = 0;
+  std::int64_t last_pick_time_us = 0;
+  double speed_scale = 0;
+  std::uint64_t last_target_sequence = 0;
+  std::int64_t last_target_source_time_us = 0;
+  FaultCode last_fault = FaultCode::kNone;
+  std::uint64_t targets_rejected = 0;
+  SelfCheck self_check;
+};
+
+struct ControlOutput {
+  JointVector setpoint = JointVector::Zero();      // joint goals for the bus, radians
+  JointVector speed_rad_s = JointVector::Zero();   // |velocity| of the setpoint stream
+  ToolCommand tools;
+};
+
+class RobotController {
+ public:
+  // Throws config::ConfigError at start-up when the ready point or workspace is unreachable.
+  RobotController(const config::RobotConfig& config, std::uint32_t wire_version);
+
+  // Starts from the joints the servos report and holds there: never a jump at start-up.
+  void Start(const JointVector& measured, std::int64_t now_us);
+  // Takes in one target; an accepted one becomes the tracking goal when tracking may follow.
+  TargetVerdict OnTarget(const TargetSample& sample, std::int64_t now_us);
+  CommandResult OnCommand(CommandKind kind, double value, std::int64_t now_us);
+  // The harvest gesture arrived: the same as a pick command.
+  CommandResult OnHarvestGesture(std::int64_t now_us);
+  // Servo feedback of this cycle: stops the arm on faults, feeds the self-check.
+  void OnFeedback(const hardware::JointFeedbacks& feedback, std::int64_t now_us);
+  // A tool driver failed: the arm stops like on a servo fault.
+  void OnToolFault(std::string_view what, std::int64_t now_us);
+
+  // One control cycle: the setpoint for the bus and the tool command.
+  const ControlOutput& Tick(std::int64_t now_us, double dt_s);
+
+  const ControllerStatus& status() const { return status_; }
+  bool PopEvent(ControllerEvent* event) { return events_.Pop(event); }
+  const kinematics::ArmModel& arm() const { return ik_.model(); }
+
+ private:
+  CommandResult Refuse(CommandKind kind, std::string_view reason, std::int64_t now_us);
+  CommandResult SetMode(RobotMode mode, std::int64_t now_us);
+  CommandResult StartPick(std::int64_t now_us);
+  void StopArm(RobotMode mode, FaultCode code, int joint, std::string_view what, std::int64_t now_us);
+  void FollowLinkChanges(const SafetyDecision& decision, std::int64_t now_us);
+  void RunPick(const SafetyDecision& decision, std::int64_t now_us, double dt_s);
+  void EndPick(const HarvestStep& step, std::int64_t now_us);
+  bool ModeGoal(const SafetyDecision& decision, JointVector* goal) const;
+  void RunSelfCheck(std::int64_t now_us);
+
+  config::RobotConfig config_;
+  kinematics::InverseKinematics ik_;
+  TargetValidator validator_;
+  SafetySupervisor safety_;
+  FeedbackMonitor feedback_monitor_;
+  MotionLimiter limiter_;
+  HarvestSequencer sequencer_;
+  EventQueue events_;
+
+  JointVector ready_joints_ = JointVector::Zero();
+  JointVector basket_joints_ = JointVector::Zero();
+  JointVector tracking_goal_ = JointVector::Zero();
+  JointVector pick_goal_ = JointVector::Zero();
+  JointVector measured_ = JointVector::Zero();
+  bool target_reachable_ = true;
+  bool feedback_ok_ = false;
+  double max_tracking_error_rad_ = 0;
+  LinkState previous_link_ = LinkState::kNever;
+  std::uint32_t pick_number_ = 0;
+  ControllerStatus status_;
+  ControlOutput output_;
+};
+
+}  // namespace handpick::robot

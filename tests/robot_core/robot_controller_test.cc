@@ -1,0 +1,269 @@
+// The controller end to end over the real kinematics and the built-in robot configuration:
+// modes, tracking, link loss and re-arm, the pick, e-stop, servo faults, bad input.
+#include "robot_server/core/robot_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "shared/config/config_loader.h"
+
+namespace handpick::robot {
+namespace {
+
+constexpr std::int64_t kTickUs = 10'000;
+constexpr double kTickS = 0.01;
+constexpr std::uint32_t kWire = 1;
+
+class RobotControllerTest : public ::testing::Test {
+ protected:
+  RobotControllerTest() : config_(config::LoadRobotConfig(std::nullopt)) {}
+
+  void SetUp() override { Make(); }
+
+  void Make() {
+    controller_ = std::make_unique<RobotController>(config_, kWire);
+    controller_->Start(JointVector(0.1, 0.2, -0.3, 0.1), now_);
+  }
+
+  TargetSample Target(const Eigen::Vector3d& p) {
+    TargetSample s;
+    s.robot_id = config_.robot_id();
+    s.wire_version = kWire;
+    s.sequence = ++sequence_;
+    s.source_time_us = now_;
+    s.position_m = p;
+    s.hand_present = true;
+    return s;
+  }
+
+  // Ticks for `seconds`, feeding back the setpoint as an ideal servo would, and sending
+  // `target` every tick when given.
+  void Run(double seconds, const Eigen::Vector3d* target = nullptr) {
+    const int ticks = static_cast<int>(seconds / kTickS);
+    for (int i = 0; i < ticks; ++i) {
+      now_ += kTickUs;
+      if (target != nullptr) controller_->OnTarget(Target(*target), now_);
+      controller_->OnFeedback(Feedback(), now_);
+      last_ = controller_->Tick(now_, kTickS);
+    }
+  }
+
+  hardware::JointFeedbacks Feedback() const {
+    hardware::JointFeedbacks feedback{};
+    for (int j = 0; j < 4; ++j) {
+      feedback[j].position_rad = last_.setpoint[j];
+      feedback[j].temperature_c = 35;
+      feedback[j].voltage_v = 12;
+    }
+    return feedback;
+  }
+
+  Eigen::Vector3d Gripper() const {
+    return controller_->arm().ForwardPosition(last_.setpoint);
+  }
+
+  void TrackingOn(const Eigen::Vector3d& start) {
+    ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+    Run(4.0, &start);
+    ASSERT_TRUE(controller_->OnCommand(CommandKind::kTrackingOn, 0, now_).applied);
+  }
+
+  std::vector<ControllerEvent> Events() {
+    std::vector<ControllerEvent> events;
+    ControllerEvent e;
+    while (controller_->PopEvent(&e)) events.push_back(e);
+    return events;
+  }
+
+  static bool HasEvent(const std::vector<ControllerEvent>& events, FaultCode code) {
+    for (const auto& e : events) {
+      if (e.code == code) return true;
+    }
+    return false;
+  }
+
+  config::RobotConfig config_;
+  std::unique_ptr<RobotController> controller_;
+  std::int64_t now_ = 1'000'000;
+  std::uint64_t sequence_ = 0;
+  ControlOutput last_;
+  const Eigen::Vector3d fruit_{0.05, 0.36, 0.12};
+};
+
+TEST_F(RobotControllerTest, StartHoldsWhereTheServosAreWithoutAJump) {
+  Run(0.5);
+  EXPECT_EQ(controller_->status().mode, RobotMode::kIdle);
+  EXPECT_TRUE(last_.setpoint.isApprox(JointVector(0.1, 0.2, -0.3, 0.1)));
+}
+
+TEST_F(RobotControllerTest, PickingReadyGoesToTheReadyPoint) {
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  Run(5.0);
+  EXPECT_LT((Gripper() - Eigen::Vector3d(0, 0.34, 0.09)).norm(), 1e-6);
+}
+
+TEST_F(RobotControllerTest, ZeroModeStraightensTheArm) {
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kZeroMode, 0, now_).applied);
+  Run(5.0);
+  EXPECT_LT(last_.setpoint.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST_F(RobotControllerTest, TrackingFollowsTheHandsTarget) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  EXPECT_LT((Gripper() - fruit_).norm(), 1e-6);
+  EXPECT_EQ(controller_->status().last_target_sequence, sequence_);
+}
+
+TEST_F(RobotControllerTest, TargetsAreNotFollowedWithTrackingOff) {
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  Run(5.0, &fruit_);
+  EXPECT_LT((Gripper() - Eigen::Vector3d(0, 0.34, 0.09)).norm(), 1e-6);
+}
+
+TEST_F(RobotControllerTest, BadTargetsAreRefusedWithAFaultAndNoMotion) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  Events();
+  const JointVector before = last_.setpoint;
+  const Eigen::Vector3d nan_target(std::numeric_limits<double>::quiet_NaN(), 0.3, 0.1);
+  const Eigen::Vector3d outside(0.0, 0.9, 0.1);
+  Run(0.1, &nan_target);
+  Run(0.1, &outside);
+  EXPECT_TRUE(last_.setpoint.isApprox(before, 1e-12));
+  EXPECT_TRUE(HasEvent(Events(), FaultCode::kBadTarget));
+  EXPECT_GE(controller_->status().targets_rejected, 20u);
+}
+
+TEST_F(RobotControllerTest, SilentOperatorMakesTheArmHoldAndReportIt) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  Events();
+  Run(0.5);  // no targets: past the 200 ms deadline
+  EXPECT_EQ(controller_->status().safety.link, LinkState::kLost);
+  EXPECT_TRUE(HasEvent(Events(), FaultCode::kOperatorLost));
+  EXPECT_LT(last_.speed_rad_s.maxCoeff(), 1e-9);
+}
+
+TEST_F(RobotControllerTest, ResumedStreamIsNotFollowedUntilReArmed) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  Run(0.5);
+  const JointVector held = last_.setpoint;
+  const Eigen::Vector3d elsewhere(-0.1, 0.3, 0.05);
+  Run(1.0, &elsewhere);
+  EXPECT_TRUE(last_.setpoint.isApprox(held, 1e-12)) << "moved before re-arm";
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kReArm, 0, now_).applied);
+  Run(3.0, &elsewhere);
+  EXPECT_LT((Gripper() - elsewhere).norm(), 1e-6);
+}
+
+TEST_F(RobotControllerTest, HarvestGesturePicksAndReturnsWhereTrackingLeftOff) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  const JointVector start = last_.setpoint;
+  ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  EXPECT_EQ(controller_->status().mode, RobotMode::kPicking);
+  bool cutter_ran = false;
+  for (int i = 0; i < 3000 && controller_->status().mode == RobotMode::kPicking; ++i) {
+    Run(kTickS, &fruit_);
+    cutter_ran = cutter_ran || last_.tools.cutter_on;
+  }
+  EXPECT_EQ(controller_->status().mode, RobotMode::kPickingReady);
+  EXPECT_EQ(controller_->status().fruits_picked, 1u);
+  EXPECT_TRUE(cutter_ran);
+  EXPECT_TRUE(last_.setpoint.isApprox(start, 1e-6));
+  EXPECT_GT(controller_->status().last_pick_duration_s, 1.0);
+}
+
+TEST_F(RobotControllerTest, CommandsOtherThanEStopAreRefusedDuringAPick) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kZeroMode, 0, now_).applied);
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kTrackingOff, 0, now_).applied);
+  EXPECT_TRUE(controller_->OnCommand(CommandKind::kEmergencyStop, 0, now_).applied);
+}
+
+TEST_F(RobotControllerTest, EmergencyStopAbortsThePickAndLatchesUntilReset) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  Run(0.6, &fruit_);  // into the cut
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kEmergencyStop, 0, now_).applied);
+  Run(0.5, &fruit_);
+  EXPECT_EQ(controller_->status().mode, RobotMode::kEmergencyStop);
+  EXPECT_FALSE(last_.tools.cutter_on);
+  EXPECT_EQ(controller_->status().picks_aborted, 1u);
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kFaultReset, 0, now_).applied);
+  EXPECT_EQ(controller_->status().mode, RobotMode::kIdle);
+}
+
+TEST_F(RobotControllerTest, OverheatedServoStopsTheArmNamingTheJoint) {
+  TrackingOn(fruit_);
+  Run(1.0, &fruit_);
+  Events();
+  hardware::JointFeedbacks hot = Feedback();
+  hot[2].temperature_c = 80;
+  controller_->OnFeedback(hot, now_);
+  EXPECT_EQ(controller_->status().mode, RobotMode::kSafeStop);
+  const auto events = Events();
+  ASSERT_TRUE(HasEvent(events, FaultCode::kServoOverheat));
+  for (const auto& e : events) {
+    if (e.code == FaultCode::kServoOverheat) {
+      EXPECT_EQ(e.joint, 2);
+      EXPECT_NE(e.message().find("elbow"), std::string_view::npos) << e.message();
+    }
+  }
+}
+
+TEST_F(RobotControllerTest, PickIsRefusedOutsidePickingReady) {
+  EXPECT_FALSE(controller_->OnHarvestGesture(now_).applied);
+  EXPECT_TRUE(HasEvent(Events(), FaultCode::kCommandRefused));
+}
+
+TEST_F(RobotControllerTest, SpeedOutsideItsRangeIsRefused) {
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kSetSpeed, 0, now_).applied);
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kSetSpeed, 1.5, now_).applied);
+  EXPECT_FALSE(
+      controller_->OnCommand(CommandKind::kSetSpeed, std::numeric_limits<double>::quiet_NaN(), now_)
+          .applied);
+  EXPECT_TRUE(controller_->OnCommand(CommandKind::kSetSpeed, 0.3, now_).applied);
+  EXPECT_DOUBLE_EQ(controller_->status().speed_scale, 0.3);
+}
+
+TEST_F(RobotControllerTest, LongSilenceGoesToTheConfiguredSafePose) {
+  config_.mutable_safety()->set_safe_state(config::SAFE_ZERO_POSE);
+  Make();
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  Run(8.0);
+  EXPECT_EQ(controller_->status().safety.link, LinkState::kTimedOut);
+  EXPECT_LT(last_.setpoint.cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST_F(RobotControllerTest, SelfCheckReportsEachItem) {
+  TrackingOn(fruit_);
+  Run(1.0, &fruit_);
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kSelfCheck, 0, now_).applied);
+  const SelfCheck& check = controller_->status().self_check;
+  EXPECT_EQ(check.communication, CheckResult::kPass);
+  EXPECT_EQ(check.hand_source, CheckResult::kPass);
+  EXPECT_EQ(check.workspace, CheckResult::kPass);
+  EXPECT_EQ(check.joint_motion, CheckResult::kPass);
+  Run(1.0);  // operator silent
+  controller_->OnCommand(CommandKind::kSelfCheck, 0, now_);
+  EXPECT_EQ(controller_->status().self_check.hand_source, CheckResult::kFail);
+}
+
+TEST(RobotControllerConfig, UnreachableReadyPointIsRefusedAtStartUp) {
+  config::RobotConfig config = config::LoadRobotConfig(std::nullopt);
+  config.mutable_harvest()->mutable_ready_position()->set_y_m(1.5);
+  EXPECT_THROW(RobotController(config, kWire), config::ConfigError);
+}
+
+}  // namespace
+}  // namespace handpick::robot
