@@ -2,7 +2,7 @@
 add_subdirectory(config)
 add_subdirectory(logging)
 add_subdirectory(app)
-foreach(dir kinematics hand dds)
+foreach(dir kinematics hand dds stats)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -71,14 +71,21 @@ RobotController::RobotController(const config::RobotConfig& config, std::uint32_
                                     kinematics::StatusMessage(ready.status)}});
   }
   ready_joints_ = ready.joints_rad();
-  basket_joints_ = PoseToJoints(config.harvest().basket_pose());
+  basket_joints_ = CheckedPose(config.harvest().basket_pose(), "harvest.basket_pose.");
+  zero_joints_ = CheckedPose(config.harvest().zero_pose(), "harvest.zero_pose.");
+  status_.speed_scale = config.motion().default_speed_scale();
+}
+
+JointVector RobotController::CheckedPose(const config::JointPoseDeg& pose,
+                                        const char* field_prefix) const {
+  const JointVector joints = PoseToJoints(pose);
   int joint = -1;
-  if (!ik_.model().WithinJointLimits(basket_joints_, &joint)) {
+  if (!ik_.model().WithinJointLimits(joints, &joint)) {
     throw config::ConfigError({{"<robot config>", 0, 0,
-                                std::string("harvest.basket_pose.") + kinematics::JointName(joint),
+                                std::string(field_prefix) + kinematics::JointName(joint),
                                 "outside that joint's limits in arm { }"}});
   }
-  status_.speed_scale = config.motion().default_speed_scale();
+  return joints;
 }
 
 void RobotController::Start(const JointVector& measured, std::int64_t now_us) {
@@ -301,7 +308,7 @@ void RobotController::FollowLinkChanges(const SafetyDecision& decision, std::int
 
 bool RobotController::ModeGoal(const SafetyDecision& decision, JointVector* goal) const {
   switch (status_.mode) {
-    case RobotMode::kZero: *goal = JointVector::Zero(); return true;
+    case RobotMode::kZero: *goal = zero_joints_; return true;
     case RobotMode::kFruitDropping: *goal = basket_joints_; return true;
     case RobotMode::kPickingReady: break;
     default: return false;  // idle, stopped: hold where the arm is
@@ -317,7 +324,7 @@ bool RobotController::ModeGoal(const SafetyDecision& decision, JointVector* goal
   if (decision.link != LinkState::kTimedOut) return false;
   switch (config_.safety().safe_state()) {
     case config::SAFE_READY_POSE: *goal = ready_joints_; return true;
-    case config::SAFE_ZERO_POSE: *goal = JointVector::Zero(); return true;
+    case config::SAFE_ZERO_POSE: *goal = zero_joints_; return true;
     default: return false;
   }
 }

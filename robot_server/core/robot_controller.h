@@ -22,7 +22,7 @@ namespace handpick::robot {
 
 enum class RobotMode : std::uint8_t {
   kIdle,           // holding where the arm is, waiting for a mode command (start-up, after reset)
-  kZero,           // all joints 0°, arm straight up: standby and communication test
+  kZero,           // the arm straight up (harvest.zero_pose): standby and communication test
   kPickingReady,   // at the ready point; follows the hand while tracking is on
   kFruitDropping,  // over the basket
   kPicking,        // the automatic pick runs; only e-stop interrupts it
@@ -102,6 +102,8 @@ class RobotController {
   const kinematics::ArmModel& arm() const { return ik_.model(); }
 
  private:
+  // `pose` in radians; throws config::ConfigError naming the joint outside its limits.
+  JointVector CheckedPose(const config::JointPoseDeg& pose, const char* field_prefix) const;
   CommandResult Refuse(CommandKind kind, std::string_view reason, std::int64_t now_us);
   CommandResult SetMode(RobotMode mode, std::int64_t now_us);
   CommandResult StartPick(std::int64_t now_us);
@@ -123,6 +125,7 @@ class RobotController {
 
   JointVector ready_joints_ = JointVector::Zero();
   JointVector basket_joints_ = JointVector::Zero();
+  JointVector zero_joints_ = JointVector::Zero();
   JointVector tracking_goal_ = JointVector::Zero();
   JointVector pick_goal_ = JointVector::Zero();
   JointVector measured_ = JointVector::Zero();

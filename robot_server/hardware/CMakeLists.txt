@@ -5,3 +5,8 @@ foreach(dir dynamixel sim tool_drivers)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# MakeJointBus: the backend servo_bus.backend names ("sim" or "dynamixel").
+handpick_library(handpick_joint_bus_factory
+  SOURCES joint_bus_factory.cc
+  DEPS handpick_sim_bus handpick_dynamixel)

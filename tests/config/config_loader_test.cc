@@ -46,7 +46,7 @@ class ConfigLoaderTest : public ::testing::Test {
 
 TEST_F(ConfigLoaderTest, NoFileGivesTheSeedArmOnSimulatedHardware) {
   const RobotConfig config = LoadRobotConfig(std::nullopt);
-  EXPECT_EQ(config.robot_id(), "arm-1");
+  EXPECT_EQ(config.robot_id(), "arm1");
   EXPECT_DOUBLE_EQ(config.arm().waist().d_m(), 0.053);
   EXPECT_DOUBLE_EQ(config.arm().shoulder().a_m(), 0.200);
   EXPECT_DOUBLE_EQ(config.arm().elbow().a_m(), 0.179);

@@ -104,10 +104,13 @@ TEST_F(RobotControllerTest, PickingReadyGoesToTheReadyPoint) {
   EXPECT_LT((Gripper() - Eigen::Vector3d(0, 0.34, 0.09)).norm(), 1e-6);
 }
 
-TEST_F(RobotControllerTest, ZeroModeStraightensTheArm) {
+TEST_F(RobotControllerTest, ZeroModeStraightensTheArmUp) {
   ASSERT_TRUE(controller_->OnCommand(CommandKind::kZeroMode, 0, now_).applied);
   Run(5.0);
-  EXPECT_LT(last_.setpoint.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_TRUE(last_.setpoint.isApprox(JointVector(0, M_PI / 2, 0, 0), 1e-9));
+  const Eigen::Vector3d tip = Gripper();
+  EXPECT_NEAR(tip.z(), 0.053 + 0.200 + 0.179 + 0.140, 1e-9) << "straight up";
+  EXPECT_NEAR(tip.head<2>().norm(), 0, 1e-9);
 }
 
 TEST_F(RobotControllerTest, TrackingFollowsTheHandsTarget) {
@@ -242,7 +245,7 @@ TEST_F(RobotControllerTest, LongSilenceGoesToTheConfiguredSafePose) {
   Run(3.0, &fruit_);
   Run(8.0);
   EXPECT_EQ(controller_->status().safety.link, LinkState::kTimedOut);
-  EXPECT_LT(last_.setpoint.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_TRUE(last_.setpoint.isApprox(JointVector(0, M_PI / 2, 0, 0), 1e-9));
 }
 
 TEST_F(RobotControllerTest, SelfCheckReportsEachItem) {
@@ -257,6 +260,17 @@ TEST_F(RobotControllerTest, SelfCheckReportsEachItem) {
   Run(1.0);  // operator silent
   controller_->OnCommand(CommandKind::kSelfCheck, 0, now_);
   EXPECT_EQ(controller_->status().self_check.hand_source, CheckResult::kFail);
+}
+
+TEST(RobotControllerConfig, PoseOutsideTheJointLimitsIsRefusedAtStartUp) {
+  config::RobotConfig config = config::LoadRobotConfig(std::nullopt);
+  config.mutable_harvest()->mutable_basket_pose()->set_elbow(30);  // elbow limits are −150…0°
+  try {
+    RobotController controller(config, kWire);
+    FAIL() << "expected a ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("harvest.basket_pose.elbow"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RobotControllerConfig, UnreachableReadyPointIsRefusedAtStartUp) {

@@ -12,7 +12,7 @@ constexpr std::uint32_t kWire = 3;
 
 class TargetValidatorTest : public ::testing::Test {
  protected:
-  TargetValidatorTest() : validator_("arm-1", kWire, Workspace(), 500) {}
+  TargetValidatorTest() : validator_("arm1", kWire, Workspace(), 500) {}
 
   static config::WorkspaceLimitsConfig Workspace() {
     config::WorkspaceLimitsConfig w;  // proto defaults: 0.24–0.44 m, −0.09–0.27 m, 30–150°, 5 mm
@@ -21,7 +21,7 @@ class TargetValidatorTest : public ::testing::Test {
 
   TargetSample Good(std::uint64_t seq, std::int64_t t_us = 0) const {
     TargetSample s;
-    s.robot_id = "arm-1";
+    s.robot_id = "arm1";
     s.wire_version = kWire;
     s.sequence = seq;
     s.source_time_us = t_us == 0 ? static_cast<std::int64_t>(seq) * 10'000 : t_us;
@@ -40,7 +40,7 @@ TEST_F(TargetValidatorTest, AcceptsAGoodTarget) {
 
 TEST_F(TargetValidatorTest, RefusesAnotherRobotsTarget) {
   TargetSample s = Good(1);
-  s.robot_id = "arm-2";
+  s.robot_id = "arm2";
   EXPECT_EQ(validator_.Check(s), TargetVerdict::kWrongRobot);
   EXPECT_FALSE(IsFaultVerdict(TargetVerdict::kWrongRobot));
 }

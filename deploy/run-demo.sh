@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# The whole handpick system on one machine with no hardware: robot_server on the simulated
+# arm (or, with --virtual-bus, on the real Dynamixel driver talking to handpick-virtual-bus
+# over a pseudo-terminal), operator_station with the scripted operator picking a tree of
+# fruits, and handpick-monitor watching. Ends with a summary (--json: also one JSON line).
+#
+#   deploy/run-demo.sh [--fruits N] [--json] [--virtual-bus] [--source FILE] [--domain N]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+fruits=20
+json=()
+virtual_bus=0
+source_args=(--source scripted)
+domain=$(( ($$ % 150) + 50 ))
+while (($#)); do
+  case "$1" in
+    --fruits) fruits=$2; shift 2 ;;
+    --json) json=(--json); shift ;;
+    --virtual-bus) virtual_bus=1; shift ;;
+    --source) source_args=(--source "$2"); shift 2 ;;
+    --domain) domain=$2; shift 2 ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "run-demo: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+if [[ ! -x build/robot_server/server/robot_server || ${HANDPICK_DEMO_REBUILD:-1} == 1 ]]; then
+  echo "run-demo: installing dependencies and building (first run takes a while)" >&2
+  bash deploy/install-deps.sh >&2
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j"$(nproc)" --target robot_server operator_station handpick-monitor \
+    handpick-virtual-bus >&2
+fi
+
+work=$(mktemp -d /tmp/handpick-demo-XXXX)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT INT TERM
+
+dds=(--domain "$domain" --dds-profile deploy/dds/loopback.xml)
+hardware=(--hardware sim)
+if ((virtual_bus)); then
+  build/robot_server/tools/virtual_bus/handpick-virtual-bus --link "$work/servo-bus" \
+    >"$work/virtual-bus.out" 2>"$work/virtual-bus.log" &
+  pids+=($!)
+  for _ in $(seq 100); do [[ -e $work/servo-bus ]] && break; sleep 0.05; done
+  hardware=(--hardware "dynamixel:$work/servo-bus")
+fi
+
+echo "run-demo: robot_server (${hardware[*]}) on DDS domain $domain" >&2
+build/robot_server/server/robot_server "${dds[@]}" "${hardware[@]}" --log-level warn \
+  2>"$work/robot.log" &
+pids+=($!)
+build/operator_station/monitor/handpick-monitor status "${dds[@]}" >&2 2>/dev/null &
+pids+=($!)
+
+echo "run-demo: operator_station picking $fruits fruits with the scripted operator" >&2
+status=0
+build/operator_station/station/operator_station "${dds[@]}" "${source_args[@]}" \
+  --fruits "$fruits" --auto-start --exit-when-done --log-level warn "${json[@]}" || status=$?
+if ((status != 0)); then
+  echo "run-demo: operator_station failed ($status); robot log:" >&2
+  tail -20 "$work/robot.log" >&2
+fi
+exit "$status"

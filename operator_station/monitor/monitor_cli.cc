@@ -1,0 +1,152 @@
+#include "operator_station/monitor/monitor_cli.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "operator_station/monitor/echo_command.h"
+#include "operator_station/monitor/stats_command.h"
+#include "operator_station/monitor/status_command.h"
+#include "operator_station/monitor/stop_signal.h"
+#include "operator_station/monitor/topic_catalog.h"
+#include "shared/app/program.h"
+#include "shared/config/config_loader.h"
+#include "shared/dds/dds_flags.h"
+
+namespace handpick::monitor {
+namespace {
+
+constexpr const char* kCommonFooter =
+    "DDS options go after the subcommand; --log-level, --config, --print-config and --version "
+    "before or after it. Logs go to stderr, data to stdout.";
+
+struct MonitorFlags {
+  app::CommonFlags common;
+  dds::DdsFlags dds;
+  StatusOptions status;
+  EchoOptions echo;
+  std::string echo_topic;
+  StatsOptions stats;
+};
+
+// The DDS flags on a subcommand, with --robot-id as a filter (default: every robot).
+void AddMonitorDdsFlags(CLI::App& command, dds::DdsFlags& flags) {
+  dds::AddDdsFlags(command, flags);
+  command.get_option("--robot-id")
+      ->description("only this robot (also from HANDPICK_ROBOT_ID); default: every robot")
+      ->default_str("");
+}
+
+std::string ValidateTopic(const std::string& name) {
+  if (ParseTopicName(name)) return {};
+  return "unknown topic '" + name + "'; topics: " + TopicNameList() +
+         " (or their DDS names handpick_<topic>)";
+}
+
+CLI::App* AddStatusCommand(CLI::App& app, MonitorFlags& flags) {
+  CLI::App* status = app.add_subcommand(
+      "status",
+      "Live view of every robot on the domain: mode, harvest phase, tracking, link, "
+      "latches, fruit count, last pick, speed, last fault, age of the status");
+  status->add_flag("--once", flags.status.once,
+                   "Print the current status of each robot and exit (1 when none answers)");
+  status
+      ->add_option("--timeout", flags.status.timeout_s,
+                   "With --once: seconds to wait for the statuses")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  AddMonitorDdsFlags(*status, flags.dds);
+  status->footer(std::string("On a terminal the table is redrawn ~5 times a second; otherwise "
+                             "one line is printed per change. ") +
+                 kCommonFooter);
+  return status;
+}
+
+CLI::App* AddEchoCommand(CLI::App& app, MonitorFlags& flags) {
+  CLI::App* echo = app.add_subcommand("echo", "Print the samples of one topic as they arrive");
+  echo->add_option("TOPIC", flags.echo_topic, "Topic: " + TopicNameList())
+      ->required()
+      ->check(CLI::Validator(ValidateTopic, "TOPIC"));
+  echo->add_flag("--json", flags.echo.json,
+                 "One JSON object per line: every field, enums by name, arrays nested");
+  echo->add_option("--count", flags.echo.count, "Stop after N samples (default: until Ctrl-C)")
+      ->check(CLI::PositiveNumber);
+  AddMonitorDdsFlags(*echo, flags.dds);
+  echo->footer(std::string("robot_status, harvest_event and fault start with the history a late "
+                           "joiner receives. ") +
+               kCommonFooter);
+  return echo;
+}
+
+CLI::App* AddStatsCommand(CLI::App& app, MonitorFlags& flags) {
+  CLI::App* stats = app.add_subcommand(
+      "stats",
+      "Per robot over a window: end-to-end target latency percentiles (from JointState), "
+      "target and joint-state rates, picks and their durations, faults by code");
+  stats->add_option("--seconds", flags.stats.seconds, "Length of the window")
+      ->check(CLI::Range(0.1, 86400.0))
+      ->capture_default_str();
+  stats->add_flag("--json", flags.stats.json, "Print the report as one JSON object");
+  AddMonitorDdsFlags(*stats, flags.dds);
+  stats->footer(std::string("Latency = goal_write_time_us - applied_target_capture_time_us of "
+                            "each newly applied target (wall clocks: synchronise them). ") +
+                kCommonFooter);
+  return stats;
+}
+
+std::string RobotFilter(const CLI::App& command, const dds::DdsFlags& flags) {
+  return command.count("--robot-id") > 0 ? flags.robot_id : std::string();
+}
+
+// Runs the parsed subcommand on a new participant.
+int RunCommand(CLI::App* status, CLI::App* echo, CLI::App* stats, MonitorFlags& flags) {
+  const dds::Participant participant = dds::MakeParticipant(flags.dds);
+  InstallStopSignals();
+  if (status->parsed()) {
+    flags.status.robot_id = RobotFilter(*status, flags.dds);
+    flags.status.redraw = isatty(STDOUT_FILENO) != 0;
+    return RunStatus(participant, flags.status, std::cout);
+  }
+  if (echo->parsed()) {
+    flags.echo.robot_id = RobotFilter(*echo, flags.dds);
+    flags.echo.topic = *ParseTopicName(flags.echo_topic);
+    return RunEcho(participant, flags.echo, std::cout);
+  }
+  flags.stats.robot_id = RobotFilter(*stats, flags.dds);
+  return RunStats(participant, flags.stats, std::cout);
+}
+
+}  // namespace
+
+int RunMonitorProgram(int argc, char** argv) {
+  CLI::App app{
+      "handpick-monitor: read-only view of the handpick DDS domain (any number may run, "
+      "anywhere on the network; it never publishes)",
+      "handpick-monitor"};
+  MonitorFlags flags;
+  app::AddCommonFlags(app, flags.common);
+  app.require_subcommand(0, 1);
+  app.fallthrough();
+  app.footer("Run 'handpick-monitor SUBCOMMAND --help' for the options of each subcommand.");
+  CLI::App* status = AddStatusCommand(app, flags);
+  CLI::App* echo = AddEchoCommand(app, flags);
+  CLI::App* stats = AddStatsCommand(app, flags);
+  return app::RunProgram(app, argc, argv, flags.common, [&]() {
+    const auto config = config::LoadOperatorConfig(
+        flags.common.config_file.empty()
+            ? std::nullopt
+            : std::optional<std::filesystem::path>(flags.common.config_file));
+    if (flags.common.print_config) return app::PrintConfig(config);
+    if (app.get_subcommands().empty()) {
+      std::cerr << app.help()
+                << "\nhandpick-monitor: a subcommand is required: status, echo or "
+                   "stats\n";
+      return static_cast<int>(app::kExitUsage);
+    }
+    return RunCommand(status, echo, stats, flags);
+  });
+}
+
+}  // namespace handpick::monitor

@@ -1,0 +1,48 @@
+// The newest RobotStatus of every robot seen, rendered one line per robot for
+// `handpick-monitor status`. Pure (the caller passes the time); allocates, not for hot paths.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "handpick_robot.h"
+
+namespace handpick::monitor {
+
+// Column titles matching StatusLine().
+std::string StatusHeader();
+
+// One robot's line without the age column; equal lines mean nothing shown has changed.
+std::string StatusFields(const handpick_RobotStatus& status);
+
+// StatusFields() plus the age of the status: `now_wall_us` minus its time_us (sender's wall
+// clock, so it assumes synchronised clocks; a status from the future shows age 0).
+std::string StatusLine(const handpick_RobotStatus& status, std::int64_t now_wall_us);
+
+// An IDL enum name for a narrow column: "MODE_PICKING_READY" -> "picking_ready".
+std::string DisplayName(std::string_view enum_name);
+
+class RobotStatusBoard {
+ public:
+  // Keeps `status` as its robot's newest; true when that robot's StatusFields() changed
+  // (a new robot counts as a change; seq and time_us alone do not).
+  bool Update(const handpick_RobotStatus& status);
+
+  bool empty() const { return robots_.empty(); }
+  std::size_t size() const { return robots_.size(); }
+  bool Has(std::string_view robot_id) const;
+  // Robot ids in sorted order.
+  std::vector<std::string> RobotIds() const;
+  // StatusLine() of `robot_id`; "" when unknown.
+  std::string LineOf(std::string_view robot_id, std::int64_t now_wall_us) const;
+  // StatusHeader() and one line per robot (sorted by id), each ending in a newline.
+  std::string Render(std::int64_t now_wall_us) const;
+
+ private:
+  std::map<std::string, handpick_RobotStatus, std::less<>> robots_;
+};
+
+}  // namespace handpick::monitor

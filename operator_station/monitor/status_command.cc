@@ -1,0 +1,157 @@
+#include "operator_station/monitor/status_command.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+
+#include "operator_station/monitor/monitor_qos.h"
+#include "operator_station/monitor/status_board.h"
+#include "operator_station/monitor/stop_signal.h"
+#include "shared/app/program.h"
+#include "shared/dds/reader.h"
+#include "shared/dds/text_field.h"
+#include "shared/dds/wait_set.h"
+#include "shared/dds/wall_clock.h"
+#include "shared/logging/logging.h"
+
+namespace handpick::monitor {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+constexpr dds::WaitToken kData = 1;
+constexpr auto kWaitSlice = 100ms;
+constexpr auto kRedrawPeriod = 200ms;  // ~5 Hz
+// --once without --robot-id: after the first status, how long more robots may still appear.
+constexpr auto kDiscoverySettle = 500ms;
+constexpr std::string_view kClearScreen = "\x1b[H\x1b[2J";
+
+// Owns the status reader and the board of what it delivered.
+class StatusFeed {
+ public:
+  StatusFeed(const dds::Participant& participant, const std::string& robot_id)
+      : reader_(participant, {.robot_id = robot_id,
+                              .max_samples_per_take = 64,
+                              .qos = MonitorReaderQos(dds::Role::kStatus)}),
+        waitset_(participant) {
+    waitset_.AttachData(reader_.handle(), kData);
+  }
+
+  // Waits up to `timeout` and folds what arrived into the board; calls `on_change(robot_id)`
+  // for each robot whose line changed. False on a DDS failure (logged).
+  template <class OnChange>
+  bool Poll(std::chrono::milliseconds timeout, OnChange&& on_change) {
+    const auto woke = waitset_.Wait(timeout);
+    const auto taken = reader_.Take();
+    if (!woke.ok() || !taken.ok()) {
+      logging::Get("monitor")->error(
+          "{}", woke.ok() ? taken.status().ToString() : woke.status().ToString());
+      return false;
+    }
+    for (const handpick_RobotStatus& status : taken->samples) {
+      if (board_.Update(status)) on_change(std::string(dds::TextOf(status.robot_id)));
+    }
+    return true;
+  }
+
+  // Status writers currently matched (one per robot server).
+  std::uint32_t MatchedWriters() const {
+    const auto matched = reader_.Matched();
+    return matched.ok() ? matched->current_count : 0;
+  }
+  const RobotStatusBoard& board() const { return board_; }
+
+ private:
+  dds::Reader<handpick_RobotStatus> reader_;
+  dds::WaitSet waitset_;
+  RobotStatusBoard board_;
+};
+
+// --once is complete: the requested robot reported, or (no filter) at least one robot and as
+// many as there are status writers, after a short settle for late discoveries.
+bool OnceComplete(const StatusFeed& feed, const StatusOptions& options,
+                  Clock::time_point first_seen) {
+  if (!options.robot_id.empty()) return feed.board().Has(options.robot_id);
+  if (feed.board().empty()) return false;
+  return feed.board().size() >= feed.MatchedWriters() &&
+         Clock::now() - first_seen >= kDiscoverySettle;
+}
+
+int ReportNothingSeen(const StatusFeed& feed, const StatusOptions& options, std::uint32_t domain) {
+  const auto log = logging::Get("monitor");
+  if (options.robot_id.empty()) {
+    log->error("no robot on domain {}; is robot_server running with the same --domain?", domain);
+  } else {
+    log->error(
+        "robot '{}' sent no status on domain {} within {:.1f} s (robots seen: {}); check "
+        "its --robot-id and --domain",
+        options.robot_id, domain, options.timeout_s,
+        feed.board().empty() ? "none"
+                             : fmt::format("{}", fmt::join(feed.board().RobotIds(), ", ")));
+  }
+  return app::kExitFailure;
+}
+
+int RunOnce(StatusFeed& feed, const StatusOptions& options, std::uint32_t domain,
+            std::ostream& out) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.timeout_s));
+  Clock::time_point first_seen{};
+  while (!OnceComplete(feed, options, first_seen) && Clock::now() < deadline && !StopRequested()) {
+    if (!feed.Poll(kWaitSlice, [&](const std::string&) {
+          if (first_seen == Clock::time_point{}) first_seen = Clock::now();
+        })) {
+      return app::kExitFailure;
+    }
+  }
+  const bool seen =
+      options.robot_id.empty() ? !feed.board().empty() : feed.board().Has(options.robot_id);
+  if (!seen) return ReportNothingSeen(feed, options, domain);
+  out << feed.board().Render(dds::WallClockMicros()) << std::flush;
+  return app::kExitOk;
+}
+
+// A terminal: the whole table redrawn ~5 Hz (ages keep moving).
+int RunRedraw(StatusFeed& feed, std::uint32_t domain, std::ostream& out) {
+  auto next_draw = Clock::now();
+  while (!StopRequested()) {
+    if (!feed.Poll(kWaitSlice, [](const std::string&) {})) return app::kExitFailure;
+    if (Clock::now() < next_draw) continue;
+    next_draw += kRedrawPeriod;
+    out << kClearScreen;
+    if (feed.board().empty())
+      out << fmt::format("waiting for robots on domain {} ...\n", domain);
+    else
+      out << feed.board().Render(dds::WallClockMicros());
+    out << "\nCtrl-C to quit\n" << std::flush;
+  }
+  return app::kExitOk;
+}
+
+// A pipe or file: the header once, then one line whenever a robot's shown state changes.
+int RunLines(StatusFeed& feed, std::ostream& out) {
+  bool header_printed = false;
+  while (!StopRequested()) {
+    const bool ok = feed.Poll(kWaitSlice, [&](const std::string& robot_id) {
+      if (!header_printed) out << StatusHeader() << "\n";
+      header_printed = true;
+      out << feed.board().LineOf(robot_id, dds::WallClockMicros()) << "\n" << std::flush;
+    });
+    if (!ok) return app::kExitFailure;
+  }
+  return app::kExitOk;
+}
+
+}  // namespace
+
+int RunStatus(const dds::Participant& participant, const StatusOptions& options,
+              std::ostream& out) {
+  StatusFeed feed(participant, options.robot_id);
+  if (options.once) return RunOnce(feed, options, participant.domain_id(), out);
+  if (options.redraw) return RunRedraw(feed, participant.domain_id(), out);
+  return RunLines(feed, out);
+}
+
+}  // namespace handpick::monitor

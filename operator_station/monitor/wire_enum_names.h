@@ -1,0 +1,28 @@
+// Names of the wire contract's enum values exactly as idl/*.idl spells them ("MODE_IDLE"),
+// for JSON, logs and displays. Pure functions; a value this build does not know (a newer
+// peer) is named "UNKNOWN".
+#pragma once
+
+#include <string_view>
+
+#include "handpick_operator.h"
+#include "handpick_robot.h"
+
+namespace handpick::monitor {
+
+inline constexpr std::string_view kUnknownEnumName = "UNKNOWN";
+
+std::string_view GestureKindName(handpick_GestureKind value);
+std::string_view RobotModeName(handpick_RobotMode value);
+std::string_view HarvestPhaseName(handpick_HarvestPhase value);
+std::string_view FaultCodeName(handpick_FaultCode value);
+std::string_view FaultSeverityName(handpick_FaultSeverity value);
+std::string_view CommandKindName(handpick_CommandKind value);
+std::string_view LinkStateName(handpick_LinkState value);
+std::string_view SelfCheckResultName(handpick_SelfCheckResult value);
+std::string_view HarvestOutcomeName(handpick_HarvestOutcome value);
+
+// The name without its IDL prefix, for narrow displays: "MODE_PICKING_READY" -> "PICKING_READY".
+std::string_view WithoutPrefix(std::string_view enum_name);
+
+}  // namespace handpick::monitor

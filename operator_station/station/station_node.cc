@@ -1,0 +1,480 @@
+#include "operator_station/station/station_node.h"
+
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+#include "operator_station/sources/hand_source_factory.h"
+#include "operator_station/sources/scripted_operator.h"
+#include "shared/app/program.h"
+#include "shared/dds/text_field.h"
+#include "shared/dds/wall_clock.h"
+#include "shared/dds/wire_version.h"
+#include "shared/logging/logging.h"
+
+namespace handpick::station {
+namespace {
+
+using sources::SteadyNowUs;
+
+constexpr std::int64_t kSecondUs = 1'000'000;
+// How long the robot must be idle after the source ended before the session counts as done.
+constexpr std::int64_t kDoneQuietUs = 2 * kSecondUs;
+
+dds::ReaderOptions RobotOnly(const std::string& robot_id, std::size_t depth = 16) {
+  dds::ReaderOptions options;
+  options.robot_id = robot_id;
+  options.max_samples_per_take = depth;
+  return options;
+}
+
+const char* ModeName(handpick_RobotMode mode) {
+  switch (mode) {
+    case handpick_MODE_IDLE: return "idle";
+    case handpick_MODE_ZERO: return "zero";
+    case handpick_MODE_PICKING_READY: return "picking-ready";
+    case handpick_MODE_DROP: return "drop";
+    case handpick_MODE_HARVESTING: return "HARVESTING";
+    case handpick_MODE_SAFE_STOP: return "SAFE-STOP";
+    case handpick_MODE_EMERGENCY_STOP: return "E-STOP";
+  }
+  return "?";
+}
+
+const char* PhaseName(handpick_HarvestPhase phase) {
+  constexpr const char* names[] = {"-", "grip", "cut", "twist", "retreat", "to-basket", "release",
+                                   "return"};
+  const auto index = static_cast<std::size_t>(phase);
+  return index < std::size(names) ? names[index] : "?";
+}
+
+const char* LinkName(handpick_LinkState link) {
+  constexpr const char* names[] = {"never", "ok", "LOST", "TIMED-OUT"};
+  const auto index = static_cast<std::size_t>(link);
+  return index < std::size(names) ? names[index] : "?";
+}
+
+}  // namespace
+
+std::string SessionSummary::ToJson() const {
+  nlohmann::json j = {
+      {"fruits_total", fruits_total},
+      {"fruits_picked", fruits_picked},
+      {"picks_aborted", picks_aborted},
+      {"mean_pick_s", mean_pick_s},
+      {"time_per_fruit_s", time_per_fruit_s},
+      {"latency_ms",
+       {{"p50", latency_ms.p50}, {"p99", latency_ms.p99}, {"max", latency_ms.max},
+        {"samples", latency_ms.count}}},
+      {"faults", faults},
+      {"frames", frames},
+      {"hand_frames", hand_frames},
+      {"harvest_gestures", harvest_gestures},
+      {"duration_s", duration_s},
+      {"robot_seen", robot_seen},
+  };
+  return j.dump();
+}
+
+std::string SessionSummary::ToText() const {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "session summary: %u of %u fruits picked (%u aborted) in %.1f s\n"
+                "  time per fruit %.2f s, automatic pick %.2f s on average\n"
+                "  latency hand frame -> servo goal: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
+                "(%zu samples)\n"
+                "  faults %llu, harvest gestures %llu, frames %llu (%llu with a hand)",
+                fruits_picked, fruits_total, picks_aborted, duration_s, time_per_fruit_s,
+                mean_pick_s, latency_ms.p50, latency_ms.p99, latency_ms.max, latency_ms.count,
+                static_cast<unsigned long long>(faults),
+                static_cast<unsigned long long>(harvest_gestures),
+                static_cast<unsigned long long>(frames), static_cast<unsigned long long>(hand_frames));
+  return text;
+}
+
+StationNode::StationNode(StationOptions options)
+    : options_(std::move(options)),
+      participant_(dds::MakeParticipant(options_.dds)),
+      target_writer_(participant_),
+      gesture_writer_(participant_),
+      command_writer_(participant_),
+      hand_writer_(participant_),
+      status_reader_(participant_, RobotOnly(options_.config.robot_id(), 4)),
+      joint_reader_(participant_, RobotOnly(options_.config.robot_id(), 64)),
+      harvest_reader_(participant_, RobotOnly(options_.config.robot_id())),
+      fault_reader_(participant_, RobotOnly(options_.config.robot_id())),
+      source_(sources::MakeHandSource(options_.config.hand())),
+      pipeline_(options_.config.hand()) {
+  session_id_ = static_cast<std::uint64_t>(dds::WallClockMicros());
+  if (const auto* scripted = dynamic_cast<const sources::ScriptedOperator*>(source_.get())) {
+    fruits_total_ = static_cast<std::uint32_t>(scripted->fruits_mm().size());
+  }
+  logging::Get("station")->info("station '{}' for robot '{}' on domain {}: {}", options_.station_id,
+                                options_.config.robot_id(), options_.dds.domain_id,
+                                source_->Describe());
+}
+
+StationNode::~StationNode() {
+  hand_stop_ = true;
+  if (hand_thread_.joinable()) hand_thread_.join();
+}
+
+void StationNode::HandLoop() {
+  auto log = logging::Get("station.hand");
+  auto* scripted = dynamic_cast<sources::ScriptedOperator*>(source_.get());
+  hand::HandFrame frame;
+  while (!hand_stop_) {
+    if (!hand_started_ || source_ended_) {
+      // Before the start and after the end the robot still hears the station: no hand.
+      PublishHeartbeat();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
+    if (scripted != nullptr) scripted->SetWaiting(robot_busy_.load(std::memory_order_relaxed));
+    const sources::SourceStatus status = source_->Next(&frame, std::chrono::milliseconds(100));
+    const auto health = source_->Health();
+    {
+      std::lock_guard lock(shared_mutex_);
+      source_state_ = std::string(sources::ToString(health.state));
+    }
+    if (status == sources::SourceStatus::kFrame) {
+      last_source_time_us_ = frame.timestamp_us;
+      PublishFrame(frame, dds::WallClockMicros());
+    } else if (status == sources::SourceStatus::kEnd || status == sources::SourceStatus::kError) {
+      if (status == sources::SourceStatus::kError) log->error("hand source: {}", health.last_error);
+      source_ended_ = true;
+    }
+  }
+  PublishHeartbeat();  // the hand is gone: tell the robot rather than leave it to the deadline
+}
+
+void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t capture_wall_us) {
+  pipeline_.Process(frame, &output_);
+  handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
+  pose.seq = ++target_seq_;
+  pose.source_time_us = frame.timestamp_us;
+  pose.capture_time_us = capture_wall_us;
+  pose.hand_frame_id = frame.frame_id;
+  pose.hand_present = output_.target.has_value();
+  if (output_.target) {
+    const Eigen::Vector3d& p = output_.target->position_m;
+    pose.position_m = {p.x(), p.y(), p.z()};
+    pose.clamped = output_.target->clamped.any();
+  }
+  pose.send_time_us = dds::WallClockMicros();
+  NoteWrite(target_writer_.Write(pose));
+  for (const hand::GestureEvent& event : output_.events) {
+    if (event.type == hand::GestureType::kHarvestTrigger) {
+      SendGesture(handpick_GESTURE_HARVEST, pose.send_time_us);
+    } else if (event.type == hand::GestureType::kDoubleTap) {
+      SendGesture(handpick_GESTURE_DOUBLE_TAP, pose.send_time_us);
+    }
+  }
+  {
+    std::lock_guard lock(shared_mutex_);
+    hand_present_ = pose.hand_present;
+    if (output_.target) last_target_m_ = output_.target->position_m;
+  }
+  const std::int64_t now = SteadyNowUs();
+  if (now < next_hand_sample_us_) return;
+  next_hand_sample_us_ = now + static_cast<std::int64_t>(1e6 / options_.hand_sample_rate_hz);
+  handpick_HandFrameSample sample = dds::MakeSample<handpick_HandFrameSample>(options_.config.robot_id());
+  sample.frame_id = frame.frame_id;
+  sample.source_time_us = frame.timestamp_us;
+  sample.hand_present = frame.hand.has_value();
+  if (frame.hand) {
+    const hand::HandState& h = *frame.hand;
+    sample.palm_position_mm = {h.palm_position_mm.x(), h.palm_position_mm.y(), h.palm_position_mm.z()};
+    sample.palm_normal = {h.palm_normal.x(), h.palm_normal.y(), h.palm_normal.z()};
+    for (std::size_t f = 0; f < hand::kFingerCount; ++f) {
+      const Eigen::Vector3d& tip = h.fingers[f].tip_position_mm;
+      sample.fingertips_mm[f] = {tip.x(), tip.y(), tip.z()};
+    }
+    sample.grab_strength = h.grab_strength;
+    sample.pinch_strength = h.pinch_strength;
+  }
+  NoteWrite(hand_writer_.Write(sample));
+}
+
+void StationNode::NoteWrite(const dds::Status& written) {
+  if (written.ok()) return;
+  const auto failures = ++write_failures_;
+  if (failures == 1 || failures % 1000 == 0) {
+    logging::Get("station.dds")->warn("{} ({} write failures so far)", written.ToString(), failures);
+  }
+}
+
+void StationNode::PublishHeartbeat() {
+  handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
+  pose.seq = ++target_seq_;
+  pose.source_time_us = last_source_time_us_;  // the source's clock, so it is never "stale"
+  pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
+  pose.hand_present = false;
+  NoteWrite(target_writer_.Write(pose));
+}
+
+void StationNode::SendCommand(handpick_CommandKind kind, double value) {
+  handpick_OperatorCommand command =
+      dds::MakeSample<handpick_OperatorCommand>(options_.config.robot_id());
+  dds::SetText(command.station_id, options_.station_id);
+  command.session_id = session_id_;
+  command.seq = ++command_seq_;
+  command.kind = kind;
+  command.speed_fraction = value;
+  command.harvest_gesture = value > 0.5 ? handpick_GESTURE_PINCH : handpick_GESTURE_DOUBLE_TAP;
+  command.time_us = dds::WallClockMicros();
+  const dds::Status written = command_writer_.Write(command);
+  auto log = logging::Get("station");
+  if (!written.ok()) {
+    log->error("command {} not sent: {}", CommandName(kind), written.ToString());
+  } else {
+    log->info("sent {} (#{})", CommandName(kind), command.seq);
+  }
+}
+
+void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
+  handpick_GestureEvent gesture = dds::MakeSample<handpick_GestureEvent>(options_.config.robot_id());
+  dds::SetText(gesture.station_id, options_.station_id);
+  gesture.session_id = session_id_;
+  gesture.seq = ++command_seq_;
+  gesture.kind = kind;
+  gesture.time_us = time_us;
+  if (const dds::Status written = gesture_writer_.Write(gesture); !written.ok()) {
+    logging::Get("station")->error("gesture not sent: {}", written.ToString());
+  }
+  if (kind == handpick_GESTURE_HARVEST) {
+    std::lock_guard lock(shared_mutex_);
+    ++harvest_gestures_;
+  }
+}
+
+void StationNode::PollRobot() {
+  if (const auto taken = status_reader_.Take(); taken.ok() && taken->latest()) {
+    robot_status_ = *taken->latest();
+    robot_seen_ = true;
+  }
+  if (const auto taken = joint_reader_.Take(); taken.ok()) {
+    for (const handpick_JointState& state : taken->samples) {
+      joint_state_ = state;
+      joint_state_seen_ = true;
+      // One latency sample per target that reached the bus, measured on this machine's clock.
+      if (state.applied_target_seq != 0 && state.applied_target_seq != last_latency_seq_ &&
+          state.applied_target_capture_time_us > 0) {
+        last_latency_seq_ = state.applied_target_seq;
+        latency_ms_.Add(static_cast<double>(state.goal_write_time_us -
+                                            state.applied_target_capture_time_us) / 1000.0);
+      }
+    }
+  }
+  if (const auto taken = harvest_reader_.Take(); taken.ok()) {
+    for (const handpick_HarvestEvent& event : taken->samples) {
+      if (event.time_us < static_cast<std::int64_t>(session_id_)) continue;  // before this session
+      if (event.outcome == handpick_OUTCOME_COMPLETED) {
+        ++picks_completed_;
+        pick_s_.Add(static_cast<double>(event.duration_us) / 1e6);
+      } else if (event.outcome != handpick_OUTCOME_STARTED) {
+        ++picks_aborted_;
+      }
+      logging::Get("station.robot")->info("{}", dds::TextOf(event.reason));
+    }
+  }
+  if (const auto taken = fault_reader_.Take(); taken.ok()) {
+    for (const handpick_Fault& fault : taken->samples) {
+      if (fault.time_us < static_cast<std::int64_t>(session_id_)) continue;
+      if (fault.severity >= handpick_SEVERITY_ERROR) ++faults_;
+      auto log = logging::Get("station.robot");
+      log->log(fault.severity >= handpick_SEVERITY_ERROR ? spdlog::level::err : spdlog::level::warn,
+               "robot fault: {}", dds::TextOf(fault.text));
+    }
+  }
+}
+
+bool StationNode::RobotSeen() const { return robot_seen_ && joint_state_seen_; }
+
+bool StationNode::RobotReadyAndSettled() const {
+  if (robot_status_.mode != handpick_MODE_PICKING_READY) return false;
+  for (const handpick_ServoState& joint : joint_state_.joints) {
+    if (std::abs(joint.goal_rad - joint.position_rad) > 0.01 || std::abs(joint.velocity_rad_s) > 0.05) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool StationNode::RobotTracking() const { return robot_status_.tracking_on; }
+
+bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
+                          bool (StationNode::*ready)() const) {
+  const std::int64_t deadline = SteadyNowUs() + static_cast<std::int64_t>(timeout_s * 1e6);
+  while (!stop && SteadyNowUs() < deadline) {
+    PollRobot();
+    if ((this->*ready)()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!stop) logging::Get("station")->error("gave up waiting {:.0f} s for {}", timeout_s, what);
+  return false;
+}
+
+bool StationNode::AutoStart(const std::atomic<bool>& stop) {
+  auto log = logging::Get("station");
+  log->info("waiting for robot '{}' on domain {}", options_.config.robot_id(), options_.dds.domain_id);
+  if (!WaitFor(stop, 30, "the robot (is robot_server running with the same --domain and --robot-id?)",
+               &StationNode::RobotSeen)) {
+    return false;
+  }
+  SendCommand(handpick_CMD_PICKING_READY_MODE, 0);
+  if (!WaitFor(stop, 30, "the arm to reach the picking-ready pose", &StationNode::RobotReadyAndSettled)) {
+    return false;
+  }
+  SendCommand(handpick_CMD_TRACKING_ON, 0);
+  return WaitFor(stop, 10, "tracking to be switched on", &StationNode::RobotTracking);
+}
+
+bool StationNode::WorkDone() const {
+  return source_ended_ && idle_since_us_ != 0 && SteadyNowUs() - idle_since_us_ >= kDoneQuietUs;
+}
+
+void StationNode::HandleKey(char key) {
+  if (key == 's') {
+    const double next = robot_status_.speed_fraction < 0.45 ? 0.6 : robot_status_.speed_fraction < 0.9 ? 1.0 : 0.3;
+    SendCommand(handpick_CMD_SET_SPEED, next);
+    return;
+  }
+  if (key == 'g') {
+    SendCommand(handpick_CMD_SET_HARVEST_GESTURE,
+                robot_status_.harvest_gesture == handpick_GESTURE_PINCH ? 0.0 : 1.0);
+    return;
+  }
+  if (const auto kind = CommandByKey(key, robot_status_.tracking_on)) SendCommand(*kind, 0);
+}
+
+void StationNode::ShowStatus(bool final_line) {
+  std::string source_state;
+  bool hand = false;
+  Eigen::Vector3d target;
+  {
+    std::lock_guard lock(shared_mutex_);
+    source_state = source_state_;
+    hand = hand_present_;
+    target = last_target_m_;
+  }
+  const stats::Summary latency = latency_ms_.Summarize();
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s | "
+                "picked %u | latency p50 %.2f ms p99 %.2f ms",
+                source_state.c_str(), hand ? "yes" : "no", target.x(), target.y(), target.z(),
+                robot_seen_ ? ModeName(robot_status_.mode) : "not seen",
+                robot_status_.estop_latched ? " E-STOP" : "", PhaseName(robot_status_.harvest_phase),
+                robot_status_.tracking_on ? "tracking" : "-", LinkName(robot_status_.operator_link),
+                robot_status_.fruit_count, latency.p50, latency.p99);
+  if (options_.interactive && !final_line) {
+    std::fprintf(stderr, "\r%s\033[K", line);
+  } else {
+    logging::Get("station.status")->info("{}", line);
+  }
+}
+
+namespace {
+
+// Puts the terminal in non-canonical, no-echo mode for single-key commands; restores it.
+class RawTerminal {
+ public:
+  explicit RawTerminal(bool enable) {
+    if (!enable || tcgetattr(STDIN_FILENO, &saved_) != 0) return;
+    termios raw = saved_;
+    raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
+    raw.c_cc[VMIN] = 0;
+    raw.c_cc[VTIME] = 0;
+    active_ = tcsetattr(STDIN_FILENO, TCSANOW, &raw) == 0;
+  }
+  ~RawTerminal() {
+    if (active_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
+  }
+  // A key pressed within `timeout_ms`, or 0.
+  char ReadKey(int timeout_ms) const {
+    pollfd fd{STDIN_FILENO, POLLIN, 0};
+    char key = 0;
+    if (active_ && poll(&fd, 1, timeout_ms) > 0 && read(STDIN_FILENO, &key, 1) == 1) return key;
+    if (!active_) std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+    return 0;
+  }
+
+ private:
+  termios saved_{};
+  bool active_ = false;
+};
+
+}  // namespace
+
+int StationNode::Run(const std::atomic<bool>& stop) {
+  start_us_ = SteadyNowUs();
+  hand_thread_ = std::thread(&StationNode::HandLoop, this);
+  if (options_.auto_start && !AutoStart(stop)) {
+    hand_stop_ = true;
+    return stop ? app::kExitOk : app::kExitFailure;
+  }
+  tracking_since_us_ = SteadyNowUs();
+  hand_started_ = true;
+  RawTerminal terminal(options_.interactive);
+  if (options_.interactive) std::fprintf(stderr, "%s\n", KeyHelp().c_str());
+  const std::int64_t status_period = options_.interactive ? 100'000 : 5 * kSecondUs;
+  std::int64_t next_status = 0;
+  const std::int64_t script_start = SteadyNowUs();
+  while (!stop) {
+    PollRobot();
+    const std::int64_t now = SteadyNowUs();
+    while (next_script_item_ < options_.script.size() &&
+           now - script_start >= options_.script[next_script_item_].at_s * 1e6) {
+      const TimedCommand& item = options_.script[next_script_item_++];
+      SendCommand(item.kind, item.value);
+    }
+    const bool harvesting = robot_status_.mode == handpick_MODE_HARVESTING;
+    robot_busy_.store(harvesting, std::memory_order_relaxed);
+    idle_since_us_ = (!source_ended_ || harvesting) ? 0 : (idle_since_us_ ? idle_since_us_ : now);
+    if (options_.exit_when_done && WorkDone()) break;
+    if (options_.duration_s > 0 && now - start_us_ >= options_.duration_s * 1e6) break;
+    if (now >= next_status) {
+      ShowStatus(false);
+      next_status = now + status_period;
+    }
+    const char key = terminal.ReadKey(20);
+    if (key == 'q') break;
+    if (key != 0) HandleKey(key);
+  }
+  hand_stop_ = true;
+  if (hand_thread_.joinable()) hand_thread_.join();
+  PollRobot();
+  if (options_.interactive) std::fprintf(stderr, "\n");
+  ShowStatus(true);
+  return app::kExitOk;
+}
+
+SessionSummary StationNode::Summary() const {
+  SessionSummary s;
+  s.frames = pipeline_.counters().frames;
+  s.hand_frames = pipeline_.counters().hand_frames;
+  {
+    std::lock_guard lock(shared_mutex_);
+    s.harvest_gestures = harvest_gestures_;
+  }
+  s.fruits_total = fruits_total_ != 0 ? fruits_total_ : static_cast<std::uint32_t>(s.harvest_gestures);
+  s.fruits_picked = picks_completed_;
+  s.picks_aborted = picks_aborted_;
+  s.mean_pick_s = pick_s_.Summarize().mean;
+  s.duration_s = static_cast<double>(SteadyNowUs() - start_us_) / 1e6;
+  const double tracked_s = static_cast<double>(SteadyNowUs() - tracking_since_us_) / 1e6;
+  s.time_per_fruit_s = picks_completed_ > 0 ? tracked_s / picks_completed_ : 0;
+  s.latency_ms = latency_ms_.Summarize();
+  s.faults = faults_;
+  s.robot_seen = robot_seen_;
+  return s;
+}
+
+}  // namespace handpick::station

@@ -1,0 +1,138 @@
+// operator_station's node: the hand pipeline on the configured source, publishing targets at
+// the frame rate and gestures as they happen, commands from the terminal or a script, and a
+// live view of the robot. The hand runs on its own thread so the terminal never delays it.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "handpick/config/operator.pb.h"
+#include "handpick_operator.h"
+#include "handpick_robot.h"
+#include "operator_station/sources/hand_source_interface.h"
+#include "operator_station/station/operator_commands.h"
+#include "shared/dds/dds_flags.h"
+#include "shared/dds/participant.h"
+#include "shared/dds/reader.h"
+#include "shared/dds/writer.h"
+#include "shared/hand/hand_pipeline.h"
+#include "shared/stats/sample_stats.h"
+
+namespace handpick::station {
+
+struct StationOptions {
+  config::OperatorConfig config;
+  dds::DdsFlags dds;
+  std::string station_id;            // names this station in commands
+  std::vector<TimedCommand> script;  // timed commands for unattended sessions
+  bool auto_start = false;     // picking-ready + tracking on before the hand starts
+  bool exit_when_done = false;  // stop when the source ended and the robot is idle again
+  double duration_s = 0;       // stop after this long; 0 = no limit
+  bool interactive = false;    // keys from the terminal, live status line
+  double hand_sample_rate_hz = 30;  // HandFrameSample publication for monitors
+};
+
+// What a session achieved, for the closing summary.
+struct SessionSummary {
+  std::uint64_t frames = 0;
+  std::uint64_t hand_frames = 0;
+  std::uint64_t harvest_gestures = 0;  // harvest triggers sent
+  std::uint32_t fruits_total = 0;      // fruits the scripted operator visits, else gestures
+  std::uint32_t fruits_picked = 0;
+  std::uint32_t picks_aborted = 0;
+  double mean_pick_s = 0;              // the automatic pick, gesture to return
+  double time_per_fruit_s = 0;         // session time from tracking on, per picked fruit
+  stats::Summary latency_ms;           // hand frame captured → goal written to the servo bus
+  std::uint64_t faults = 0;            // faults of severity error or worse
+  double duration_s = 0;
+  bool robot_seen = false;
+
+  std::string ToJson() const;
+  std::string ToText() const;
+};
+
+class StationNode {
+ public:
+  explicit StationNode(StationOptions options);
+  ~StationNode();
+
+  // Runs until `stop`, the duration, or (with exit_when_done) the end of the work.
+  int Run(const std::atomic<bool>& stop);
+  SessionSummary Summary() const;
+
+ private:
+  void HandLoop();
+  void PublishFrame(const hand::HandFrame& frame, std::int64_t capture_wall_us);
+  void PublishHeartbeat();
+  // Counts a failed best-effort write; logs the first and every thousandth.
+  void NoteWrite(const dds::Status& written);
+  void SendCommand(handpick_CommandKind kind, double value);
+  void SendGesture(handpick_GestureKind kind, std::int64_t time_us);
+  void PollRobot();
+  bool AutoStart(const std::atomic<bool>& stop);
+  bool WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
+               bool (StationNode::*ready)() const);
+  bool RobotSeen() const;
+  bool RobotReadyAndSettled() const;
+  bool RobotTracking() const;
+  bool WorkDone() const;
+  void HandleKey(char key);
+  void ShowStatus(bool final_line);
+
+  StationOptions options_;
+  dds::Participant participant_;
+  dds::Writer<handpick_TargetPose> target_writer_;
+  dds::Writer<handpick_GestureEvent> gesture_writer_;
+  dds::Writer<handpick_OperatorCommand> command_writer_;
+  dds::Writer<handpick_HandFrameSample> hand_writer_;
+  dds::Reader<handpick_RobotStatus> status_reader_;
+  dds::Reader<handpick_JointState> joint_reader_;
+  dds::Reader<handpick_HarvestEvent> harvest_reader_;
+  dds::Reader<handpick_Fault> fault_reader_;
+
+  std::unique_ptr<sources::HandSourceInterface> source_;
+  hand::HandPipeline pipeline_;
+  hand::HandPipelineOutput output_;
+  std::thread hand_thread_;
+  std::atomic<bool> hand_started_{false};
+  std::atomic<bool> hand_stop_{false};
+  std::atomic<bool> source_ended_{false};
+  std::atomic<std::uint64_t> command_seq_{0};
+  std::atomic<std::uint64_t> write_failures_{0};
+  std::uint64_t session_id_ = 0;
+  std::uint64_t target_seq_ = 0;
+  std::int64_t last_source_time_us_ = 0;  // hand thread only
+  std::atomic<bool> robot_busy_{false};   // the robot is picking: a scripted operator waits
+  std::int64_t next_hand_sample_us_ = 0;
+
+  // Shared between the hand thread and the main thread.
+  mutable std::mutex shared_mutex_;
+  std::string source_state_ = "starting";
+  bool hand_present_ = false;
+  Eigen::Vector3d last_target_m_ = Eigen::Vector3d::Zero();
+  std::uint64_t harvest_gestures_ = 0;
+
+  // Main thread only.
+  handpick_RobotStatus robot_status_{};
+  handpick_JointState joint_state_{};
+  bool robot_seen_ = false;
+  bool joint_state_seen_ = false;
+  std::uint64_t last_latency_seq_ = 0;
+  stats::SampleStats latency_ms_{1 << 18};
+  stats::SampleStats pick_s_{4096};
+  std::uint32_t picks_completed_ = 0;
+  std::uint32_t picks_aborted_ = 0;
+  std::uint64_t faults_ = 0;
+  std::int64_t start_us_ = 0;
+  std::int64_t tracking_since_us_ = 0;
+  std::int64_t idle_since_us_ = 0;
+  std::size_t next_script_item_ = 0;
+  std::uint32_t fruits_total_ = 0;
+};
+
+}  // namespace handpick::station

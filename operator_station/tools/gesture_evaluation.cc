@@ -1,0 +1,90 @@
+#include "operator_station/tools/gesture_evaluation.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace handpick::tools {
+namespace {
+
+// Whether some time in `times_us` lies within `window_us` of `t_us`.
+bool AnyNear(std::span<const std::int64_t> times_us, std::int64_t t_us, std::int64_t window_us) {
+  return std::any_of(times_us.begin(), times_us.end(),
+                     [&](std::int64_t s) { return std::llabs(s - t_us) <= window_us; });
+}
+
+double MaxFrameIntervalMs(std::span<const hand::HandPipelineOutput> outputs) {
+  double max_ms = 0;
+  for (std::size_t i = 1; i < outputs.size(); ++i) {
+    max_ms = std::max(
+        max_ms, static_cast<double>(outputs[i].timestamp_us - outputs[i - 1].timestamp_us) * 1e-3);
+  }
+  return max_ms;
+}
+
+}  // namespace
+
+std::vector<std::int64_t> EventTimes(std::span<const hand::HandPipelineOutput> outputs,
+                                     hand::GestureType type) {
+  std::vector<std::int64_t> times;
+  for (const hand::HandPipelineOutput& out : outputs) {
+    if (out.events.Contains(type)) times.push_back(out.timestamp_us);
+  }
+  return times;
+}
+
+DoubleTapScore ScoreDoubleTaps(std::span<const hand::HandPipelineOutput> outputs,
+                               std::span<const sources::ScriptedEvent> events,
+                               const DoubleTapMatching& matching) {
+  std::vector<const sources::ScriptedEvent*> labels;
+  for (const sources::ScriptedEvent& e : events) {
+    if (e.kind == sources::ScriptedEventKind::kDoubleTap) labels.push_back(&e);
+  }
+  DoubleTapScore score;
+  score.labelled = labels.size();
+  score.max_frame_interval_ms = MaxFrameIntervalMs(outputs);
+  std::vector<bool> used(labels.size(), false);
+  for (const std::int64_t t_us : EventTimes(outputs, hand::GestureType::kDoubleTap)) {
+    bool matched = false;
+    for (std::size_t k = 0; k < labels.size() && !matched; ++k) {
+      if (used[k] || t_us < labels[k]->start_us || t_us > labels[k]->end_us + matching.late_us) {
+        continue;
+      }
+      used[k] = matched = true;
+      score.latencies_ms.push_back(static_cast<double>(t_us - labels[k]->end_us) * 1e-3);
+    }
+    if (matched) {
+      ++score.detected;
+    } else {
+      ++score.false_triggers;
+    }
+  }
+  return score;
+}
+
+void Accumulate(const DoubleTapScore& part, DoubleTapScore* total) {
+  total->labelled += part.labelled;
+  total->detected += part.detected;
+  total->false_triggers += part.false_triggers;
+  total->latencies_ms.insert(total->latencies_ms.end(), part.latencies_ms.begin(),
+                             part.latencies_ms.end());
+  total->max_frame_interval_ms = std::max(total->max_frame_interval_ms, part.max_frame_interval_ms);
+}
+
+TapAgreement CompareWithServiceTaps(std::span<const hand::HandPipelineOutput> outputs,
+                                    std::span<const std::int64_t> service_key_taps_us,
+                                    std::int64_t window_us) {
+  const std::vector<std::int64_t> taps = EventTimes(outputs, hand::GestureType::kTap);
+  TapAgreement agreement;
+  agreement.service_taps = service_key_taps_us.size();
+  agreement.detected_taps = taps.size();
+  agreement.detected_double_taps = EventTimes(outputs, hand::GestureType::kDoubleTap).size();
+  for (const std::int64_t s : service_key_taps_us) {
+    if (AnyNear(taps, s, window_us)) ++agreement.service_taps_matched;
+  }
+  for (const std::int64_t t : taps) {
+    if (AnyNear(service_key_taps_us, t, window_us)) ++agreement.detected_taps_matched;
+  }
+  return agreement;
+}
+
+}  // namespace handpick::tools

@@ -1,0 +1,53 @@
+// Scores of the gesture detector: double taps against the scripted operator's labels, taps
+// against the Leap service's keyTap reports of real recordings (a reference, not ground truth).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "operator_station/sources/scripted_plan.h"
+#include "shared/hand/hand_pipeline.h"
+
+namespace handpick::tools {
+
+// A detected double tap matches a labelled one when it happens between the label's start and
+// `late_us` after its completion; each label matches at most once.
+struct DoubleTapMatching {
+  std::int64_t late_us = 200'000;
+};
+
+struct DoubleTapScore {
+  std::size_t labelled = 0;
+  std::size_t detected = 0;          // labels with a matching detection
+  std::size_t false_triggers = 0;    // detections matching no label
+  std::vector<double> latencies_ms;  // detection − labelled completion, per matched label
+  double max_frame_interval_ms = 0;  // of the stream, to compare the latency with
+};
+
+// Scores the pipeline outputs of a scripted stream against its labelled events.
+DoubleTapScore ScoreDoubleTaps(std::span<const hand::HandPipelineOutput> outputs,
+                               std::span<const sources::ScriptedEvent> events,
+                               const DoubleTapMatching& matching = {});
+
+// Adds `part` to `total` (counts summed, latencies appended, max interval kept).
+void Accumulate(const DoubleTapScore& part, DoubleTapScore* total);
+
+// Taps detected near the service's keyTaps, in both directions, within ±window_us.
+struct TapAgreement {
+  std::size_t service_taps = 0;
+  std::size_t service_taps_matched = 0;  // with a detected tap within the window
+  std::size_t detected_taps = 0;
+  std::size_t detected_taps_matched = 0;  // with a service keyTap within the window
+  std::size_t detected_double_taps = 0;
+};
+TapAgreement CompareWithServiceTaps(std::span<const hand::HandPipelineOutput> outputs,
+                                    std::span<const std::int64_t> service_key_taps_us,
+                                    std::int64_t window_us = 200'000);
+
+// Times of every event of `type` in `outputs`, µs.
+std::vector<std::int64_t> EventTimes(std::span<const hand::HandPipelineOutput> outputs,
+                                     hand::GestureType type);
+
+}  // namespace handpick::tools

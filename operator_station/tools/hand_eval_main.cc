@@ -1,0 +1,54 @@
+// handpick-hand-eval: evaluates the configured hand pipeline and prints markdown tables:
+// filters (scripted ground truth and real recordings), gestures (scripted labels, the Leap
+// service's keyTaps, no-tap recordings) and robustness (target steps, malformed input).
+//   handpick-hand-eval [--config FILE] [--data-dir DIR] [--tune] [--section NAME]...
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "operator_station/tools/hand_evaluation_report.h"
+#include "shared/app/program.h"
+#include "shared/config/config_loader.h"
+
+int main(int argc, char** argv) {
+  using namespace handpick;
+  CLI::App cli{"Evaluates the hand pipeline's filters and gestures (markdown tables)",
+               "handpick-hand-eval"};
+  app::CommonFlags common;
+  tools::EvaluationSettings settings;
+  std::string data_dir = settings.data_dir.string();
+  std::vector<std::string> sections = {"filters", "gestures", "robustness"};
+  app::AddCommonFlags(cli, common);
+  cli.add_option("--data-dir", data_dir, "Folder of the shared Leap recordings (*.ndjson.gz)")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+  cli.add_option("--section", sections, "Sections to print: filters, tuning, gestures, robustness")
+      ->check(CLI::IsMember({"filters", "tuning", "gestures", "robustness"}))
+      ->capture_default_str();
+  cli.add_option("--filter-seeds", settings.filter_seeds, "Scripted seeds of the filter tables");
+  cli.add_option("--gesture-seeds", settings.gesture_seeds, "Scripted seeds per frame rate");
+  cli.add_option("--fruits", settings.fruits, "Fruits (double taps) per scripted run")
+      ->check(CLI::Range(1, 1000));
+  return app::RunProgram(cli, argc, argv, common, [&]() -> int {
+    std::optional<std::filesystem::path> file;
+    if (!common.config_file.empty()) file = common.config_file;
+    const config::OperatorConfig config = config::LoadOperatorConfig(file);
+    if (common.print_config) return app::PrintConfig(config);
+    settings.data_dir = data_dir;
+    const std::vector<tools::CapturedStream> recordings =
+        tools::CaptureRecordings(settings.data_dir);
+    for (const std::string& section : sections) {
+      if (section == "filters")
+        std::cout << tools::FilterSection(config.hand(), settings, recordings);
+      if (section == "tuning") std::cout << tools::TuningSection(config.hand(), settings);
+      if (section == "gestures")
+        std::cout << tools::GestureSection(config.hand(), settings, recordings);
+      if (section == "robustness") {
+        std::cout << tools::RobustnessSection(config.hand(), settings, recordings);
+      }
+      std::cout.flush();
+    }
+    return app::kExitOk;
+  });
+}

@@ -1,0 +1,57 @@
+// The evaluation of the hand pipeline as markdown sections: filters (scripted and real),
+// gestures (scripted labels, real keyTaps, no-tap recordings) and robustness (frame rates,
+// malformed input). handpick-hand-eval prints them; tests/hand_eval reuses the data helpers.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "handpick/config/hand.pb.h"
+#include "operator_station/tools/captured_stream.h"
+#include "operator_station/tools/filter_evaluation.h"
+
+namespace handpick::tools {
+
+// The 17 shared recordings' names (without .ndjson.gz).
+const std::vector<std::string>& LeapRecordingNames();
+// Recordings in which the operator makes no deliberate tap: every one but "wave" (three-claps
+// has one service keyTap from a clap, Waiting has fingers tapping a table).
+bool IsNoTapRecording(const std::string& name);
+
+// Captures of every recording in `data_dir` (throws std::runtime_error if one is missing).
+std::vector<CapturedStream> CaptureRecordings(const std::filesystem::path& data_dir);
+
+// One scripted capture per seed at `frame_rate_hz`, with the scripted settings of `base`.
+std::vector<CapturedStream> CaptureScriptedRuns(const config::HandPipelineConfig& base,
+                                                const std::vector<std::uint64_t>& seeds,
+                                                double frame_rate_hz, std::uint32_t fruits);
+
+struct EvaluationSettings {
+  std::filesystem::path data_dir = HANDPICK_DEFAULT_LEAP_DATA_DIR;
+  std::vector<std::uint64_t> filter_seeds = {1, 2, 3, 4, 5, 6, 7, 8};
+  std::vector<std::uint64_t> gesture_seeds = {1, 2, 3, 4, 5};
+  std::vector<double> gesture_rates_hz = {37, 49, 57, 74, 110, 115};
+  std::uint32_t fruits = 6;  // double taps per scripted run
+};
+
+// The filter target: `candidate` lags less than `baseline` (the seed's centred LWLR in
+// real time) with no more jitter on either measure.
+bool MeetsFilterTarget(const FilterScore& candidate, const FilterScore& baseline);
+
+// Filters: one table over the scripted operator, one over the real recordings, each with the
+// target check (the shipped default against the seed's centred LWLR run in real time).
+std::string FilterSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                          const std::vector<CapturedStream>& recordings);
+// The grid of One Euro + deadband parameters over the scripted operator, best lag first
+// among the rows whose jitter is at most the seed's centred LWLR in real time.
+std::string TuningSection(const config::HandPipelineConfig& base, const EvaluationSettings& s);
+// Gestures: scripted double taps per frame rate, real keyTap agreement, no-tap recordings.
+std::string GestureSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                           const std::vector<CapturedStream>& recordings);
+// Robustness: the mapped target's largest step per recording, malformed input counted.
+std::string RobustnessSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                              const std::vector<CapturedStream>& recordings);
+
+}  // namespace handpick::tools

@@ -1,0 +1,108 @@
+#include "robot_server/hardware/dynamixel/servo_channels.h"
+
+#include <set>
+#include <string>
+
+namespace handpick::hardware::dynamixel {
+namespace {
+
+const config::JointServoConfig& JointConfig(const config::ServoBusConfig& bus, Joint joint) {
+  switch (joint) {
+    case Joint::kWaist:
+      return bus.waist();
+    case Joint::kShoulder:
+      return bus.shoulder();
+    case Joint::kElbow:
+      return bus.elbow();
+    case Joint::kWristPitch:
+      return bus.wrist_pitch();
+  }
+  return bus.waist();
+}
+
+std::string Field(Joint joint, const char* name) {
+  return "servo_bus." + std::string(JointName(joint)) + "." + name;
+}
+
+void Report(std::vector<config::ConfigIssue>* issues, std::string field, std::string reason) {
+  config::ConfigIssue issue;
+  issue.file = "<servo_bus>";
+  issue.field = std::move(field);
+  issue.reason = std::move(reason);
+  issues->push_back(std::move(issue));
+}
+
+void CheckJoint(const config::ServoBusConfig& bus, Joint joint, std::set<std::uint32_t>* ids,
+                std::vector<config::ConfigIssue>* issues) {
+  const config::JointServoConfig& servo = JointConfig(bus, joint);
+  const ServoModel* model = FindModel(servo.model());
+  if (model == nullptr) {
+    Report(issues, Field(joint, "model"),
+           "unknown model \"" + servo.model() + "\"; use \"mx28-p1\", \"mx28-p2\" or \"ax12a\"");
+    return;
+  }
+  if (!ids->insert(servo.id()).second) {
+    Report(issues, Field(joint, "id"),
+           "id " + std::to_string(servo.id()) +
+               " is used by another joint; give every servo its own id");
+  }
+  if (servo.direction() != 1 && servo.direction() != -1) {
+    Report(issues, Field(joint, "direction"), "must be 1 or -1");
+  }
+  const std::int32_t last_tick = model->position_ticks - 1;
+  const auto in_range = [&](std::int32_t ticks) { return ticks >= 0 && ticks <= last_tick; };
+  const std::string range =
+      "0 … " + std::to_string(last_tick) + " ticks for " + std::string(model->display);
+  if (!in_range(servo.zero_offset_ticks())) {
+    Report(issues, Field(joint, "zero_offset_ticks"), "must be within " + range);
+  }
+  if (servo.has_max_position_ticks() && !in_range(servo.max_position_ticks())) {
+    Report(issues, Field(joint, "max_position_ticks"), "must be within " + range);
+  }
+  if (!BpsToBaudCode(model->protocol, bus.baud())) {
+    Report(issues, "servo_bus.baud",
+           std::to_string(bus.baud()) + " bit/s is not a rate " + std::string(model->display) +
+               " can use");
+  }
+}
+
+}  // namespace
+
+double ServoChannel::TicksToJoint(std::int32_t ticks) const {
+  return direction * (ticks - zero_offset_ticks) * model->radians_per_tick();
+}
+
+double ServoChannel::JointToTicks(double rad) const {
+  return zero_offset_ticks + direction * rad / model->radians_per_tick();
+}
+
+std::vector<config::ConfigIssue> CheckServoBusConfig(const config::ServoBusConfig& bus) {
+  std::vector<config::ConfigIssue> issues;
+  std::set<std::uint32_t> ids;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    CheckJoint(bus, static_cast<Joint>(i), &ids, &issues);
+  }
+  return issues;
+}
+
+ServoChannels ChannelsFromConfig(const config::ServoBusConfig& bus) {
+  std::vector<config::ConfigIssue> issues = CheckServoBusConfig(bus);
+  if (!issues.empty()) throw config::ConfigError(std::move(issues));
+  ServoChannels channels;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const Joint joint = static_cast<Joint>(i);
+    const config::JointServoConfig& servo = JointConfig(bus, joint);
+    ServoChannel& channel = channels[i];
+    channel.joint = joint;
+    channel.id = static_cast<std::uint8_t>(servo.id());
+    channel.model = FindModel(servo.model());
+    channel.zero_offset_ticks = servo.zero_offset_ticks();
+    channel.direction = servo.direction();
+    channel.min_ticks = servo.min_position_ticks();
+    channel.max_ticks = servo.has_max_position_ticks() ? servo.max_position_ticks()
+                                                       : channel.model->position_ticks - 1;
+  }
+  return channels;
+}
+
+}  // namespace handpick::hardware::dynamixel

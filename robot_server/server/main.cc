@@ -1,0 +1,65 @@
+// robot_server: the program on the arm's computer. Subscribes to the operator's targets,
+// gestures and commands over DDS, runs the controller and drives the servos.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+
+#include "robot_server/server/robot_node.h"
+#include "shared/app/program.h"
+#include "shared/config/config_loader.h"
+#include "shared/dds/dds_flags.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void OnSignal(int) { g_stop.store(true); }
+
+// "sim" or "dynamixel:DEVICE" from --hardware, applied over the configuration.
+void ApplyHardwareFlag(const std::string& hardware, handpick::config::RobotConfig* config) {
+  if (hardware.empty()) return;
+  auto* bus = config->mutable_servo_bus();
+  if (hardware == "sim") {
+    bus->set_backend("sim");
+  } else if (hardware.rfind("dynamixel:", 0) == 0 && hardware.size() > 10) {
+    bus->set_backend("dynamixel");
+    bus->set_device(hardware.substr(10));
+  } else {
+    throw std::invalid_argument("--hardware '" + hardware +
+                                "' is not understood; use sim or dynamixel:/dev/ttyUSB0");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace handpick;
+  CLI::App app{"handpick robot_server: drives the arm from the operator's hand over DDS",
+               "robot_server"};
+  app::CommonFlags common;
+  dds::DdsFlags dds_flags;
+  std::string hardware;
+  double duration_s = 0;
+  app::AddCommonFlags(app, common);
+  dds::AddDdsFlags(app, dds_flags);
+  app.add_option("--hardware", hardware,
+                 "Servo bus: sim (simulated arm) or dynamixel:DEVICE (e.g. dynamixel:/dev/ttyUSB0, "
+                 "or a handpick-virtual-bus link); default from the config (sim)");
+  app.add_option("--duration", duration_s, "Stop after this many seconds (0 = until SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  return app::RunProgram(app, argc, argv, common, [&]() {
+    auto config = config::LoadRobotConfig(common.config_file.empty()
+                                              ? std::nullopt
+                                              : std::optional<std::filesystem::path>(common.config_file));
+    ApplyHardwareFlag(hardware, &config);
+    if (app.count("--robot-id") > 0 || std::getenv("HANDPICK_ROBOT_ID") != nullptr) {
+      config.set_robot_id(dds_flags.robot_id);
+    }
+    if (common.print_config) return app::PrintConfig(config);
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    robot::RobotNode node({config, dds_flags, duration_s});
+    return node.Run(g_stop);
+  });
+}

@@ -1,0 +1,284 @@
+#include "robot_server/server/robot_node.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "robot_server/hardware/joint_bus_factory.h"
+#include "robot_server/hardware/tool_drivers/tool_drivers_factory.h"
+#include "robot_server/server/wire_conversion.h"
+#include "shared/app/program.h"
+#include "shared/dds/text_field.h"
+#include "shared/dds/wall_clock.h"
+#include "shared/dds/wire_version.h"
+#include "shared/logging/logging.h"
+
+namespace handpick::robot {
+namespace {
+
+enum WakeToken : dds::WaitToken { kWakeTargets = 1, kWakeCommands = 2, kWakeGestures = 3 };
+
+std::int64_t SteadyMicros() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::int64_t PeriodUs(double rate_hz) { return static_cast<std::int64_t>(1e6 / rate_hz); }
+
+hardware::ToolClock::time_point ToolTime(std::int64_t now_us) {
+  return hardware::ToolClock::time_point(std::chrono::microseconds(now_us));
+}
+
+dds::ReaderOptions RobotOnly(const std::string& robot_id) {
+  dds::ReaderOptions options;
+  options.robot_id = robot_id;
+  return options;
+}
+
+// What a change of makes the status worth publishing at once.
+bool StatusChanged(const handpick_RobotStatus& a, const handpick_RobotStatus& b) {
+  return a.mode != b.mode || a.harvest_phase != b.harvest_phase ||
+         a.operator_link != b.operator_link || a.tracking_on != b.tracking_on ||
+         a.estop_latched != b.estop_latched || a.fault_latched != b.fault_latched ||
+         a.rearm_required != b.rearm_required || a.fruit_count != b.fruit_count ||
+         a.picks_aborted != b.picks_aborted || a.speed_fraction != b.speed_fraction ||
+         a.harvest_gesture != b.harvest_gesture || a.last_command_seq != b.last_command_seq;
+}
+
+}  // namespace
+
+RobotNode::RobotNode(const RobotNodeOptions& options)
+    : options_(options),
+      participant_(dds::MakeParticipant(options.dds)),
+      targets_(participant_, RobotOnly(options.config.robot_id())),
+      commands_(participant_, RobotOnly(options.config.robot_id())),
+      gestures_(participant_, RobotOnly(options.config.robot_id())),
+      joint_state_writer_(participant_),
+      status_writer_(participant_),
+      harvest_writer_(participant_),
+      fault_writer_(participant_),
+      waitset_(participant_),
+      bus_(hardware::MakeJointBus(options.config.servo_bus(), options.config.arm())),
+      tools_(hardware::MakeToolDrivers(options.config.tools())),
+      controller_(options.config, dds::kWireVersion) {
+  waitset_.AttachData(targets_.handle(), kWakeTargets);
+  waitset_.AttachData(commands_.handle(), kWakeCommands);
+  waitset_.AttachData(gestures_.handle(), kWakeGestures);
+  const std::string& id = options.config.robot_id();
+  joint_state_ = dds::MakeSample<handpick_JointState>(id);
+  status_ = dds::MakeSample<handpick_RobotStatus>(id);
+  fault_ = dds::MakeSample<handpick_Fault>(id);
+  harvest_ = dds::MakeSample<handpick_HarvestEvent>(id);
+  BringUpHardware();
+}
+
+RobotNode::~RobotNode() {
+  tools_->Close();
+  bus_->Close();
+}
+
+void RobotNode::BringUpHardware() {
+  auto log = logging::Get("robot.hardware");
+  if (const auto s = bus_->Configure(); s != hardware::BusStatus::kOk) {
+    throw std::runtime_error("servo bus " + std::string(bus_->name()) + ": configure failed (" +
+                             std::string(hardware::BusStatusName(s)) +
+                             "); check power, wiring, IDs and baud with handpick-dxl scan");
+  }
+  // Read the servos' actual positions before torque: the arm starts where it is.
+  if (const auto s = bus_->ReadStates(&feedback_); s != hardware::BusStatus::kOk) {
+    throw std::runtime_error("servo bus " + std::string(bus_->name()) +
+                             ": first read failed (" + std::string(hardware::BusStatusName(s)) +
+                             ")");
+  }
+  const std::int64_t now = SteadyMicros();
+  if (tools_->Open(ToolTime(now)) != hardware::ToolStatus::kOk) {
+    throw std::runtime_error("tool drivers " + std::string(tools_->name()) + ": " +
+                             std::string(tools_->last_error()));
+  }
+  JointVector measured;
+  for (int j = 0; j < 4; ++j) measured[j] = feedback_[j].position_rad;
+  controller_.Start(measured, now);
+  // Hold the measured position first so enabling torque cannot move the arm.
+  hardware::JointGoals hold{};
+  for (int j = 0; j < 4; ++j) hold[j] = {measured[j], 0.0};
+  if (bus_->SetTorque(true) != hardware::BusStatus::kOk || bus_->WriteGoals(hold) != hardware::BusStatus::kOk) {
+    throw std::runtime_error("servo bus " + std::string(bus_->name()) + ": torque on failed");
+  }
+  log->info("{} ready on {} with tools {}; holding at the measured joints", options_.config.robot_id(),
+            bus_->name(), tools_->name());
+}
+
+int RobotNode::Run(const std::atomic<bool>& stop) {
+  const std::int64_t period = PeriodUs(options_.config.control().loop_rate_hz());
+  const std::int64_t start = SteadyMicros();
+  const std::int64_t end = options_.run_seconds > 0
+                               ? start + static_cast<std::int64_t>(options_.run_seconds * 1e6)
+                               : INT64_MAX;
+  std::int64_t next_tick = start + period;
+  last_cycle_us_ = start;
+  while (!stop.load(std::memory_order_relaxed)) {
+    std::int64_t now = SteadyMicros();
+    if (now >= end) break;
+    const auto woke = waitset_.Wait(std::chrono::microseconds(std::max<std::int64_t>(0, next_tick - now)));
+    now = SteadyMicros();
+    const bool periodic = now >= next_tick;
+    if (periodic) {
+      next_tick += period;
+      if (next_tick <= now) {  // fell behind by a whole period: count it, do not catch up
+        ++overruns_;
+        next_tick = now + period;
+      }
+    }
+    if (woke.ok() || periodic) Cycle(now, periodic);
+  }
+  logging::Get("robot")->info("stopping: {} picks, {} bus failures, {} loop overruns",
+                              controller_.status().fruits_picked, bus_failures_, overruns_);
+  return app::kExitOk;
+}
+
+void RobotNode::Cycle(std::int64_t now_us, bool periodic) {
+  TakeCommands(now_us);
+  TakeGestures(now_us);
+  TakeTargets(now_us);
+  if (periodic) ReadServos(now_us);
+  const double dt_s = static_cast<double>(now_us - last_cycle_us_) / 1e6;
+  last_cycle_us_ = now_us;
+  last_output_ = controller_.Tick(now_us, dt_s);
+  WriteActuators(last_output_, now_us);
+  Publish(now_us, periodic);
+}
+
+void RobotNode::TakeTargets(std::int64_t now_us) {
+  const auto taken = targets_.Take();
+  if (!taken.ok()) return;
+  for (const handpick_TargetPose& pose : taken->samples) {
+    const TargetVerdict verdict = controller_.OnTarget(ToTargetSample(pose), now_us);
+    if (verdict == TargetVerdict::kAccept && controller_.status().has_target) {
+      pending_target_seq_ = pose.seq;
+      pending_capture_time_us_ = pose.capture_time_us;
+    }
+  }
+}
+
+void RobotNode::TakeCommands(std::int64_t now_us) {
+  const auto taken = commands_.Take();
+  if (!taken.ok()) return;
+  auto log = logging::Get("robot.commands");
+  for (const handpick_OperatorCommand& command : taken->samples) {
+    if (dds::CheckWireVersion(command) != dds::WireCheck::kMatch) {
+      log->error("{}", dds::DescribeWireMismatch(command));
+      continue;
+    }
+    if (!command_gate_.Admit(command).accepted()) continue;
+    last_command_seq_ = command.seq;
+    if (command.kind == handpick_CMD_SET_HARVEST_GESTURE) {
+      harvest_gesture_ = command.harvest_gesture;
+      continue;
+    }
+    const auto kind = ToCommandKind(command.kind);
+    if (!kind) continue;
+    const CommandResult result = controller_.OnCommand(*kind, command.speed_fraction, now_us);
+    log->info("command {} #{} from {}: {}{}", CommandKindName(*kind), command.seq,
+              dds::TextOf(command.station_id), result.applied ? "applied" : "refused: ",
+              result.reason);
+  }
+}
+
+void RobotNode::TakeGestures(std::int64_t now_us) {
+  const auto taken = gestures_.Take();
+  if (!taken.ok()) return;
+  for (const handpick_GestureEvent& gesture : taken->samples) {
+    if (dds::CheckWireVersion(gesture) != dds::WireCheck::kMatch) continue;
+    if (!gesture_gate_.Admit(gesture).accepted()) continue;
+    last_command_seq_ = gesture.seq;
+    if (gesture.kind != handpick_GESTURE_HARVEST) continue;
+    const CommandResult result = controller_.OnHarvestGesture(now_us);
+    logging::Get("robot.commands")->info("harvest gesture #{}: {}{}", gesture.seq,
+                                         result.applied ? "pick started" : "refused: ", result.reason);
+  }
+}
+
+void RobotNode::ReadServos(std::int64_t now_us) {
+  if (bus_->ReadStates(&feedback_) != hardware::BusStatus::kOk) ++bus_failures_;
+  controller_.OnFeedback(feedback_, now_us);
+}
+
+void RobotNode::WriteActuators(const ControlOutput& output, std::int64_t now_us) {
+  hardware::JointGoals goals;
+  for (int j = 0; j < 4; ++j) goals[j] = {output.setpoint[j], output.speed_rad_s[j]};
+  if (bus_->state() == hardware::BusState::kTorqueOn &&
+      bus_->WriteGoals(goals) == hardware::BusStatus::kOk && pending_target_seq_ != 0) {
+    applied_target_seq_ = pending_target_seq_;
+    applied_capture_time_us_ = pending_capture_time_us_;
+    goal_write_time_us_ = dds::WallClockMicros();
+    pending_target_seq_ = 0;
+  }
+  const auto when = ToolTime(now_us);
+  bool tools_ok = tools_->SetGripperAngle(output.tools.gripper_deg) == hardware::ToolStatus::kOk &&
+                  tools_->SetWristTwistAngle(output.tools.twist_deg) == hardware::ToolStatus::kOk;
+  tools_ok = tools_->SetCutter(output.tools.cutter_on, when) == hardware::ToolStatus::kOk && tools_ok;
+  const hardware::ToolStatus update = tools_->Update(when);
+  if ((!tools_ok || update == hardware::ToolStatus::kIoError) &&
+      controller_.status().mode != RobotMode::kSafeStop) {
+    controller_.OnToolFault(tools_->last_error(), now_us);
+  }
+}
+
+void RobotNode::Publish(std::int64_t now_us, bool periodic) {
+  if (periodic && now_us >= next_joint_state_us_) {
+    next_joint_state_us_ = now_us + PeriodUs(options_.config.control().joint_state_rate_hz());
+    joint_state_.seq = ++joint_state_seq_;
+    joint_state_.time_us = dds::WallClockMicros();
+    FillJointState({&feedback_, &last_output_, applied_target_seq_,
+                    applied_capture_time_us_, goal_write_time_us_},
+                   &joint_state_);
+    NoteWrite(joint_state_writer_.Write(joint_state_));
+  }
+  PublishStatus(now_us);
+  PublishEvents();
+}
+
+void RobotNode::PublishStatus(std::int64_t now_us) {
+  handpick_RobotStatus next = status_;
+  FillStatus(controller_.status(), harvest_gesture_, last_command_seq_, &next);
+  if (!StatusChanged(next, status_) && now_us < next_status_us_) return;
+  next_status_us_ = now_us + PeriodUs(options_.config.control().status_rate_hz());
+  next.seq = ++status_seq_;
+  next.time_us = dds::WallClockMicros();
+  next.last_pick_time_us = controller_.status().last_pick_time_us == 0
+                               ? 0
+                               : next.time_us - (now_us - controller_.status().last_pick_time_us);
+  status_ = next;
+  NoteWrite(status_writer_.Write(status_));
+}
+
+void RobotNode::NoteWrite(const dds::Status& written) {
+  if (written.ok()) return;
+  ++write_failures_;
+  if (write_log_throttle_.Allow(std::chrono::steady_clock::now())) {
+    logging::Get("robot.dds")->warn("{} ({} write failures so far)", written.ToString(),
+                                    write_failures_);
+  }
+}
+
+void RobotNode::PublishEvents() {
+  ControllerEvent event;
+  auto log = logging::Get("robot.events");
+  while (controller_.PopEvent(&event)) {
+    const std::int64_t wall = dds::WallClockMicros();
+    if (event.kind == EventKind::kFault) {
+      FillFault(event, ++fault_seq_, &fault_);
+      fault_.time_us = wall;
+      NoteWrite(fault_writer_.Write(fault_));
+      log->warn("fault {}: {}", FaultCodeName(event.code), event.message());
+    } else {
+      FillHarvestEvent(event, &harvest_);
+      harvest_.time_us = wall;
+      NoteWrite(harvest_writer_.Write(harvest_));
+      log->info("{}", event.message());
+    }
+  }
+}
+
+}  // namespace handpick::robot

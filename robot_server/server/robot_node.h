@@ -1,0 +1,100 @@
+// robot_server's node: the robot controller wired to Cyclone DDS and to the hardware. One
+// thread runs a fixed-rate control loop that also wakes when a target, command or gesture
+// arrives, so a new target reaches the servo bus without waiting for the next period.
+// DDS takes never block; every write is keep-last or bounded.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+#include "handpick/config/robot.pb.h"
+#include "handpick_operator.h"
+#include "handpick_robot.h"
+#include "robot_server/core/robot_controller.h"
+#include "robot_server/hardware/joint_bus_interface.h"
+#include "robot_server/hardware/tool_drivers/tool_drivers_interface.h"
+#include "shared/dds/dds_flags.h"
+#include "shared/dds/participant.h"
+#include "shared/dds/reader.h"
+#include "shared/dds/sequence_gate.h"
+#include "shared/dds/wait_set.h"
+#include "shared/dds/writer.h"
+#include "shared/logging/logging.h"
+
+namespace handpick::robot {
+
+struct RobotNodeOptions {
+  config::RobotConfig config;
+  dds::DdsFlags dds;
+  double run_seconds = 0;  // stop after this long; 0 = until asked to stop
+};
+
+class RobotNode {
+ public:
+  // Start-up: DDS entities, hardware bring-up (configure, torque on), the controller at the
+  // servos' actual positions. Throws with what failed and what to do.
+  explicit RobotNode(const RobotNodeOptions& options);
+  ~RobotNode();
+
+  // Runs until `stop` is set or run_seconds pass. Returns a handpick exit code.
+  int Run(const std::atomic<bool>& stop);
+
+ private:
+  void BringUpHardware();
+  void Cycle(std::int64_t now_us, bool periodic);
+  void TakeTargets(std::int64_t now_us);
+  void TakeCommands(std::int64_t now_us);
+  void TakeGestures(std::int64_t now_us);
+  void ReadServos(std::int64_t now_us);
+  void WriteActuators(const ControlOutput& output, std::int64_t now_us);
+  void Publish(std::int64_t now_us, bool periodic);
+  void PublishStatus(std::int64_t now_us);
+  void PublishEvents();
+  // Counts a failed DDS write and logs it at most once a second.
+  void NoteWrite(const dds::Status& written);
+
+  RobotNodeOptions options_;
+  dds::Participant participant_;
+  dds::Reader<handpick_TargetPose> targets_;
+  dds::Reader<handpick_OperatorCommand> commands_;
+  dds::Reader<handpick_GestureEvent> gestures_;
+  dds::Writer<handpick_JointState> joint_state_writer_;
+  dds::Writer<handpick_RobotStatus> status_writer_;
+  dds::Writer<handpick_HarvestEvent> harvest_writer_;
+  dds::Writer<handpick_Fault> fault_writer_;
+  dds::WaitSet waitset_;
+  dds::SequenceGate command_gate_;
+  dds::SequenceGate gesture_gate_;
+
+  std::unique_ptr<hardware::JointBusInterface> bus_;
+  std::unique_ptr<hardware::ToolDriversInterface> tools_;
+  RobotController controller_;
+
+  hardware::JointFeedbacks feedback_{};
+  ControlOutput last_output_;
+  handpick_JointState joint_state_{};
+  handpick_RobotStatus status_{};
+  handpick_Fault fault_{};
+  handpick_HarvestEvent harvest_{};
+  handpick_GestureKind harvest_gesture_ = handpick_GESTURE_DOUBLE_TAP;
+  std::uint64_t last_command_seq_ = 0;
+  std::uint64_t fault_seq_ = 0;
+  std::uint64_t joint_state_seq_ = 0;
+  std::uint64_t status_seq_ = 0;
+  // The newest accepted target and when its frame was captured, until its goal is written.
+  std::uint64_t pending_target_seq_ = 0;
+  std::int64_t pending_capture_time_us_ = 0;
+  std::uint64_t applied_target_seq_ = 0;
+  std::int64_t applied_capture_time_us_ = 0;
+  std::int64_t goal_write_time_us_ = 0;
+  std::int64_t last_cycle_us_ = 0;
+  std::int64_t next_joint_state_us_ = 0;
+  std::int64_t next_status_us_ = 0;
+  std::uint64_t bus_failures_ = 0;
+  std::uint64_t overruns_ = 0;
+  std::uint64_t write_failures_ = 0;
+  logging::LogThrottle write_log_throttle_{std::chrono::seconds(1)};
+};
+
+}  // namespace handpick::robot

@@ -1,0 +1,49 @@
+// handpick-virtual-bus: an emulated Dynamixel servo chain on a pseudo-terminal, for running
+// the real serial driver and handpick-dxl without hardware.
+#include <signal.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "robot_server/tools/virtual_bus/virtual_bus_server.h"
+#include "shared/app/program.h"
+
+namespace dxl = handpick::hardware::dynamixel;
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Emulates a chain of Dynamixel servos (Protocol 1.0 and 2.0) on a pseudo-terminal.\n"
+      "Prints the pty path on stdout, links --link to it, and serves until SIGINT/SIGTERM.\n"
+      "Fault commands over --control (one per line, e.g. with `socat - UNIX-CONNECT:PATH`):\n"
+      "  fault ID overload|overheat on|off   silent ID on|off   wrongid ID on|off\n"
+      "  delay ID 5ms   corrupt 0.01   clear   status",
+      "handpick-virtual-bus"};
+  handpick::app::CommonFlags common;
+  handpick::app::AddCommonFlags(app, common);
+  dxl::VirtualBusOptions options;
+  std::string spec = "1:mx28-p1,2:mx28-p1,3:mx28-p1,4:ax12a";
+  bool no_pacing = false;
+  app.add_option("--link", options.link_path, "Symlink to create for the pty slave")->required();
+  app.add_option("--servos", spec, "Chain as ID:MODEL,... (models mx28-p1, mx28-p2, ax12a)")
+      ->capture_default_str();
+  app.add_option("--baud", options.baud, "Emulated line rate, bit/s")->capture_default_str();
+  app.add_option("--control", options.control_path, "Unix socket for fault commands");
+  app.add_flag("--no-wire-pacing", no_pacing, "Reply without emulating the frames' wire time");
+  app.add_flag("--echo", options.echo, "Echo received bytes like a half-duplex adapter");
+  return handpick::app::RunProgram(app, argc, argv, common, [&] {
+    options.servos = dxl::ParseServoSpec(spec);
+    options.pace_wire_time = !no_pacing;
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // before the server's thread starts
+    dxl::VirtualBusServer server(options);
+    server.Start();
+    std::cout << server.slave_path() << std::endl;
+    int signal_number = 0;
+    sigwait(&signals, &signal_number);
+    server.Stop();
+    return static_cast<int>(handpick::app::kExitOk);
+  });
+}

@@ -1,0 +1,87 @@
+#include "shared/dds/dds_flags.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cctype>
+#include <filesystem>
+
+#include "handpick.h"
+
+namespace handpick::dds {
+namespace {
+
+// Cyclone's default port mapping (7400 + 250 * domain) runs out of UDP ports above 232.
+constexpr std::uint32_t kMaxDomainId = 232;
+
+std::string PeerFragment(const std::string& address) {
+  return fmt::format(
+      "<CycloneDDS><Domain><Discovery><Peers><Peer address=\"{}\"/></Peers></Discovery>"
+      "</Domain></CycloneDDS>",
+      address);
+}
+
+std::string ValidatePeer(const std::string& address) {
+  if (address.find_first_of("<>\"&,") != std::string::npos) {
+    return fmt::format("peer address '{}' contains a character not allowed in an address", address);
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string ValidateRobotId(const std::string& robot_id) {
+  if (robot_id.empty() || robot_id.size() >= sizeof(handpick_RobotId)) {
+    return fmt::format("robot id '{}' must have 1 to {} characters", robot_id,
+                       sizeof(handpick_RobotId) - 1);
+  }
+  for (char c : robot_id) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    if (!ok)
+      return fmt::format("robot id '{}' may only use letters, digits, '_' and '-'", robot_id);
+  }
+  return {};
+}
+
+void AddDdsFlags(CLI::App& app, DdsFlags& flags) {
+  const std::string group = "DDS";
+  app.add_option("--domain", flags.domain_id, "DDS domain id; programs that talk share it")
+      ->envname("HANDPICK_DDS_DOMAIN")
+      ->check(CLI::Range(std::uint32_t{0}, kMaxDomainId))
+      ->capture_default_str()
+      ->group(group);
+  app.add_option("--dds-profile", flags.profile,
+                 "Cyclone DDS XML profile (deploy/dds/lan.xml, wifi-unicast.xml, loopback.xml); "
+                 "default: CYCLONEDDS_URI or Cyclone's defaults")
+      ->envname("HANDPICK_DDS_PROFILE")
+      ->check(CLI::ExistingFile)
+      ->group(group);
+  app.add_option("--dds-peer", flags.peers,
+                 "unicast discovery peer (IP or host name), repeatable; for networks without "
+                 "multicast")
+      ->check(ValidatePeer)
+      ->group(group);
+  app.add_option("--robot-id", flags.robot_id, "which robot this program drives or watches")
+      ->envname("HANDPICK_ROBOT_ID")
+      ->check(ValidateRobotId)
+      ->capture_default_str()
+      ->group(group);
+}
+
+ParticipantOptions ToParticipantOptions(const DdsFlags& flags) {
+  ParticipantOptions options;
+  options.domain_id = flags.domain_id;
+  std::vector<std::string> parts;
+  if (!flags.profile.empty()) {
+    parts.push_back("file://" + std::filesystem::absolute(flags.profile).string());
+  }
+  for (const std::string& peer : flags.peers) parts.push_back(PeerFragment(peer));
+  options.config = fmt::format("{}", fmt::join(parts, ","));
+  return options;
+}
+
+Participant MakeParticipant(const DdsFlags& flags) {
+  return Participant(ToParticipantOptions(flags));
+}
+
+}  // namespace handpick::dds

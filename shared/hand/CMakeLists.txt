@@ -1,0 +1,18 @@
+# Pure hand processing: palm filters, workspace mapping, gestures, the per-frame pipeline and
+# the filter evaluation metrics (no clocks, files or threads; time comes from frame stamps).
+handpick_library(handpick_hand
+  SOURCES
+    position_filter.cc
+    deadband_filter.cc
+    speed_gate_filter.cc
+    weighted_line_fit.cc
+    lwlr_filter.cc
+    lwlr_centered.cc
+    one_euro_filter.cc
+    filter_chain.cc
+    filter_chain_config.cc
+    filter_metrics.cc
+    workspace_mapping.cc
+    gesture_detector.cc
+    hand_pipeline.cc
+  DEPS handpick_config Eigen3::Eigen)

@@ -1,0 +1,1 @@
+handpick_library(handpick_stats SOURCES sample_stats.cc)

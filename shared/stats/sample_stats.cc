@@ -1,0 +1,47 @@
+#include "shared/stats/sample_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace handpick::stats {
+
+SampleStats::SampleStats(std::size_t capacity) : capacity_(capacity) { values_.reserve(capacity); }
+
+void SampleStats::Add(double value) {
+  if (!std::isfinite(value)) return;
+  if (values_.size() >= capacity_) {
+    ++dropped_;
+    return;
+  }
+  values_.push_back(value);
+}
+
+void SampleStats::Clear() {
+  values_.clear();
+  dropped_ = 0;
+}
+
+double Percentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return 0;
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(sorted.size()));
+  const auto index = static_cast<std::size_t>(std::clamp(rank, 1.0, double(sorted.size()))) - 1;
+  return sorted[index];
+}
+
+Summary SampleStats::Summarize() const {
+  Summary s;
+  s.count = values_.size();
+  if (values_.empty()) return s;
+  std::vector<double> sorted = values_;
+  std::sort(sorted.begin(), sorted.end());
+  s.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(s.count);
+  s.p50 = Percentile(sorted, 50);
+  s.p90 = Percentile(sorted, 90);
+  s.p99 = Percentile(sorted, 99);
+  s.max = sorted.back();
+  s.min = sorted.front();
+  return s;
+}
+
+}  // namespace handpick::stats

@@ -1,0 +1,43 @@
+// Summary statistics of a bounded series of samples (latencies, durations): count, mean,
+// percentiles and maximum. Storage is reserved at construction; Add() never allocates.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace handpick::stats {
+
+struct Summary {
+  std::size_t count = 0;
+  double mean = 0;
+  double p50 = 0;
+  double p90 = 0;
+  double p99 = 0;
+  double max = 0;
+  double min = 0;
+};
+
+class SampleStats {
+ public:
+  // Keeps the first `capacity` samples; later ones are counted in dropped() only.
+  explicit SampleStats(std::size_t capacity = 1 << 20);
+
+  void Add(double value);
+  void Clear();
+  std::size_t size() const { return values_.size(); }
+  std::uint64_t dropped() const { return dropped_; }
+
+  // Nearest-rank percentiles over the kept samples (sorts a copy; not for the hot path).
+  Summary Summarize() const;
+
+ private:
+  std::size_t capacity_;
+  std::vector<double> values_;
+  std::uint64_t dropped_ = 0;
+};
+
+// The nearest-rank percentile `p` (0–100) of sorted `values`; 0 when empty.
+double Percentile(const std::vector<double>& sorted, double p);
+
+}  // namespace handpick::stats

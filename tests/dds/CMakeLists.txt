@@ -1,0 +1,31 @@
+# Tests of the DDS wire contract and layer: unit tests, in-process and two-process tests over
+# real Cyclone DDS on loopback, and the latency floor benchmark.
+handpick_library(handpick_dds_test_support
+  SOURCES child_process.cc dds_test_env.cc
+  DEPS handpick_dds)
+target_compile_definitions(handpick_dds_test_support
+  PRIVATE HANDPICK_DDS_TEST_PEER="$<TARGET_FILE:handpick_dds_test_peer>")
+
+add_executable(handpick_dds_test_peer dds_test_peer.cc)
+target_include_directories(handpick_dds_test_peer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(handpick_dds_test_peer PRIVATE ${HANDPICK_WARNINGS})
+target_link_libraries(handpick_dds_test_peer PRIVATE handpick_dds)
+
+handpick_test(dds_unit_test LABEL unit
+  SOURCES sequence_gate_test.cc qos_test.cc wire_version_test.cc dds_flags_test.cc
+  DEPS handpick_dds)
+
+handpick_test(dds_layer_test LABEL integration TIMEOUT 180
+  SOURCES dds_layer_test.cc
+  DEPS handpick_dds_test_support)
+
+handpick_test(dds_two_process_test LABEL integration TIMEOUT 300
+  SOURCES dds_two_process_test.cc
+  DEPS handpick_dds_test_support)
+add_dependencies(dds_two_process_test handpick_dds_test_peer)
+
+# Latency floor: the default suite skips it (label bench); the smoke run is one short second.
+handpick_benchmark(handpick_dds_latency_floor
+  SOURCES latency_floor.cc child_process.cc
+  DEPS handpick_dds nlohmann_json::nlohmann_json
+  SMOKE_ARGS --seconds 1 --domain 231 --dds-profile ${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml)

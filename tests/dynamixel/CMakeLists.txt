@@ -1,0 +1,23 @@
+# Dynamixel layer: codecs and control tables (unit), the real serial driver against the
+# virtual bus over a pty and the set-up tool against the virtual bus program (integration).
+handpick_test(dynamixel_protocol_test LABEL unit
+  SOURCES protocol_codec_test.cc control_table_test.cc
+  DEPS handpick_dynamixel_protocol)
+handpick_test(dynamixel_decoder_robustness_test LABEL unit
+  SOURCES decoder_robustness_test.cc
+  DEPS handpick_dynamixel_protocol)
+handpick_test(dynamixel_bring_up_test LABEL unit
+  SOURCES bring_up_sequence_test.cc
+  DEPS handpick_dynamixel handpick_virtual_bus)
+handpick_test(dynamixel_joint_bus_test LABEL integration
+  SOURCES dynamixel_joint_bus_test.cc
+  DEPS handpick_dynamixel handpick_virtual_bus TIMEOUT 300)
+handpick_test(dynamixel_dxl_tool_test LABEL integration
+  SOURCES dxl_tool_test.cc
+  DEPS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(dynamixel_dxl_tool_test handpick-dxl handpick-virtual-bus)
+
+handpick_benchmark(dynamixel_cycle_benchmark
+  SOURCES cycle_benchmark.cc
+  DEPS handpick_dynamixel handpick_virtual_bus benchmark::benchmark
+  SMOKE_ARGS --benchmark_min_time=0.2)

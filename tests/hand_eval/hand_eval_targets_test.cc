@@ -1,0 +1,158 @@
+// The hand pipeline's evaluation targets, asserted with the shipped default configuration:
+// scripted double taps found, no double tap on the real no-tap recordings, the default filter
+// against the seed's centred LWLR in real time (the target) and handpick's causal LWLR,
+// and no mapped-target jump beyond what a hand can do on any recording.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "operator_station/tools/filter_evaluation.h"
+#include "operator_station/tools/gesture_evaluation.h"
+#include "operator_station/tools/hand_evaluation_report.h"
+#include "operator_station/tools/hand_replay.h"
+#include "operator_station/tools/seed_centred_real_time.h"
+#include "operator_station/tools/target_steps.h"
+#include "shared/config/config_loader.h"
+
+namespace handpick::tools {
+namespace {
+
+std::filesystem::path DataDir() {
+  const char* source_dir = std::getenv("HANDPICK_SOURCE_DIR");
+  return source_dir ? std::filesystem::path(source_dir) / ".." / "shared" / "data" / "leap"
+                    : std::filesystem::path(HANDPICK_DEFAULT_LEAP_DATA_DIR);
+}
+
+class HandEvalTargetsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    base_ = new config::HandPipelineConfig(config::LoadOperatorConfig(std::nullopt).hand());
+    if (std::filesystem::exists(DataDir() / "wave.ndjson.gz")) {
+      recordings_ = new std::vector<CapturedStream>(CaptureRecordings(DataDir()));
+    }
+  }
+  static void TearDownTestSuite() {
+    delete base_;
+    delete recordings_;
+  }
+  void SetUp() override {
+    if (recordings_ == nullptr) GTEST_SKIP() << "shared Leap recordings not found at " << DataDir();
+    ASSERT_EQ(recordings_->size(), 17u);
+    for (const CapturedStream& r : *recordings_) {
+      ASSERT_GT(r.frames.size(), 100u) << r.name;  // every shared recording has 111 frames or more
+    }
+  }
+  static config::HandPipelineConfig* base_;
+  static std::vector<CapturedStream>* recordings_;
+};
+config::HandPipelineConfig* HandEvalTargetsTest::base_ = nullptr;
+std::vector<CapturedStream>* HandEvalTargetsTest::recordings_ = nullptr;
+
+TEST_F(HandEvalTargetsTest, ScriptedDoubleTapsAreDetectedAtEveryFrameRate) {
+  DoubleTapScore total;
+  for (const double rate_hz : {37.0, 57.0, 74.0, 115.0}) {
+    for (const CapturedStream& run : CaptureScriptedRuns(*base_, {1, 2, 3, 4, 5}, rate_hz, 6)) {
+      const DoubleTapScore score = ScoreDoubleTaps(RunPipeline(*base_, run.frames), run.events);
+      Accumulate(score, &total);
+      for (double latency_ms : score.latencies_ms) {
+        EXPECT_LE(latency_ms, score.max_frame_interval_ms) << run.name;  // within one frame
+      }
+    }
+  }
+  ASSERT_GE(total.labelled, 100u);
+  EXPECT_GE(static_cast<double>(total.detected), 0.99 * static_cast<double>(total.labelled));
+  EXPECT_EQ(total.false_triggers, 0u);
+}
+
+TEST_F(HandEvalTargetsTest, NoDoubleTapOnAnyRealNoTapRecording) {
+  std::size_t checked = 0;
+  for (const CapturedStream& r : *recordings_) {
+    if (!IsNoTapRecording(r.name)) continue;
+    ++checked;
+    const auto outputs = RunPipeline(*base_, r.frames);
+    EXPECT_TRUE(EventTimes(outputs, hand::GestureType::kDoubleTap).empty()) << r.name;
+    EXPECT_TRUE(EventTimes(outputs, hand::GestureType::kHarvestTrigger).empty()) << r.name;
+  }
+  EXPECT_EQ(checked, 16u);
+}
+
+// The target, literally: the shipped default lags less than the seed's LWLR with no
+// more jitter. The seed's LWLR is the centred smoother, so in real time its value for t is out
+// at t + half window: the baseline is its output for t - 45 ms at every frame time t.
+TEST_F(HandEvalTargetsTest, DefaultBeatsTheSeedsCentredLwlrInRealTimeOnLagAtNoMoreJitter) {
+  std::vector<CapturedStream> runs = CaptureScriptedRuns(*base_, {1, 2, 3, 4}, 110, 6);
+  std::vector<EvaluationCase> scripted, real;
+  for (const CapturedStream& run : runs) scripted.push_back(ScriptedCase(run));
+  for (const CapturedStream& r : *recordings_) real.push_back(RecordingCase(r, *base_));
+  for (const auto* cases : {&scripted, &real}) {
+    const char* what = cases == &scripted ? "scripted" : "real recordings";
+    const FilterScore shipped = ScoreFilters(*base_, base_->filters(), *cases);
+    const FilterScore seed = ScoreEstimator(SeedCentredEstimator(*base_), *cases);
+    ASSERT_TRUE(shipped.lag_ms && seed.lag_ms && shipped.jitter_local_mm && seed.jitter_local_mm &&
+                shipped.jitter_step_mm && seed.jitter_step_mm)
+        << what;
+    EXPECT_GE(shipped.lag_windows, 25u) << what;
+    EXPECT_GE(shipped.still_frames, 1000u) << what;
+    // The baseline is what it claims to be: it lags by about its half window.
+    EXPECT_GE(*seed.lag_ms, 0.9 * SeedCentredOptions{}.half_window_ms) << what;
+    EXPECT_LT(*shipped.lag_ms, *seed.lag_ms) << what;
+    EXPECT_LE(*shipped.jitter_local_mm, *seed.jitter_local_mm) << what;
+    EXPECT_LE(*shipped.jitter_step_mm, *seed.jitter_step_mm) << what;
+    EXPECT_TRUE(MeetsFilterTarget(shipped, seed)) << what;
+  }
+}
+
+// Against handpick's causal LWLR (an endpoint line fit: lag-free by construction, it even leads
+// ~1 ms on decelerations, but noisy): the default is far quieter, lags only the deadband's few
+// ms, lags much less than One Euro + deadband (the first default), and overshoots no more.
+TEST_F(HandEvalTargetsTest, DefaultIsQuieterThanCausalLwlrAndLagsOnlyTheDeadband) {
+  std::vector<CapturedStream> runs = CaptureScriptedRuns(*base_, {1, 2, 3, 4}, 110, 6);
+  std::vector<EvaluationCase> cases;
+  for (const CapturedStream& run : runs) cases.push_back(ScriptedCase(run));
+  const FilterScore shipped = ScoreFilters(*base_, base_->filters(), cases);
+  const FilterScore causal = ScoreFilters(*base_, WithOrder(base_->filters(), "lwlr"), cases);
+  const FilterScore one_euro =
+      ScoreFilters(*base_, WithOrder(base_->filters(), "one_euro,deadband"), cases);
+  ASSERT_TRUE(shipped.lag_ms && causal.lag_ms && one_euro.lag_ms);
+  EXPECT_LE(*shipped.jitter_local_mm, 0.25 * *causal.jitter_local_mm);
+  EXPECT_LE(*shipped.jitter_step_mm, 0.25 * *causal.jitter_step_mm);
+  EXPECT_LE(*shipped.lag_ms, *causal.lag_ms + 6.0);
+  EXPECT_LT(*shipped.lag_ms, 0.5 * *one_euro.lag_ms);
+  EXPECT_LE(*shipped.overshoot_max_mm, *causal.overshoot_max_mm);
+}
+
+// Each step of the mapped target stays within the mapping's gain × the hand's top speed on
+// every recording, confidence2-49fps's tracking outlier included (the speed gate removes it).
+TEST_F(HandEvalTargetsTest, MappedTargetNeverOutrunsTheHand) {
+  const double max_target_speed_m_s = MaxMappingGain(base_->mapping()) * kMaxHandSpeedMmS * 1e-3;
+  for (const CapturedStream& r : *recordings_) {
+    const TargetSteps steps = MeasureTargetSteps(RunPipeline(*base_, r.frames));
+    config::HandPipelineConfig raw = *base_;
+    raw.mutable_filters()->set_order("");
+    const TargetSteps raw_steps = MeasureTargetSteps(RunPipeline(raw, r.frames));
+    EXPECT_LE(steps.max_speed_m_s, raw_steps.max_speed_m_s + 0.5) << r.name;
+    EXPECT_LE(steps.max_speed_m_s, max_target_speed_m_s) << r.name;
+  }
+}
+
+// confidence2-49fps's last frame puts the palm 145 mm away in 17 ms (8 m/s): without the gate
+// the target follows it past the physical bound, with it the step is gone.
+TEST_F(HandEvalTargetsTest, SpeedGateIsWhatRemovesTheConfidence2Outlier) {
+  const double max_target_speed_m_s = MaxMappingGain(base_->mapping()) * kMaxHandSpeedMmS * 1e-3;
+  const auto it =
+      std::find_if(recordings_->begin(), recordings_->end(),
+                   [](const CapturedStream& r) { return r.name == "confidence2-49fps"; });
+  ASSERT_NE(it, recordings_->end());
+  ASSERT_EQ(base_->filters().order().rfind("speed_gate,", 0), 0u) << base_->filters().order();
+  config::HandPipelineConfig ungated = *base_;
+  ungated.mutable_filters()->set_order(base_->filters().order().substr(11));
+  EXPECT_GT(MeasureTargetSteps(RunPipeline(ungated, it->frames)).max_speed_m_s,
+            max_target_speed_m_s);
+  EXPECT_LE(MeasureTargetSteps(RunPipeline(*base_, it->frames)).max_speed_m_s,
+            max_target_speed_m_s);
+}
+
+}  // namespace
+}  // namespace handpick::tools

@@ -1,0 +1,28 @@
+# Tests of handpick-monitor: pure units of handpick_monitor_core, the command line in-process,
+# and real processes over real DDS on loopback (monitor_test_publisher -> handpick-monitor).
+handpick_test(monitor_unit_test LABEL unit
+  SOURCES
+    human_text_test.cc
+    monitor_cli_test.cc
+    monitor_qos_test.cc
+    sample_json_test.cc
+    stats_collector_test.cc
+    status_board_test.cc
+    target_latency_tracker_test.cc
+    topic_catalog_test.cc
+    wire_enum_names_test.cc
+  DEPS handpick_monitor)
+
+add_executable(monitor_test_publisher monitor_test_publisher.cc)
+target_include_directories(monitor_test_publisher PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(monitor_test_publisher PRIVATE ${HANDPICK_WARNINGS})
+target_link_libraries(monitor_test_publisher PRIVATE handpick_dds CLI11::CLI11)
+
+# Reuses tests/dds's ChildProcess and loopback test environment (domain + tag per process).
+handpick_test(monitor_integration_test LABEL integration TIMEOUT 300
+  SOURCES monitor_integration_test.cc process_run.cc
+  DEPS handpick_dds_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(monitor_integration_test PRIVATE
+  HANDPICK_MONITOR_PROGRAM="$<TARGET_FILE:handpick-monitor>"
+  HANDPICK_MONITOR_TEST_PUBLISHER="$<TARGET_FILE:monitor_test_publisher>")
+add_dependencies(monitor_integration_test handpick-monitor monitor_test_publisher)

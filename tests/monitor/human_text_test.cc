@@ -1,0 +1,37 @@
+#include "operator_station/monitor/human_text.h"
+
+#include <gtest/gtest.h>
+
+#include "operator_station/monitor/sample_json.h"
+#include "shared/dds/text_field.h"
+
+namespace handpick::monitor {
+namespace {
+
+TEST(HumanText, OneLinePerFieldAndOnePerArrayElement) {
+  handpick_JointState s{};
+  dds::SetText(s.robot_id, "arm1");
+  s.seq = 5;
+  s.joints[1].position_rad = 0.5;
+  const std::string text = FormatHuman("joint_state arm1", ToJson(s));
+  EXPECT_EQ(text.rfind("joint_state arm1\n", 0), 0u) << text;
+  EXPECT_NE(text.find("\n  seq: 5\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n  joints:\n    [0] {"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n    [1] {error_flags: 0, goal_rad: 0.0, load_fraction: 0.0, "
+                      "position_rad: 0.5,"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n    [3] {"), std::string::npos) << text;
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(HumanText, InlineValues) {
+  EXPECT_EQ(InlineText(nlohmann::json("arm1")), "arm1");
+  EXPECT_EQ(InlineText(nlohmann::json("")), "\"\"");
+  EXPECT_EQ(InlineText(nlohmann::json{{"x", 1}, {"y", 2.5}}), "{x: 1, y: 2.5}");
+  EXPECT_EQ(InlineText(nlohmann::json::array({1, 2})), "[1, 2]");
+  EXPECT_EQ(InlineText(nlohmann::json(true)), "true");
+}
+
+}  // namespace
+}  // namespace handpick::monitor
