@@ -134,10 +134,7 @@ int RunMonitorProgram(int argc, char** argv) {
   CLI::App* echo = AddEchoCommand(app, flags);
   CLI::App* stats = AddStatsCommand(app, flags);
   return app::RunProgram(app, argc, argv, flags.common, [&]() {
-    const auto config = config::LoadOperatorConfig(
-        flags.common.config_file.empty()
-            ? std::nullopt
-            : std::optional<std::filesystem::path>(flags.common.config_file));
+    const auto config = config::LoadOperatorConfig(flags.common.config_path());
     if (flags.common.print_config) return app::PrintConfig(config);
     if (app.get_subcommands().empty()) {
       std::cerr << app.help()

@@ -58,9 +58,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", json, "Print the session summary as one JSON line on stdout at the end");
   return app::RunProgram(app, argc, argv, common, [&]() {
-    auto config = config::LoadOperatorConfig(
-        common.config_file.empty() ? std::nullopt
-                                   : std::optional<std::filesystem::path>(common.config_file));
+    auto config = config::LoadOperatorConfig(common.config_path());
     auto* source_config = config.mutable_hand()->mutable_source();
     if (!source.empty()) source_config->set_source(source);
     if (fruits > 0) source_config->mutable_scripted()->set_fruit_count(fruits);

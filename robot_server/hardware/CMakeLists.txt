@@ -1,5 +1,5 @@
 # Hardware backends behind joint_bus_interface.h and the tool drivers.
-handpick_library(handpick_hardware_core SOURCES bus_status.cc)
+handpick_library(handpick_hardware_core SOURCES bus_status.cc joint_servo_config.cc DEPS handpick_config)
 foreach(dir dynamixel sim tool_drivers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -49,9 +49,7 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "Stop after this many seconds (0 = until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   return app::RunProgram(app, argc, argv, common, [&]() {
-    auto config = config::LoadRobotConfig(common.config_file.empty()
-                                              ? std::nullopt
-                                              : std::optional<std::filesystem::path>(common.config_file));
+    auto config = config::LoadRobotConfig(common.config_path());
     ApplyHardwareFlag(hardware, &config);
     if (app.count("--robot-id") > 0 || std::getenv("HANDPICK_ROBOT_ID") != nullptr) {
       config.set_robot_id(dds_flags.robot_id);

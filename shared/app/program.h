@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <google/protobuf/message.h>
@@ -24,6 +26,12 @@ struct CommonFlags {
   std::string config_file;   // --config FILE; empty = built-in defaults
   bool print_config = false;  // --print-config: print the effective config and exit
   std::string log_level = "info";
+
+  // The --config file for the config loaders; empty = the built-in defaults alone.
+  std::optional<std::filesystem::path> config_path() const {
+    if (config_file.empty()) return std::nullopt;
+    return std::filesystem::path(config_file);
+  }
 };
 
 // Adds --config, --print-config, --log-level and --version to `app`.

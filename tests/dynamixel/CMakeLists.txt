@@ -11,7 +11,7 @@ handpick_test(dynamixel_bring_up_test LABEL unit
   DEPS handpick_dynamixel handpick_virtual_bus)
 handpick_test(dynamixel_joint_bus_test LABEL integration
   SOURCES dynamixel_joint_bus_test.cc
-  DEPS handpick_dynamixel handpick_virtual_bus TIMEOUT 300)
+  DEPS handpick_dynamixel handpick_virtual_bus handpick_test_allocation_counter TIMEOUT 300)
 handpick_test(dynamixel_dxl_tool_test LABEL integration
   SOURCES dxl_tool_test.cc
   DEPS nlohmann_json::nlohmann_json TIMEOUT 300)

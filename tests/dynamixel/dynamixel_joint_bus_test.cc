@@ -5,6 +5,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "tests/support/allocation_counter.h"
 #include <unistd.h>
 
 #include <atomic>
@@ -18,23 +20,6 @@
 #include "robot_server/tools/virtual_bus/virtual_bus_server.h"
 #include "tests/dynamixel/bus_test_support.h"
 
-// Counts heap allocations made by the thread that enabled counting.
-namespace {
-thread_local bool g_count_allocations = false;
-thread_local std::size_t g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_count_allocations) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// GCC cannot see that this operator new is the malloc above (false -Wmismatched-new-delete).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace handpick::hardware::dynamixel {
 namespace {
@@ -242,15 +227,13 @@ TEST_P(JointBusOverPty, ControlCycleDoesNotAllocate) {
   JointFeedbacks feedback;
   ASSERT_EQ(bus_->WriteGoals(goals), BusStatus::kOk);  // warm-up
   ASSERT_EQ(bus_->ReadStates(&feedback), BusStatus::kOk);
-  g_allocations = 0;
-  g_count_allocations = true;
+  const std::size_t before = handpick::testing::AllocationsOnThisThread();
   for (int cycle = 0; cycle < 100; ++cycle) {
     goals[0].position_rad = 0.001 * cycle;
     bus_->WriteGoals(goals);
     bus_->ReadStates(&feedback);
   }
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations, 0u);
+  EXPECT_EQ(handpick::testing::AllocationsOnThisThread() - before, 0u);
 }
 
 TEST_P(JointBusOverPty, CloseSwitchesTorqueOff) {

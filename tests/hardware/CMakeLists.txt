@@ -1,7 +1,7 @@
 # Hardware backends: the simulated joint bus, the joint bus factory and the tool drivers.
 handpick_test(sim_joint_bus_test LABEL unit SOURCES sim_joint_bus_test.cc DEPS handpick_sim_bus)
 handpick_test(sim_joint_bus_alloc_test LABEL unit SOURCES sim_joint_bus_alloc_test.cc
-  DEPS handpick_sim_bus)
+  DEPS handpick_sim_bus handpick_test_allocation_counter)
 handpick_test(joint_bus_factory_test LABEL unit SOURCES joint_bus_factory_test.cc
   DEPS handpick_joint_bus_factory)
 handpick_test(hardware_status_names_test LABEL unit SOURCES hardware_status_names_test.cc

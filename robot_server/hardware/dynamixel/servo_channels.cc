@@ -1,24 +1,12 @@
 #include "robot_server/hardware/dynamixel/servo_channels.h"
 
+#include "robot_server/hardware/joint_servo_config.h"
+
 #include <set>
 #include <string>
 
 namespace handpick::hardware::dynamixel {
 namespace {
-
-const config::JointServoConfig& JointConfig(const config::ServoBusConfig& bus, Joint joint) {
-  switch (joint) {
-    case Joint::kWaist:
-      return bus.waist();
-    case Joint::kShoulder:
-      return bus.shoulder();
-    case Joint::kElbow:
-      return bus.elbow();
-    case Joint::kWristPitch:
-      return bus.wrist_pitch();
-  }
-  return bus.waist();
-}
 
 std::string Field(Joint joint, const char* name) {
   return "servo_bus." + std::string(JointName(joint)) + "." + name;
@@ -34,7 +22,7 @@ void Report(std::vector<config::ConfigIssue>* issues, std::string field, std::st
 
 void CheckJoint(const config::ServoBusConfig& bus, Joint joint, std::set<std::uint32_t>* ids,
                 std::vector<config::ConfigIssue>* issues) {
-  const config::JointServoConfig& servo = JointConfig(bus, joint);
+  const config::JointServoConfig& servo = JointServoConfigOf(bus, joint);
   const ServoModel* model = FindModel(servo.model());
   if (model == nullptr) {
     Report(issues, Field(joint, "model"),
@@ -91,7 +79,7 @@ ServoChannels ChannelsFromConfig(const config::ServoBusConfig& bus) {
   ServoChannels channels;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const Joint joint = static_cast<Joint>(i);
-    const config::JointServoConfig& servo = JointConfig(bus, joint);
+    const config::JointServoConfig& servo = JointServoConfigOf(bus, joint);
     ServoChannel& channel = channels[i];
     channel.joint = joint;
     channel.id = static_cast<std::uint8_t>(servo.id());

@@ -45,18 +45,4 @@ JointTravel TravelOf(const ServoModelSpec& spec, const config::JointServoConfig&
   return {std::min(low, high), std::max(low, high)};
 }
 
-const config::JointServoConfig& JointServoConfigOf(const config::ServoBusConfig& bus, Joint joint) {
-  switch (joint) {
-    case Joint::kWaist:
-      return bus.waist();
-    case Joint::kShoulder:
-      return bus.shoulder();
-    case Joint::kElbow:
-      return bus.elbow();
-    case Joint::kWristPitch:
-      return bus.wrist_pitch();
-  }
-  return bus.waist();
-}
-
 }  // namespace handpick::hardware

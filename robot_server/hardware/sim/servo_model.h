@@ -6,6 +6,7 @@
 
 #include "handpick/config/servo.pb.h"
 #include "robot_server/hardware/joint_bus_interface.h"
+#include "robot_server/hardware/joint_servo_config.h"
 
 namespace handpick::hardware {
 
@@ -34,7 +35,5 @@ struct JointTravel {
 };
 JointTravel TravelOf(const ServoModelSpec& spec, const config::JointServoConfig& joint);
 
-// The servo settings of one joint inside the bus configuration.
-const config::JointServoConfig& JointServoConfigOf(const config::ServoBusConfig& bus, Joint joint);
 
 }  // namespace handpick::hardware

@@ -350,9 +350,7 @@ int main(int argc, char** argv) {
   with_id("reboot", "Reboot a servo");
 
   return handpick::app::RunProgram(app, argc, argv, common, [&]() -> int {
-    const auto config = handpick::config::LoadRobotConfig(
-        common.config_file.empty() ? std::nullopt
-                                   : std::optional<std::filesystem::path>(common.config_file));
+    const auto config = handpick::config::LoadRobotConfig(common.config_path());
     if (common.print_config) return handpick::app::PrintConfig(config);
     if (options.device.empty()) options.device = config.servo_bus().device();
     if (options.baud == 0) options.baud = config.servo_bus().baud();

@@ -85,9 +85,7 @@ int main(int argc, char** argv) {
   tools::AddSubcommands(cli, request);
   cli.require_subcommand(0, 1);
   return app::RunProgram(cli, argc, argv, request.common, [&]() -> int {
-    std::optional<std::filesystem::path> file;
-    if (!request.common.config_file.empty()) file = request.common.config_file;
-    const config::RobotConfig config = config::LoadRobotConfig(file);
+    const config::RobotConfig config = config::LoadRobotConfig(request.common.config_path());
     if (request.common.print_config) return app::PrintConfig(config);
     const kinematics::ArmModel arm = kinematics::ArmModel::FromConfig(config.arm());
     if (cli.got_subcommand("fk")) return tools::RunForward(arm, request);
