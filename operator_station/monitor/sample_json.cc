@@ -46,6 +46,7 @@ json ToJson(const handpick_SelfCheckItem& item) {
 json ToJson(const handpick_TargetPose& s) {
   return {{"robot_id", Text(s.robot_id)},
           {"wire_version", s.wire_version},
+          {"session_id", s.session_id},
           {"seq", s.seq},
           {"source_time_us", s.source_time_us},
           {"capture_time_us", s.capture_time_us},
@@ -126,6 +127,7 @@ json ToJson(const handpick_RobotStatus& s) {
           {"operator_link", Name(LinkStateName(s.operator_link))},
           {"estop_latched", s.estop_latched},
           {"tracking_on", s.tracking_on},
+          {"arm_moving", s.arm_moving},
           {"speed_fraction", s.speed_fraction},
           {"harvest_gesture", Name(GestureKindName(s.harvest_gesture))},
           {"self_check", ArrayOf(s.self_check, s.self_check_count)},

@@ -157,6 +157,7 @@ void StationNode::HandLoop() {
 void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t capture_wall_us) {
   pipeline_.Process(frame, &output_);
   handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
+  pose.session_id = session_id_;
   pose.seq = ++target_seq_;
   pose.source_time_us = frame.timestamp_us;
   pose.capture_time_us = capture_wall_us;
@@ -212,6 +213,7 @@ void StationNode::NoteWrite(const dds::Status& written) {
 
 void StationNode::PublishHeartbeat() {
   handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
+  pose.session_id = session_id_;
   pose.seq = ++target_seq_;
   pose.source_time_us = last_source_time_us_;  // the source's clock, so it is never "stale"
   pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
@@ -219,7 +221,7 @@ void StationNode::PublishHeartbeat() {
   NoteWrite(target_writer_.Write(pose));
 }
 
-void StationNode::SendCommand(handpick_CommandKind kind, double value) {
+std::uint64_t StationNode::SendCommand(handpick_CommandKind kind, double value) {
   handpick_OperatorCommand command =
       dds::MakeSample<handpick_OperatorCommand>(options_.config.robot_id());
   dds::SetText(command.station_id, options_.station_id);
@@ -236,6 +238,7 @@ void StationNode::SendCommand(handpick_CommandKind kind, double value) {
   } else {
     log->info("sent {} (#{})", CommandName(kind), command.seq);
   }
+  return command.seq;
 }
 
 void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
@@ -297,14 +300,11 @@ void StationNode::PollRobot() {
 
 bool StationNode::RobotSeen() const { return robot_seen_ && joint_state_seen_; }
 
+// The robot applied the ready command (its status echoes the command's seq) and its arm has
+// stopped moving: status is published on every change, so this cannot be an old sample.
 bool StationNode::RobotReadyAndSettled() const {
-  if (robot_status_.mode != handpick_MODE_PICKING_READY) return false;
-  for (const handpick_ServoState& joint : joint_state_.joints) {
-    if (std::abs(joint.goal_rad - joint.position_rad) > 0.01 || std::abs(joint.velocity_rad_s) > 0.05) {
-      return false;
-    }
-  }
-  return true;
+  return robot_status_.mode == handpick_MODE_PICKING_READY &&
+         robot_status_.last_command_seq >= ready_command_seq_ && !robot_status_.arm_moving;
 }
 
 bool StationNode::RobotTracking() const { return robot_status_.tracking_on; }
@@ -328,7 +328,7 @@ bool StationNode::AutoStart(const std::atomic<bool>& stop) {
                &StationNode::RobotSeen)) {
     return false;
   }
-  SendCommand(handpick_CMD_PICKING_READY_MODE, 0);
+  ready_command_seq_ = SendCommand(handpick_CMD_PICKING_READY_MODE, 0);
   if (!WaitFor(stop, 30, "the arm to reach the picking-ready pose", &StationNode::RobotReadyAndSettled)) {
     return false;
   }

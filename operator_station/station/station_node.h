@@ -71,7 +71,8 @@ class StationNode {
   void PublishHeartbeat();
   // Counts a failed best-effort write; logs the first and every thousandth.
   void NoteWrite(const dds::Status& written);
-  void SendCommand(handpick_CommandKind kind, double value);
+  // Publishes a command; returns its sequence number.
+  std::uint64_t SendCommand(handpick_CommandKind kind, double value);
   void SendGesture(handpick_GestureKind kind, std::int64_t time_us);
   void PollRobot();
   bool AutoStart(const std::atomic<bool>& stop);
@@ -122,6 +123,7 @@ class StationNode {
   handpick_JointState joint_state_{};
   bool robot_seen_ = false;
   bool joint_state_seen_ = false;
+  std::uint64_t ready_command_seq_ = 0;
   std::uint64_t last_latency_seq_ = 0;
   stats::SampleStats latency_ms_{1 << 18};
   stats::SampleStats pick_s_{4096};

@@ -31,9 +31,7 @@ int main(int argc, char** argv) {
   cli.add_option("--fruits", settings.fruits, "Fruits (double taps) per scripted run")
       ->check(CLI::Range(1, 1000));
   return app::RunProgram(cli, argc, argv, common, [&]() -> int {
-    std::optional<std::filesystem::path> file;
-    if (!common.config_file.empty()) file = common.config_file;
-    const config::OperatorConfig config = config::LoadOperatorConfig(file);
+    const config::OperatorConfig config = config::LoadOperatorConfig(common.config_path());
     if (common.print_config) return app::PrintConfig(config);
     settings.data_dir = data_dir;
     const std::vector<tools::CapturedStream> recordings =

@@ -99,9 +99,7 @@ int main(int argc, char** argv) {
   app::AddCommonFlags(cli, request.common);
   tools::AddFlags(cli, request);
   return app::RunProgram(cli, argc, argv, request.common, [&]() -> int {
-    std::optional<std::filesystem::path> file;
-    if (!request.common.config_file.empty()) file = request.common.config_file;
-    const config::OperatorConfig config = config::LoadOperatorConfig(file);
+    const config::OperatorConfig config = config::LoadOperatorConfig(request.common.config_path());
     if (request.common.print_config) return app::PrintConfig(config);
     if (request.source == "scripted") {
       if (!request.files.empty()) throw std::invalid_argument("--source scripted takes no files");

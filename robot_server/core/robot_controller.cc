@@ -11,6 +11,9 @@ namespace {
 
 using kinematics::DegToRad;
 
+// Below this setpoint speed on every joint the arm counts as standing still.
+constexpr double kMovingRadPerS = 1e-3;
+
 JointVector PoseToJoints(const config::JointPoseDeg& pose) {
   return JointVector(DegToRad(pose.waist()), DegToRad(pose.shoulder()), DegToRad(pose.elbow()),
                      DegToRad(pose.wrist_pitch()));
@@ -219,6 +222,10 @@ CommandResult RobotController::StartPick(std::int64_t now_us) {
   if (status_.mode != RobotMode::kPickingReady) {
     return Refuse(CommandKind::kPick, "picking needs picking-ready mode", now_us);
   }
+  const SafetyDecision safety = safety_.Evaluate(now_us);
+  if (safety.link != LinkState::kOk || safety.rearm_required) {
+    return Refuse(CommandKind::kPick, "the operator link was lost; re-arm first", now_us);
+  }
   PickPlan plan;
   plan.start = limiter_.position();
   const kinematics::ArmPose pose = ik_.model().ForwardPose(plan.start);
@@ -393,6 +400,7 @@ const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
     output_.tools.cutter_on = false;
   }
   status_.phase = sequencer_.phase();
+  status_.arm_moving = limiter_.velocity().cwiseAbs().maxCoeff() > kMovingRadPerS;
   output_.setpoint = limiter_.position();
   output_.speed_rad_s = limiter_.velocity().cwiseAbs();
   return output_;

@@ -58,6 +58,7 @@ struct ControllerStatus {
   HarvestPhase phase = HarvestPhase::kIdle;
   bool tracking = false;
   bool has_target = false;
+  bool arm_moving = false;  // the setpoint stream is still moving
   SafetyDecision safety;
   std::uint32_t fruits_picked = 0;
   std::uint32_t picks_aborted = 0;

@@ -13,6 +13,7 @@ std::string_view TargetVerdictName(TargetVerdict verdict) {
     case TargetVerdict::kWrongRobot: return "addressed to another robot";
     case TargetVerdict::kWireVersion: return "incompatible wire version";
     case TargetVerdict::kNotFinite: return "non-finite value";
+    case TargetVerdict::kOldSession: return "from an older station session";
     case TargetVerdict::kDuplicate: return "duplicate sequence number";
     case TargetVerdict::kOutOfOrder: return "sequence number older than the last accepted";
     case TargetVerdict::kStale: return "stale source timestamp";
@@ -48,6 +49,8 @@ bool TargetValidator::InsideWorkspace(const Eigen::Vector3d& p) const {
 TargetVerdict TargetValidator::Check(const TargetSample& s) {
   if (s.robot_id != robot_id_) return TargetVerdict::kWrongRobot;
   if (s.wire_version != wire_version_) return TargetVerdict::kWireVersion;
+  if (has_session_ && s.session_id < session_id_) return TargetVerdict::kOldSession;
+  if (!has_session_ || s.session_id > session_id_) StartSession(s.session_id);
   if (has_last_ && s.sequence == last_sequence_) return TargetVerdict::kDuplicate;
   if (has_last_ && s.sequence < last_sequence_) return TargetVerdict::kOutOfOrder;
   if (has_last_ && s.source_time_us < newest_time_us_ - max_age_us_) return TargetVerdict::kStale;
@@ -71,7 +74,9 @@ void TargetValidator::Remember(const TargetSample& s) {
   newest_time_us_ = std::max(newest_time_us_, s.source_time_us);
 }
 
-void TargetValidator::ResetSession() {
+void TargetValidator::StartSession(std::uint64_t session_id) {
+  has_session_ = true;
+  session_id_ = session_id;
   has_last_ = false;
   last_sequence_ = 0;
   newest_time_us_ = 0;

@@ -16,6 +16,7 @@ namespace handpick::robot {
 struct TargetSample {
   std::string_view robot_id;
   std::uint32_t wire_version = 0;
+  std::uint64_t session_id = 0;      // the sending station's session (its start time, µs)
   std::uint64_t sequence = 0;
   std::int64_t source_time_us = 0;   // operator's clock
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // robot base frame
@@ -30,6 +31,7 @@ enum class TargetVerdict : std::uint8_t {
   kWrongRobot,        // addressed to another robot id
   kWireVersion,       // sent by an incompatible peer
   kNotFinite,         // NaN or infinity in a numeric field
+  kOldSession,        // from a station session older than the current one
   kDuplicate,         // a sequence number already accepted
   kOutOfOrder,        // older than the last accepted sequence
   kStale,             // source time too far behind the newest target seen
@@ -48,10 +50,9 @@ class TargetValidator {
   TargetValidator(std::string robot_id, std::uint32_t wire_version,
                   const config::WorkspaceLimitsConfig& workspace, double max_target_age_ms);
 
-  // Judges `sample`; an accepted one becomes the reference for the next.
+  // Judges `sample`; an accepted one becomes the reference for the next. A sample from a newer
+  // station session (a restarted station) starts a new sequence history.
   TargetVerdict Check(const TargetSample& sample);
-  // Forgets the sequence history (a new operator session starts from any sequence).
-  void ResetSession();
 
   // True when `position_m` lies inside the workspace limits.
   bool InsideWorkspace(const Eigen::Vector3d& position_m) const;
@@ -63,6 +64,10 @@ class TargetValidator {
   std::uint32_t wire_version_;
   config::WorkspaceLimitsConfig workspace_;
   std::int64_t max_age_us_;
+  void StartSession(std::uint64_t session_id);
+
+  bool has_session_ = false;
+  std::uint64_t session_id_ = 0;
   bool has_last_ = false;
   std::uint64_t last_sequence_ = 0;
   std::int64_t newest_time_us_ = 0;

@@ -41,6 +41,7 @@ bool StatusChanged(const handpick_RobotStatus& a, const handpick_RobotStatus& b)
   return a.mode != b.mode || a.harvest_phase != b.harvest_phase ||
          a.operator_link != b.operator_link || a.tracking_on != b.tracking_on ||
          a.estop_latched != b.estop_latched || a.fault_latched != b.fault_latched ||
+         a.arm_moving != b.arm_moving ||
          a.rearm_required != b.rearm_required || a.fruit_count != b.fruit_count ||
          a.picks_aborted != b.picks_aborted || a.speed_fraction != b.speed_fraction ||
          a.harvest_gesture != b.harvest_gesture || a.last_command_seq != b.last_command_seq;

@@ -22,6 +22,7 @@ TargetSample ToTargetSample(const handpick_TargetPose& pose) {
   TargetSample sample;
   sample.robot_id = dds::TextOf(pose.robot_id);
   sample.wire_version = pose.wire_version;
+  sample.session_id = pose.session_id;
   sample.sequence = pose.seq;
   sample.source_time_us = pose.source_time_us;
   sample.position_m = {pose.position_m.x, pose.position_m.y, pose.position_m.z};
@@ -151,6 +152,7 @@ void FillStatus(const ControllerStatus& status, handpick_GestureKind harvest_ges
   out->fault_latched = status.safety.fault_latched;
   out->rearm_required = status.safety.rearm_required;
   out->tracking_on = status.tracking;
+  out->arm_moving = status.arm_moving;
   out->speed_fraction = status.speed_scale;
   out->harvest_gesture = harvest_gesture;
   out->last_command_seq = last_command_seq;

@@ -6,7 +6,8 @@ handpick_test(gesture_detector_test LABEL unit SOURCES gesture_detector_test.cc 
 handpick_test(hand_pipeline_test LABEL unit SOURCES hand_pipeline_test.cc DEPS handpick_hand)
 handpick_test(hand_speed_gate_filter_test LABEL unit SOURCES speed_gate_filter_test.cc DEPS handpick_hand)
 # Its own binary: it replaces the global operator new to count allocations.
-handpick_test(hand_pipeline_alloc_test LABEL unit SOURCES hand_pipeline_alloc_test.cc DEPS handpick_hand)
+handpick_test(hand_pipeline_alloc_test LABEL unit SOURCES hand_pipeline_alloc_test.cc
+  DEPS handpick_hand handpick_test_allocation_counter)
 handpick_benchmark(hand_pipeline_bench
   SOURCES hand_pipeline_bench.cc
   DEPS handpick_hand benchmark::benchmark

@@ -2,6 +2,8 @@
 // Process() calls after warm-up, over hands, taps, losses and refused frames.
 #include <gtest/gtest.h>
 
+#include "tests/support/allocation_counter.h"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -10,18 +12,6 @@
 
 #include "shared/hand/hand_pipeline.h"
 #include "tests/hand/synthetic_hand.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handpick::hand {
 namespace {
@@ -54,14 +44,14 @@ TEST(HandPipelineAllocationTest, ProcessDoesNotAllocateAfterWarmUp) {
   const std::vector<HandFrame> frames = Stream(11'000);
   HandPipelineOutput out;
   for (std::size_t i = 0; i < 1'000; ++i) pipeline.Process(frames[i], &out);
-  const long before = g_allocations.load();
+  const std::size_t before = handpick::testing::AllocationsOnThisThread();
   for (std::size_t i = 1'000; i < 11'000; ++i) pipeline.Process(frames[i], &out);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(handpick::testing::AllocationsOnThisThread() - before, 0u);
   // The stream did exercise the paths that matter.
   EXPECT_GT(out.counters.skipped_frames, 50u);
   EXPECT_GT(out.counters.error_frames, 10u);
   EXPECT_GT(out.counters.hand_losses, 10u);
-  EXPECT_GT(g_allocations.load(), 0) << "the counting operator new is in use";
+  EXPECT_GT(handpick::testing::AllocationsOnThisThread(), 0u) << "the counting operator new is in use";
 }
 
 }  // namespace

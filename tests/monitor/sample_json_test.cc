@@ -35,7 +35,8 @@ TEST(SampleJson, TargetPoseHasEveryField) {
   s.clamped = false;
   s.hand_frame_id = 9001;
   const json j = ToJson(s);
-  EXPECT_EQ(KeysOf(j), (std::set<std::string>{"robot_id", "wire_version", "seq", "source_time_us",
+  EXPECT_EQ(KeysOf(j), (std::set<std::string>{"robot_id", "wire_version", "session_id", "seq",
+                                              "source_time_us",
                                               "capture_time_us", "send_time_us", "position_m",
                                               "approach_pitch_rad", "wrist_twist_rad",
                                               "hand_present", "clamped", "hand_frame_id"}));
@@ -155,6 +156,7 @@ TEST(SampleJson, RobotStatusListsOnlyTheValidSelfCheckItems) {
                                               "operator_link",
                                               "estop_latched",
                                               "tracking_on",
+                                              "arm_moving",
                                               "speed_fraction",
                                               "harvest_gesture",
                                               "self_check",

@@ -23,6 +23,7 @@ class TargetValidatorTest : public ::testing::Test {
     TargetSample s;
     s.robot_id = "arm1";
     s.wire_version = kWire;
+    s.session_id = 1;
     s.sequence = seq;
     s.source_time_us = t_us == 0 ? static_cast<std::int64_t>(seq) * 10'000 : t_us;
     s.position_m = {0.0, 0.34, 0.09};
@@ -112,10 +113,14 @@ TEST_F(TargetValidatorTest, NoHandAdvancesTheSequenceWithoutATarget) {
   EXPECT_EQ(validator_.Check(Good(1)), TargetVerdict::kDuplicate);
 }
 
-TEST_F(TargetValidatorTest, NewSessionAcceptsLowSequencesAgain) {
-  ASSERT_EQ(validator_.Check(Good(100)), TargetVerdict::kAccept);
-  validator_.ResetSession();
-  EXPECT_EQ(validator_.Check(Good(1)), TargetVerdict::kAccept);
+TEST_F(TargetValidatorTest, ARestartedStationStartsANewSequence) {
+  ASSERT_EQ(validator_.Check(Good(100, 50'000'000)), TargetVerdict::kAccept);
+  TargetSample restarted = Good(1, 10'000);  // a new station: seq and source clock from the start
+  restarted.session_id = 2;
+  EXPECT_EQ(validator_.Check(restarted), TargetVerdict::kAccept);
+  TargetSample old_station = Good(101, 50'010'000);
+  old_station.session_id = 1;
+  EXPECT_EQ(validator_.Check(old_station), TargetVerdict::kOldSession);
 }
 
 TEST(TargetVerdictNames, EveryVerdictHasText) {

@@ -1,0 +1,40 @@
+# System tests: robot_server, operator_station, handpick-monitor and handpick-virtual-bus as
+# real processes over real Cyclone DDS on loopback (a domain per test case), and the
+# end-to-end latency benchmark (hand frame captured -> goal written to the servo bus).
+set(HANDPICK_SYSTEM_PROGRAMS robot_server operator_station handpick-monitor handpick-virtual-bus
+    system_target_injector)
+
+handpick_library(handpick_system_test_support
+  SOURCES robot_observer.cc motion_checks.cc system_launch.cc target_injector.cc
+  DEPS handpick_dds_test_support handpick_config nlohmann_json::nlohmann_json)
+target_compile_definitions(handpick_system_test_support PRIVATE
+  HANDPICK_ROBOT_SERVER_PROGRAM="$<TARGET_FILE:robot_server>"
+  HANDPICK_OPERATOR_STATION_PROGRAM="$<TARGET_FILE:operator_station>"
+  HANDPICK_MONITOR_PROGRAM="$<TARGET_FILE:handpick-monitor>"
+  HANDPICK_VIRTUAL_BUS_PROGRAM="$<TARGET_FILE:handpick-virtual-bus>"
+  HANDPICK_TARGET_INJECTOR_PROGRAM="$<TARGET_FILE:system_target_injector>")
+
+add_executable(system_target_injector target_injector_main.cc)
+target_include_directories(system_target_injector PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(system_target_injector PRIVATE ${HANDPICK_WARNINGS})
+target_link_libraries(system_target_injector PRIVATE handpick_system_test_support CLI11::CLI11)
+
+handpick_test(system_session_test LABEL integration TIMEOUT 400
+  SOURCES system_session_test.cc
+  DEPS handpick_system_test_support)
+add_dependencies(system_session_test ${HANDPICK_SYSTEM_PROGRAMS})
+
+handpick_test(system_safety_test LABEL integration TIMEOUT 400
+  SOURCES system_safety_test.cc
+  DEPS handpick_system_test_support)
+add_dependencies(system_safety_test ${HANDPICK_SYSTEM_PROGRAMS})
+
+# End-to-end latency at 120 frames/s against the bare DDS floor measured in the same run.
+handpick_benchmark(handpick_system_latency
+  SOURCES system_latency_bench.cc
+  DEPS handpick_system_test_support CLI11::CLI11 fmt::fmt
+  SMOKE_ARGS --seconds 4 --floor-seconds 1)
+target_compile_definitions(handpick_system_latency PRIVATE
+  HANDPICK_LATENCY_FLOOR_PROGRAM="$<TARGET_FILE:handpick_dds_latency_floor>"
+  HANDPICK_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
+add_dependencies(handpick_system_latency ${HANDPICK_SYSTEM_PROGRAMS} handpick_dds_latency_floor)

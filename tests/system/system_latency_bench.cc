@@ -1,0 +1,170 @@
+// End-to-end latency of the running system: a hand frame captured by the station's source ->
+// the goal written to the servo bus by robot_server, across the two real processes over DDS
+// on loopback, with the scripted operator at 120 frames/s (no picks, so the arm tracks the
+// whole time). In the same run, the floor: the bare TargetPose writer -> reader pair
+// (handpick_dds_latency_floor, target QoS). Prints a table, or --json.
+//   handpick_system_latency [--seconds 30] [--rate 120] [--floor-seconds 10]
+//                           [--hardware sim|virtual-bus] [--json]
+#include <fmt/format.h>
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+
+#include "tests/dds/dds_test_env.h"
+#include "tests/system/system_launch.h"
+
+namespace {
+
+using namespace handpick;
+using namespace handpick::system_testing;
+using namespace std::chrono_literals;
+using nlohmann::json;
+
+struct BenchOptions {
+  double seconds = 30;  // of tracking at the frame rate
+  double rate_hz = 120;
+  double floor_seconds = 10;
+  std::string hardware = "sim";
+  bool json = false;
+};
+
+// The targets of the issue, on loopback, and the seed's figure for comparison.
+constexpr double kTargetP50Ms = 0.5;
+constexpr double kTargetP99Ms = 2.0;
+constexpr double kTargetAddedP50Ms = 0.3;
+constexpr double kSeedMeanMs = 74.4;
+// Auto-start (robot seen, ready pose reached, tracking on) before the hand starts, seconds.
+constexpr double kAutoStartAllowanceS = 10;
+
+struct Latency {
+  double p50_ms = 0, p99_ms = 0, max_ms = 0;
+  std::size_t samples = 0;
+};
+
+std::string OperatorConfig(const BenchOptions& o) {
+  return fmt::format(
+      "hand {{ source {{ scripted {{ frame_rate_hz: {} hand_loss_probability: 0 }} }}\n"
+      "       gestures {{ harvest_gesture: PINCH }} }}\n",
+      o.rate_hz);
+}
+
+// Runs robot_server + operator_station; the station's JSON summary.
+json RunPipeline(const BenchOptions& o, std::uint32_t domain) {
+  std::vector<std::string> robot_args;
+  std::unique_ptr<ChildProcess> bus;
+  if (o.hardware == "virtual-bus") {
+    const auto link = TestDirectory() / "bench-dxl-link";
+    bus = StartVirtualBus(link);
+    robot_args = {"--hardware", "dynamixel:" + link.string()};
+  }
+  auto robot = StartRobot(domain, "bench-arm", robot_args);
+  const std::string config = WriteTestFile("operator-bench.pbtxt", OperatorConfig(o)).string();
+  const int fruits = std::min(1000, static_cast<int>(o.seconds) + 5);  // more than it can visit
+  auto station =
+      StartStation(domain, "bench-arm",
+                   {"--config", config, "--fruits", std::to_string(fruits), "--auto-start",
+                    "--json", "--duration", fmt::format("{}", o.seconds + kAutoStartAllowanceS)});
+  const auto summary =
+      ReadJsonLine(*station, std::chrono::seconds(static_cast<int>(o.seconds) + 120));
+  station->WaitForExit(10s);
+  Stop(*robot, 15s);
+  if (bus) Stop(*bus, 10s);
+  if (!summary) throw std::runtime_error("operator_station printed no session summary");
+  return *summary;
+}
+
+json RunFloor(const BenchOptions& o, std::uint32_t domain) {
+  ChildProcess floor(HANDPICK_LATENCY_FLOOR_PROGRAM,
+                     WithDds({"--rate", fmt::format("{}", o.rate_hz), "--seconds",
+                              fmt::format("{}", o.floor_seconds), "--json"},
+                             domain));
+  while (floor.ReadLine(std::chrono::seconds(static_cast<int>(o.floor_seconds) + 120))) {
+  }
+  if (floor.WaitForExit(10s) != 0) {
+    throw std::runtime_error("handpick_dds_latency_floor failed: " + floor.output());
+  }
+  return json::parse(floor.output());
+}
+
+Latency PipelineLatency(const json& summary) {
+  const json& l = summary.at("latency_ms");
+  return {l.at("p50"), l.at("p99"), l.at("max"), l.at("samples")};
+}
+
+Latency FloorLatency(const json& floor) {
+  const json& d = floor.at("dds_target_pose");
+  return {d.at("p50_us").get<double>() / 1000, d.at("p99_us").get<double>() / 1000,
+          d.at("max_us").get<double>() / 1000, d.at("received")};
+}
+
+json ToJson(const Latency& l) {
+  return {{"p50_ms", l.p50_ms}, {"p99_ms", l.p99_ms}, {"max_ms", l.max_ms}, {"samples", l.samples}};
+}
+
+void Report(const BenchOptions& o, const json& summary, const Latency& pipe, const Latency& floor) {
+  const double streamed_s = summary.at("frames").get<double>() / o.rate_hz;
+  const double added_p50 = pipe.p50_ms - floor.p50_ms;
+  const bool met = pipe.samples > 0 && pipe.p50_ms <= kTargetP50Ms && pipe.p99_ms <= kTargetP99Ms &&
+                   added_p50 <= kTargetAddedP50Ms;
+  if (o.json) {
+    const json report = {{"rate_hz", o.rate_hz},
+                         {"streamed_s", streamed_s},
+                         {"hardware", o.hardware},
+                         {"pipeline", ToJson(pipe)},
+                         {"dds_floor", ToJson(floor)},
+                         {"added_p50_ms", added_p50},
+                         {"added_p99_ms", pipe.p99_ms - floor.p99_ms},
+                         {"targets_met", met},
+                         {"seed_mean_ms", kSeedMeanMs},
+                         {"station_summary", summary}};
+    std::printf("%s\n", report.dump().c_str());
+    return;
+  }
+  std::printf("end-to-end latency, hand frame captured -> goal on the servo bus (%s)\n",
+              o.hardware.c_str());
+  std::printf("%.0f frames/s streamed for %.1f s; floor %.1f s\n", o.rate_hz, streamed_s,
+              o.floor_seconds);
+  std::printf("%-28s %8s %9s %9s %9s\n", "", "samples", "p50 ms", "p99 ms", "max ms");
+  auto row = [](const char* name, const Latency& l) {
+    std::printf("%-28s %8zu %9.3f %9.3f %9.3f\n", name, l.samples, l.p50_ms, l.p99_ms, l.max_ms);
+  };
+  row("system (station summary)", pipe);
+  row("dds floor (TargetPose)", floor);
+  std::printf("%-28s %8s %+9.3f %+9.3f %+9.3f\n", "system - floor", "", added_p50,
+              pipe.p99_ms - floor.p99_ms, pipe.max_ms - floor.max_ms);
+  std::printf(
+      "targets p50 <= %.1f ms, p99 <= %.1f ms, added p50 <= %.1f ms: %s "
+      "(seed stop-and-wait mean: %.1f ms)\n",
+      kTargetP50Ms, kTargetP99Ms, kTargetAddedP50Ms, met ? "met" : "NOT met", kSeedMeanMs);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"handpick end-to-end latency over the two real processes",
+               "handpick_system_latency"};
+  BenchOptions o;
+  app.add_option("--seconds", o.seconds, "Tracking time at the frame rate")
+      ->check(CLI::Range(1.0, 3600.0));
+  app.add_option("--rate", o.rate_hz, "Scripted hand frame rate, frames/s")
+      ->check(CLI::Range(10.0, 1000.0));
+  app.add_option("--floor-seconds", o.floor_seconds, "Length of the DDS floor run")
+      ->check(CLI::Range(0.5, 3600.0));
+  app.add_option("--hardware", o.hardware, "Servo bus of robot_server")
+      ->check(CLI::IsMember({"sim", "virtual-bus"}));
+  app.add_flag("--json", o.json, "Print the report as one JSON line");
+  CLI11_PARSE(app, argc, argv);
+  setenv("HANDPICK_SOURCE_DIR", HANDPICK_SOURCE_DIR_DEFAULT, 0);  // the loopback profile
+  try {
+    const json summary = RunPipeline(o, handpick::testing::TestDomain(0));
+    const json floor = RunFloor(o, handpick::testing::TestDomain(1));
+    const Latency pipe = PipelineLatency(summary);
+    Report(o, summary, pipe, FloorLatency(floor));
+    return pipe.samples > 0 ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "handpick_system_latency: %s\n", e.what());
+    return 1;
+  }
+}
