@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "operator_station/monitor/status_board.h"
+#include "operator_station/monitor/wire_enum_names.h"
 #include "operator_station/sources/hand_source_factory.h"
 #include "operator_station/sources/scripted_operator.h"
 #include "shared/app/program.h"
@@ -32,32 +34,6 @@ dds::ReaderOptions RobotOnly(const std::string& robot_id, std::size_t depth = 16
   options.robot_id = robot_id;
   options.max_samples_per_take = depth;
   return options;
-}
-
-const char* ModeName(handpick_RobotMode mode) {
-  switch (mode) {
-    case handpick_MODE_IDLE: return "idle";
-    case handpick_MODE_ZERO: return "zero";
-    case handpick_MODE_PICKING_READY: return "picking-ready";
-    case handpick_MODE_DROP: return "drop";
-    case handpick_MODE_HARVESTING: return "HARVESTING";
-    case handpick_MODE_SAFE_STOP: return "SAFE-STOP";
-    case handpick_MODE_EMERGENCY_STOP: return "E-STOP";
-  }
-  return "?";
-}
-
-const char* PhaseName(handpick_HarvestPhase phase) {
-  constexpr const char* names[] = {"-", "grip", "cut", "twist", "retreat", "to-basket", "release",
-                                   "return"};
-  const auto index = static_cast<std::size_t>(phase);
-  return index < std::size(names) ? names[index] : "?";
-}
-
-const char* LinkName(handpick_LinkState link) {
-  constexpr const char* names[] = {"never", "ok", "LOST", "TIMED-OUT"};
-  const auto index = static_cast<std::size_t>(link);
-  return index < std::size(names) ? names[index] : "?";
 }
 
 }  // namespace
@@ -365,14 +341,17 @@ void StationNode::ShowStatus(bool final_line) {
     target = last_target_m_;
   }
   const stats::Summary latency = latency_ms_.Summarize();
+  const std::string mode =
+      robot_seen_ ? monitor::DisplayName(monitor::RobotModeName(robot_status_.mode)) : "not seen";
+  const std::string phase = monitor::DisplayName(monitor::HarvestPhaseName(robot_status_.harvest_phase));
+  const std::string link = monitor::DisplayName(monitor::LinkStateName(robot_status_.operator_link));
   char line[320];
   std::snprintf(line, sizeof line,
                 "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s | "
                 "picked %u | latency p50 %.2f ms p99 %.2f ms",
                 source_state.c_str(), hand ? "yes" : "no", target.x(), target.y(), target.z(),
-                robot_seen_ ? ModeName(robot_status_.mode) : "not seen",
-                robot_status_.estop_latched ? " E-STOP" : "", PhaseName(robot_status_.harvest_phase),
-                robot_status_.tracking_on ? "tracking" : "-", LinkName(robot_status_.operator_link),
+                mode.c_str(), robot_status_.estop_latched ? " E-STOP" : "", phase.c_str(),
+                robot_status_.tracking_on ? "tracking" : "-", link.c_str(),
                 robot_status_.fruit_count, latency.p50, latency.p99);
   if (options_.interactive && !final_line) {
     std::fprintf(stderr, "\r%s\033[K", line);

@@ -13,6 +13,8 @@ using kinematics::DegToRad;
 
 // Below this setpoint speed on every joint the arm counts as standing still.
 constexpr double kMovingRadPerS = 1e-3;
+// A pick asked for while the arm still moves toward the hand waits this long for it to arrive.
+constexpr std::int64_t kPickArrivalWaitUs = 3'000'000;
 
 JointVector PoseToJoints(const config::JointPoseDeg& pose) {
   return JointVector(DegToRad(pose.waist()), DegToRad(pose.shoulder()), DegToRad(pose.elbow()),
@@ -153,6 +155,7 @@ CommandResult RobotController::Refuse(CommandKind kind, std::string_view reason,
 
 CommandResult RobotController::SetMode(RobotMode mode, std::int64_t) {
   status_.mode = mode;
+  pick_requested_until_us_ = 0;
   status_.tracking = false;
   status_.has_target = false;
   return {true, {}};
@@ -201,7 +204,7 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
       status_.tracking = false;
       status_.has_target = false;
       return {true, {}};
-    case CommandKind::kPick: return StartPick(now_us);
+    case CommandKind::kPick: return RequestPick(now_us);
     case CommandKind::kSetSpeed:
       if (!(value > 0 && value <= 1)) return Refuse(kind, "speed must be in (0, 1]", now_us);
       status_.speed_scale = value;
@@ -218,13 +221,40 @@ CommandResult RobotController::OnHarvestGesture(std::int64_t now_us) {
   return OnCommand(CommandKind::kPick, 0, now_us);
 }
 
-CommandResult RobotController::StartPick(std::int64_t now_us) {
-  if (status_.mode != RobotMode::kPickingReady) {
-    return Refuse(CommandKind::kPick, "picking needs picking-ready mode", now_us);
-  }
+std::string_view RobotController::PickBlocker(std::int64_t now_us) {
+  if (status_.mode != RobotMode::kPickingReady) return "picking needs picking-ready mode";
   const SafetyDecision safety = safety_.Evaluate(now_us);
   if (safety.link != LinkState::kOk || safety.rearm_required) {
-    return Refuse(CommandKind::kPick, "the operator link was lost; re-arm first", now_us);
+    return "the operator link was lost; re-arm first";
+  }
+  return {};
+}
+
+// The gripper must be at the fruit the operator chose, so a pick asked for while the arm still
+// catches up with the hand starts when it arrives.
+CommandResult RobotController::RequestPick(std::int64_t now_us) {
+  if (const std::string_view blocker = PickBlocker(now_us); !blocker.empty()) {
+    return Refuse(CommandKind::kPick, blocker, now_us);
+  }
+  pick_requested_until_us_ = now_us + kPickArrivalWaitUs;
+  return {true, {}};
+}
+
+void RobotController::StartRequestedPick(std::int64_t now_us) {
+  if (limiter_.velocity().cwiseAbs().maxCoeff() > kMovingRadPerS) {
+    if (now_us <= pick_requested_until_us_) return;
+    pick_requested_until_us_ = 0;
+    Refuse(CommandKind::kPick, "the arm did not come to rest at the hand's target; tap again",
+           now_us);
+    return;
+  }
+  pick_requested_until_us_ = 0;
+  StartPick(now_us);
+}
+
+CommandResult RobotController::StartPick(std::int64_t now_us) {
+  if (const std::string_view blocker = PickBlocker(now_us); !blocker.empty()) {
+    return Refuse(CommandKind::kPick, blocker, now_us);
   }
   PickPlan plan;
   plan.start = limiter_.position();
@@ -259,6 +289,7 @@ void RobotController::StopArm(RobotMode mode, FaultCode code, int joint, std::st
     EndPick(sequencer_.Abort(AbortReasonFor(mode), limiter_.position(), now_us), now_us);
   }
   status_.mode = mode;
+  pick_requested_until_us_ = 0;
   status_.tracking = false;
   status_.has_target = false;
   status_.last_fault = code;
@@ -393,6 +424,7 @@ const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
     } else {
       limiter_.Brake(dt_s);
     }
+    if (pick_requested_until_us_ != 0) StartRequestedPick(now_us);
     // Stopped modes keep the gripper as it is (a held fruit is not dropped); the cutter is off.
     const bool stopped =
         status_.mode == RobotMode::kEmergencyStop || status_.mode == RobotMode::kSafeStop;

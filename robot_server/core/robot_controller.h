@@ -88,7 +88,8 @@ class RobotController {
   // Takes in one target; an accepted one becomes the tracking goal when tracking may follow.
   TargetVerdict OnTarget(const TargetSample& sample, std::int64_t now_us);
   CommandResult OnCommand(CommandKind kind, double value, std::int64_t now_us);
-  // The harvest gesture arrived: the same as a pick command.
+  // The harvest gesture arrived: the same as a pick command. A pick starts once the arm has
+  // come to rest at the hand's target (within 3 s), so it cuts where the operator pointed.
   CommandResult OnHarvestGesture(std::int64_t now_us);
   // Servo feedback of this cycle: stops the arm on faults, feeds the self-check.
   void OnFeedback(const hardware::JointFeedbacks& feedback, std::int64_t now_us);
@@ -107,6 +108,10 @@ class RobotController {
   JointVector CheckedPose(const config::JointPoseDeg& pose, const char* field_prefix) const;
   CommandResult Refuse(CommandKind kind, std::string_view reason, std::int64_t now_us);
   CommandResult SetMode(RobotMode mode, std::int64_t now_us);
+  // Why a pick cannot start now, or empty.
+  std::string_view PickBlocker(std::int64_t now_us);
+  CommandResult RequestPick(std::int64_t now_us);
+  void StartRequestedPick(std::int64_t now_us);
   CommandResult StartPick(std::int64_t now_us);
   void StopArm(RobotMode mode, FaultCode code, int joint, std::string_view what, std::int64_t now_us);
   void FollowLinkChanges(const SafetyDecision& decision, std::int64_t now_us);
@@ -135,6 +140,7 @@ class RobotController {
   double max_tracking_error_rad_ = 0;
   LinkState previous_link_ = LinkState::kNever;
   std::uint32_t pick_number_ = 0;
+  std::int64_t pick_requested_until_us_ = 0;  // a pick waits for the arm until then; 0 = none
   ControllerStatus status_;
   ControlOutput output_;
 };

@@ -168,6 +168,7 @@ TEST_F(RobotControllerTest, HarvestGesturePicksAndReturnsWhereTrackingLeftOff) {
   Run(3.0, &fruit_);
   const JointVector start = last_.setpoint;
   ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  Run(kTickS, &fruit_);
   EXPECT_EQ(controller_->status().mode, RobotMode::kPicking);
   bool cutter_ran = false;
   for (int i = 0; i < 3000 && controller_->status().mode == RobotMode::kPicking; ++i) {
@@ -181,10 +182,40 @@ TEST_F(RobotControllerTest, HarvestGesturePicksAndReturnsWhereTrackingLeftOff) {
   EXPECT_GT(controller_->status().last_pick_duration_s, 1.0);
 }
 
+TEST_F(RobotControllerTest, APickAskedForWhileMovingStartsAtTheHandsTarget) {
+  TrackingOn(fruit_);
+  const Eigen::Vector3d far_fruit(-0.15, 0.30, 0.20);
+  Run(0.1, &far_fruit);  // the arm is on its way
+  ASSERT_GT(last_.speed_rad_s.maxCoeff(), 0.01);
+  ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  while (controller_->status().mode != RobotMode::kPicking && now_ < 10'000'000) {
+    Run(kTickS, &far_fruit);
+  }
+  ASSERT_EQ(controller_->status().mode, RobotMode::kPicking);
+  EXPECT_LT((Gripper() - far_fruit).norm(), 1e-6) << "the pick started short of the fruit";
+}
+
+TEST_F(RobotControllerTest, APickWhoseArmNeverSettlesIsRefused) {
+  TrackingOn(fruit_);
+  // The hand keeps sweeping, so the arm never comes to rest.
+  const auto sweep = [this](int i) {
+    const Eigen::Vector3d moving(0.1 * std::sin(i * 0.05), 0.34, 0.09);
+    Run(kTickS, &moving);
+  };
+  for (int i = 0; i < 20; ++i) sweep(i);
+  ASSERT_GT(last_.speed_rad_s.maxCoeff(), 0.01);
+  ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  Events();
+  for (int i = 20; i < 420; ++i) sweep(i);
+  EXPECT_NE(controller_->status().mode, RobotMode::kPicking);
+  EXPECT_TRUE(HasEvent(Events(), FaultCode::kCommandRefused));
+}
+
 TEST_F(RobotControllerTest, CommandsOtherThanEStopAreRefusedDuringAPick) {
   TrackingOn(fruit_);
   Run(3.0, &fruit_);
   ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  Run(kTickS, &fruit_);
   EXPECT_FALSE(controller_->OnCommand(CommandKind::kZeroMode, 0, now_).applied);
   EXPECT_FALSE(controller_->OnCommand(CommandKind::kTrackingOff, 0, now_).applied);
   EXPECT_TRUE(controller_->OnCommand(CommandKind::kEmergencyStop, 0, now_).applied);
@@ -195,6 +226,7 @@ TEST_F(RobotControllerTest, EmergencyStopAbortsThePickAndLatchesUntilReset) {
   Run(3.0, &fruit_);
   ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
   Run(0.6, &fruit_);  // into the cut
+  ASSERT_EQ(controller_->status().phase, HarvestPhase::kCut);
   ASSERT_TRUE(controller_->OnCommand(CommandKind::kEmergencyStop, 0, now_).applied);
   Run(0.5, &fruit_);
   EXPECT_EQ(controller_->status().mode, RobotMode::kEmergencyStop);
