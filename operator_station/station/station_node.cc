@@ -246,8 +246,11 @@ void StationNode::PollRobot() {
       if (state.applied_target_seq != 0 && state.applied_target_seq != last_latency_seq_ &&
           state.applied_target_capture_time_us > 0) {
         last_latency_seq_ = state.applied_target_seq;
-        latency_ms_.Add(static_cast<double>(state.goal_write_time_us -
-                                            state.applied_target_capture_time_us) / 1000.0);
+        const double latency_ms = static_cast<double>(state.goal_write_time_us -
+                                                      state.applied_target_capture_time_us) /
+                                  1000.0;
+        latency_ms_.Add(latency_ms);
+        recent_latency_ms_.Add(latency_ms);
       }
     }
   }
@@ -340,7 +343,7 @@ void StationNode::ShowStatus(bool final_line) {
     hand = hand_present_;
     target = last_target_m_;
   }
-  const stats::Summary latency = latency_ms_.Summarize();
+  const stats::Summary latency = recent_latency_ms_.Summarize();
   const std::string mode =
       robot_seen_ ? monitor::DisplayName(monitor::RobotModeName(robot_status_.mode)) : "not seen";
   const std::string phase = monitor::DisplayName(monitor::HarvestPhaseName(robot_status_.harvest_phase));
@@ -348,7 +351,7 @@ void StationNode::ShowStatus(bool final_line) {
   char line[320];
   std::snprintf(line, sizeof line,
                 "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s | "
-                "picked %u | latency p50 %.2f ms p99 %.2f ms",
+                "picked %u | latency (last 512) p50 %.2f ms p99 %.2f ms",
                 source_state.c_str(), hand ? "yes" : "no", target.x(), target.y(), target.z(),
                 mode.c_str(), robot_status_.estop_latched ? " E-STOP" : "", phase.c_str(),
                 robot_status_.tracking_on ? "tracking" : "-", link.c_str(),

@@ -125,7 +125,8 @@ class StationNode {
   bool joint_state_seen_ = false;
   std::uint64_t ready_command_seq_ = 0;
   std::uint64_t last_latency_seq_ = 0;
-  stats::SampleStats latency_ms_{1 << 18};
+  stats::SampleStats latency_ms_{1 << 18};       // the whole session, for the summary
+  stats::RecentSamples recent_latency_ms_{512};  // the status line
   stats::SampleStats pick_s_{4096};
   std::uint32_t picks_completed_ = 0;
   std::uint32_t picks_aborted_ = 0;

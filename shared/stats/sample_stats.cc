@@ -29,11 +29,12 @@ double Percentile(const std::vector<double>& sorted, double p) {
   return sorted[index];
 }
 
-Summary SampleStats::Summarize() const {
+namespace {
+
+Summary SummarizeCopy(std::vector<double> sorted) {
   Summary s;
-  s.count = values_.size();
-  if (values_.empty()) return s;
-  std::vector<double> sorted = values_;
+  s.count = sorted.size();
+  if (sorted.empty()) return s;
   std::sort(sorted.begin(), sorted.end());
   s.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(s.count);
   s.p50 = Percentile(sorted, 50);
@@ -42,6 +43,23 @@ Summary SampleStats::Summarize() const {
   s.max = sorted.back();
   s.min = sorted.front();
   return s;
+}
+
+}  // namespace
+
+Summary SampleStats::Summarize() const { return SummarizeCopy(values_); }
+
+RecentSamples::RecentSamples(std::size_t capacity) : ring_(std::max<std::size_t>(capacity, 1)) {}
+
+void RecentSamples::Add(double value) {
+  if (!std::isfinite(value)) return;
+  ring_[next_] = value;
+  next_ = (next_ + 1) % ring_.size();
+  size_ = std::min(size_ + 1, ring_.size());
+}
+
+Summary RecentSamples::Summarize() const {
+  return SummarizeCopy(std::vector<double>(ring_.begin(), ring_.begin() + static_cast<long>(size_)));
 }
 
 }  // namespace handpick::stats

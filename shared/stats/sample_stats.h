@@ -40,4 +40,19 @@ class SampleStats {
 // The nearest-rank percentile `p` (0–100) of sorted `values`; 0 when empty.
 double Percentile(const std::vector<double>& sorted, double p);
 
+// The last `capacity` samples only, for live displays: summarising costs the window, not the
+// whole session. Storage is reserved at construction.
+class RecentSamples {
+ public:
+  explicit RecentSamples(std::size_t capacity = 512);
+
+  void Add(double value);
+  Summary Summarize() const;
+
+ private:
+  std::vector<double> ring_;
+  std::size_t next_ = 0;
+  std::size_t size_ = 0;
+};
+
 }  // namespace handpick::stats

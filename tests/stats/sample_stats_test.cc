@@ -41,5 +41,23 @@ TEST(SampleStats, SamplesBeyondCapacityAreCountedNotKept) {
   EXPECT_EQ(stats.dropped(), 3u);
 }
 
+TEST(RecentSamples, SummarizesOnlyTheLastWindow) {
+  RecentSamples recent(10);
+  for (int i = 1; i <= 100; ++i) recent.Add(i);
+  const Summary s = recent.Summarize();
+  EXPECT_EQ(s.count, 10u);
+  EXPECT_DOUBLE_EQ(s.min, 91);
+  EXPECT_DOUBLE_EQ(s.max, 100);
+  EXPECT_DOUBLE_EQ(s.p50, 95);
+}
+
+TEST(RecentSamples, PartlyFilledWindowUsesWhatItHas) {
+  RecentSamples recent(10);
+  recent.Add(3);
+  recent.Add(1);
+  EXPECT_EQ(recent.Summarize().count, 2u);
+  EXPECT_DOUBLE_EQ(recent.Summarize().max, 3);
+}
+
 }  // namespace
 }  // namespace handpick::stats

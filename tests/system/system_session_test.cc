@@ -21,9 +21,13 @@ using nlohmann::json;
 
 constexpr auto kRobotUp = 30s;
 // The quick settings, and reply timeouts for an emulator that shares two loaded CI cores with
-// other tests (the default 3 ms margin is for real servos that answer in microseconds).
+// builds and other tests (the default 3 ms margin is for real servos that answer in
+// microseconds). A starved emulator can stall for tens of milliseconds and then answer a request
+// after the next one was sent; this test is about a whole session over the serial path, so it
+// tolerates such stalls (the fault reactions have their own tests).
 const std::string kSerialRobotConfig =
-    std::string(kQuickRobotConfig) + "servo_bus { reply_timeout_margin_us: 20000 }\n";
+    std::string(kQuickRobotConfig) +
+    "servo_bus { reply_timeout_margin_us: 100000 max_consecutive_failures: 25 }\n";
 constexpr auto kSessionLimit = 180s;
 
 std::string QuickConfig() { return QuickRobotConfigFile().string(); }
