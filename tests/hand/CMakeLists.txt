@@ -12,3 +12,5 @@ handpick_benchmark(hand_pipeline_bench
   SOURCES hand_pipeline_bench.cc
   DEPS handpick_hand benchmark::benchmark
   SMOKE_ARGS --benchmark_min_time=0.01)
+handpick_test(hand_mapping_reachability_test LABEL unit SOURCES mapping_reachability_test.cc
+  DEPS handpick_hand handpick_kinematics)
