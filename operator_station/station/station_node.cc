@@ -29,13 +29,6 @@ constexpr std::int64_t kSecondUs = 1'000'000;
 // How long the robot must be idle after the source ended before the session counts as done.
 constexpr std::int64_t kDoneQuietUs = 2 * kSecondUs;
 
-dds::ReaderOptions RobotOnly(const std::string& robot_id, std::size_t depth = 16) {
-  dds::ReaderOptions options;
-  options.robot_id = robot_id;
-  options.max_samples_per_take = depth;
-  return options;
-}
-
 }  // namespace
 
 std::string SessionSummary::ToJson() const {
@@ -81,10 +74,10 @@ StationNode::StationNode(StationOptions options)
       gesture_writer_(participant_),
       command_writer_(participant_),
       hand_writer_(participant_),
-      status_reader_(participant_, RobotOnly(options_.config.robot_id(), 4)),
-      joint_reader_(participant_, RobotOnly(options_.config.robot_id(), 64)),
-      harvest_reader_(participant_, RobotOnly(options_.config.robot_id())),
-      fault_reader_(participant_, RobotOnly(options_.config.robot_id())),
+      status_reader_(participant_, {.robot_id = options_.config.robot_id(), .max_samples_per_take = 4}),
+      joint_reader_(participant_, {.robot_id = options_.config.robot_id(), .max_samples_per_take = 64}),
+      harvest_reader_(participant_, {.robot_id = options_.config.robot_id()}),
+      fault_reader_(participant_, {.robot_id = options_.config.robot_id()}),
       source_(sources::MakeHandSource(options_.config.hand())),
       pipeline_(options_.config.hand()) {
   session_id_ = static_cast<std::uint64_t>(dds::WallClockMicros());

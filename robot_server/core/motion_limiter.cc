@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace handpick::robot {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using kinematics::DegToRad;
 
 JointLimit LimitFromConfig(const config::JointMotionLimits& joint) {
-  return {joint.max_speed_deg_s() * kDegToRad, joint.max_accel_deg_s2() * kDegToRad};
+  return {DegToRad(joint.max_speed_deg_s()), DegToRad(joint.max_accel_deg_s2())};
 }
 
 }  // namespace

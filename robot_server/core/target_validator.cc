@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "shared/kinematics/joint_vector.h"
 
 namespace handpick::robot {
 
@@ -38,8 +39,8 @@ TargetValidator::TargetValidator(std::string robot_id, std::uint32_t wire_versio
 bool TargetValidator::InsideWorkspace(const Eigen::Vector3d& p) const {
   const double tol = workspace_.tolerance_m();
   const double radius = std::hypot(p.x(), p.y());
-  const double waist_deg = std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi;
-  const double waist_tol_deg = radius > 0 ? tol / radius * 180.0 / std::numbers::pi : 0;
+  const double waist_deg = kinematics::RadToDeg(std::atan2(p.y(), p.x()));
+  const double waist_tol_deg = radius > 0 ? kinematics::RadToDeg(tol / radius) : 0;
   return radius >= workspace_.min_radius_m() - tol && radius <= workspace_.max_radius_m() + tol &&
          p.z() >= workspace_.min_height_m() - tol && p.z() <= workspace_.max_height_m() + tol &&
          waist_deg >= workspace_.min_waist_deg() - waist_tol_deg &&

@@ -30,12 +30,6 @@ hardware::ToolClock::time_point ToolTime(std::int64_t now_us) {
   return hardware::ToolClock::time_point(std::chrono::microseconds(now_us));
 }
 
-dds::ReaderOptions RobotOnly(const std::string& robot_id) {
-  dds::ReaderOptions options;
-  options.robot_id = robot_id;
-  return options;
-}
-
 // What a change of makes the status worth publishing at once.
 bool StatusChanged(const handpick_RobotStatus& a, const handpick_RobotStatus& b) {
   return a.mode != b.mode || a.harvest_phase != b.harvest_phase ||
@@ -52,9 +46,9 @@ bool StatusChanged(const handpick_RobotStatus& a, const handpick_RobotStatus& b)
 RobotNode::RobotNode(const RobotNodeOptions& options)
     : options_(options),
       participant_(dds::MakeParticipant(options.dds)),
-      targets_(participant_, RobotOnly(options.config.robot_id())),
-      commands_(participant_, RobotOnly(options.config.robot_id())),
-      gestures_(participant_, RobotOnly(options.config.robot_id())),
+      targets_(participant_, {.robot_id = options.config.robot_id()}),
+      commands_(participant_, {.robot_id = options.config.robot_id()}),
+      gestures_(participant_, {.robot_id = options.config.robot_id()}),
       joint_state_writer_(participant_),
       status_writer_(participant_),
       harvest_writer_(participant_),

@@ -130,9 +130,8 @@ void FillJointState(const JointStateInputs& in, handpick_JointState* out) {
     s.error_flags = f.error_bits;
     s.stale = f.stale;
   }
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-  out->tools[0].goal_rad = in.output->tools.twist_deg * kDegToRad;
-  out->tools[1].goal_rad = in.output->tools.gripper_deg * kDegToRad;
+  out->tools[0].goal_rad = kinematics::DegToRad(in.output->tools.twist_deg);
+  out->tools[1].goal_rad = kinematics::DegToRad(in.output->tools.gripper_deg);
   out->cutter_on = in.output->tools.cutter_on;
   out->applied_target_seq = in.applied_target_seq;
   out->applied_target_capture_time_us = in.applied_target_capture_time_us;
