@@ -13,7 +13,14 @@ packages=(
   liborocos-kdl-dev
   libzstd-dev liblz4-dev libgpiod-dev
   iproute2 openssl procps
+  clang-14 libclang-rt-14-dev llvm-14
+  iptables libnetfilter-queue-dev tcpdump
+  chromium dpkg-dev file systemd
+  libboost1.81-dev libssl-dev
 )
+# Node.js and npm for the checks in tests/js; a machine that already has a newer Node.js
+# (with its own npm) keeps it.
+command -v npm >/dev/null || packages+=(nodejs npm)
 
 sudo_cmd=()
 if [[ $(id -u) != 0 ]]; then

@@ -1,6 +1,8 @@
-# Operator-side programs: the station, its hand sources, the monitoring tools.
-foreach(dir sources tools station monitor)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+# Operator-side programs: the station, its hand sources, the monitoring tools, recording,
+# the Foxglove bridge and the browser console. Every sub-folder with a CMakeLists.txt is built.
+file(GLOB station_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${station_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
