@@ -35,3 +35,4 @@ if(HANDPICK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(deploy/packaging/Packaging.cmake)  # Debian packages: cpack -G DEB

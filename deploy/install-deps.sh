@@ -12,6 +12,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   liborocos-kdl-dev
   libzstd-dev liblz4-dev libgpiod-dev
+  zstd lz4  # command-line tools: tests/js/mcap_validate.mjs decompresses MCAP chunks (Node 18)
   iproute2 openssl procps
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump

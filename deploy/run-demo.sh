@@ -53,8 +53,9 @@ if ((virtual_bus)); then
 fi
 
 echo "run-demo: robot_server (${hardware[*]}) on DDS domain $domain" >&2
+# The demo's arm is simulated afresh each run, so its pick journal lives with the run's files.
 build/robot_server/server/robot_server "${dds[@]}" "${hardware[@]}" --log-level warn \
-  2>"$work/robot.log" &
+  --state-dir "$work" 2>"$work/robot.log" &
 pids+=($!)
 build/operator_station/monitor/handpick-monitor status "${dds[@]}" >&2 2>/dev/null &
 pids+=($!)

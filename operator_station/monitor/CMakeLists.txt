@@ -23,6 +23,6 @@ handpick_library(handpick_monitor
     status_command.cc
     stop_signal.cc
   DEPS handpick_monitor_core handpick_dds handpick_app handpick_config handpick_logging
-       CLI11::CLI11)
+       CLI11::CLI11 handpick_foxglove handpick_recording handpick_console)
 
 handpick_program(handpick-monitor SOURCES main.cc DEPS handpick_monitor)

@@ -6,11 +6,15 @@
 #include <iostream>
 #include <optional>
 
+#include "operator_station/console/dashboard_command.h"
+#include "operator_station/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/echo_command.h"
+#include "operator_station/monitor/monitor_qos.h"
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
 #include "operator_station/monitor/stop_signal.h"
 #include "operator_station/monitor/topic_catalog.h"
+#include "operator_station/recording/recording_cli.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
@@ -29,6 +33,9 @@ struct MonitorFlags {
   EchoOptions echo;
   std::string echo_topic;
   StatsOptions stats;
+  recording::RecordingFlags recording;
+  foxglove_bridge::FoxgloveOptions foxglove;
+  console::DashboardOptions dashboard;
 };
 
 // The DDS flags on a subcommand, with --robot-id as a filter (default: every robot).
@@ -100,6 +107,24 @@ std::string RobotFilter(const CLI::App& command, const dds::DdsFlags& flags) {
   return command.count("--robot-id") > 0 ? flags.robot_id : std::string();
 }
 
+// `foxglove` on a new participant, with the monitor's passive reader QoS.
+int RunFoxgloveCommand(const CLI::App& command, MonitorFlags& flags) {
+  const dds::Participant participant = dds::MakeParticipant(flags.dds);
+  InstallStopSignals();
+  flags.foxglove.robot_id = RobotFilter(command, flags.dds);
+  flags.foxglove.stop_requested = StopRequested;
+  flags.foxglove.reader_qos = [](dds::Role role) { return MonitorReaderQos(role); };
+  return foxglove_bridge::RunFoxglove(participant, flags.foxglove, std::cout);
+}
+
+// `dashboard` (read-only console page) for one robot (--robot-id, default arm1).
+int RunDashboardCommand(const config::OperatorConfig& config, MonitorFlags& flags) {
+  const dds::Participant participant = dds::MakeParticipant(flags.dds);
+  InstallStopSignals();
+  flags.dashboard.robot_id = flags.dds.robot_id.empty() ? config.robot_id() : flags.dds.robot_id;
+  return console::RunDashboard(participant, flags.dashboard, config, StopRequested, std::cout);
+}
+
 // Runs the parsed subcommand on a new participant.
 int RunCommand(CLI::App* status, CLI::App* echo, CLI::App* stats, MonitorFlags& flags) {
   const dds::Participant participant = dds::MakeParticipant(flags.dds);
@@ -133,14 +158,28 @@ int RunMonitorProgram(int argc, char** argv) {
   CLI::App* status = AddStatusCommand(app, flags);
   CLI::App* echo = AddEchoCommand(app, flags);
   CLI::App* stats = AddStatsCommand(app, flags);
+  const recording::RecordingCommands recording_commands =
+      recording::AddRecordingCommands(app, flags.recording);
+  CLI::App* foxglove = foxglove_bridge::AddFoxgloveCommand(app, flags.foxglove);
+  AddMonitorDdsFlags(*foxglove, flags.dds);
+  CLI::App* dashboard = console::AddDashboardCommand(app, flags.dashboard);
+  AddMonitorDdsFlags(*dashboard, flags.dds);
   return app::RunProgram(app, argc, argv, flags.common, [&]() {
     const auto config = config::LoadOperatorConfig(flags.common.config_path());
     if (flags.common.print_config) return app::PrintConfig(config);
     if (app.get_subcommands().empty()) {
       std::cerr << app.help()
-                << "\nhandpick-monitor: a subcommand is required: status, echo or "
-                   "stats\n";
+                << "\nhandpick-monitor: a subcommand is required: status, echo, stats, record, "
+                   "replay, foxglove or dashboard\n";
       return static_cast<int>(app::kExitUsage);
+    }
+    if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, flags);
+    if (dashboard->parsed()) return RunDashboardCommand(config, flags);
+    if (recording_commands.parsed()) {
+      InstallStopSignals();
+      return recording::RunRecordingCommand(
+          recording_commands, flags.recording,
+          [](dds::Role role) { return MonitorReaderQos(role); }, StopRequested);
     }
     return RunCommand(status, echo, stats, flags);
   });

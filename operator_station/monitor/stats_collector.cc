@@ -37,6 +37,7 @@ void StatsCollector::Add(const handpick_HarvestEvent& event) {
       series.pick_duration_ms.Add(static_cast<double>(event.duration_us) / 1000.0);
       break;
     case handpick_OUTCOME_ABORTED:
+    case handpick_OUTCOME_INTERRUPTED:  // the robot restarted mid-pick: it did not finish either
       ++series.picks_aborted;
       break;
     case handpick_OUTCOME_TIMEOUT:

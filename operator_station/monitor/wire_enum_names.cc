@@ -24,7 +24,7 @@ constexpr std::array<std::string_view, 8> kHarvestPhases = {
     "PHASE_IDLE",    "PHASE_GRIP",           "PHASE_CUT",     "PHASE_TWIST",
     "PHASE_RETREAT", "PHASE_MOVE_TO_BASKET", "PHASE_RELEASE", "PHASE_RETURN"};
 
-constexpr std::array<std::string_view, 18> kFaultCodes = {"FAULT_NONE",
+constexpr std::array<std::string_view, 19> kFaultCodes = {"FAULT_NONE",
                                                           "FAULT_BAD_TARGET",
                                                           "FAULT_TARGET_UNREACHABLE",
                                                           "FAULT_OPERATOR_LINK_LOST",
@@ -41,7 +41,8 @@ constexpr std::array<std::string_view, 18> kFaultCodes = {"FAULT_NONE",
                                                           "FAULT_WIRE_VERSION_MISMATCH",
                                                           "FAULT_SELF_CHECK_FAILED",
                                                           "FAULT_CONFIGURATION",
-                                                          "FAULT_INTERNAL"};
+                                                          "FAULT_INTERNAL",
+                                                          "FAULT_PICK_INTERRUPTED"};
 
 constexpr std::array<std::string_view, 4> kFaultSeverities = {
     "SEVERITY_INFO", "SEVERITY_WARNING", "SEVERITY_ERROR", "SEVERITY_CRITICAL"};
@@ -58,19 +59,20 @@ constexpr std::array<std::string_view, 4> kLinkStates = {"LINK_NEVER", "LINK_OK"
 constexpr std::array<std::string_view, 4> kSelfCheckResults = {"CHECK_NOT_RUN", "CHECK_RUNNING",
                                                                "CHECK_PASSED", "CHECK_FAILED"};
 
-constexpr std::array<std::string_view, 4> kHarvestOutcomes = {
-    "OUTCOME_STARTED", "OUTCOME_COMPLETED", "OUTCOME_ABORTED", "OUTCOME_TIMEOUT"};
+constexpr std::array<std::string_view, 5> kHarvestOutcomes = {
+    "OUTCOME_STARTED", "OUTCOME_COMPLETED", "OUTCOME_ABORTED", "OUTCOME_TIMEOUT",
+    "OUTCOME_INTERRUPTED"};
 
 // A table shorter or longer than its enum fails the build instead of naming values wrongly.
 static_assert(kGestureKinds.size() == handpick_GESTURE_HARVEST + 1);
 static_assert(kRobotModes.size() == handpick_MODE_EMERGENCY_STOP + 1);
 static_assert(kHarvestPhases.size() == handpick_PHASE_RETURN + 1);
-static_assert(kFaultCodes.size() == handpick_FAULT_INTERNAL + 1);
+static_assert(kFaultCodes.size() == handpick_FAULT_PICK_INTERRUPTED + 1);
 static_assert(kFaultSeverities.size() == handpick_SEVERITY_CRITICAL + 1);
 static_assert(kCommandKinds.size() == handpick_CMD_REARM + 1);
 static_assert(kLinkStates.size() == handpick_LINK_TIMED_OUT + 1);
 static_assert(kSelfCheckResults.size() == handpick_CHECK_FAILED + 1);
-static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_TIMEOUT + 1);
+static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_INTERRUPTED + 1);
 
 }  // namespace
 

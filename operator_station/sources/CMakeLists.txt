@@ -12,10 +12,11 @@ set(HAND_SOURCE_FILES
   scripted_plan.cc
   scripted_operator.cc
   hand_recorder.cc
+  mcap_source.cc
   hand_source_factory.cc
 )
 set(HAND_SOURCE_DEPS handpick_config handpick_logging Eigen3::Eigen nlohmann_json::nlohmann_json
-    ZLIB::ZLIB Threads::Threads)
+    ZLIB::ZLIB Threads::Threads handpick_mcap handpick_telemetry_proto)
 if(LeapSDK_FOUND)
   # The device adapter alone, so tests can link the same source against the LeapC double.
   handpick_library(handpick_leapc_device SOURCES leapc_source.cc

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "operator_station/sources/mcap_source.h"
 #include "operator_station/sources/recording_source.h"
 #include "operator_station/sources/scripted_operator.h"
 #ifdef HANDPICK_HAVE_LEAPC
@@ -46,7 +47,7 @@ std::optional<config::ConfigIssue> CheckSourceName(const std::string& source) {
   if (std::filesystem::is_regular_file(source, error)) return std::nullopt;
   return Issue(kSourceField, "\"" + source +
                                  "\" is neither \"scripted\", \"leapc\" nor an existing recording "
-                                 "file (.ndjson.gz or .ndjson): fix the path or pick a source");
+                                 "file (.ndjson.gz, .ndjson or .mcap): fix the path or pick a source");
 }
 
 Eigen::Vector3d FruitOf(const config::FruitPositionConfig& fruit) {
@@ -120,6 +121,13 @@ std::unique_ptr<HandSourceInterface> MakeHandSource(const config::HandSourceConf
     return std::make_unique<LeapCSource>(LeapCSourceOptions{PreferenceOf(config)});
   }
 #endif
+  if (std::filesystem::path(config.source()).extension() == ".mcap") {
+    return std::make_unique<McapSource>(McapSourceOptions{
+        config.source(),
+        PreferenceOf(config) == HandPreference::kPreferLeft ? hand::HandSide::kLeft
+                                                            : hand::HandSide::kRight,
+        config.realtime(), config.loop()});
+  }
   return std::make_unique<RecordingSource>(RecordingSourceOptions{
       config.source(), PreferenceOf(config), config.realtime(), config.loop()});
 }

@@ -1,5 +1,6 @@
 #include "operator_station/sources/leap_json_decoder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -18,10 +19,17 @@ bool ReadNumber(const json& object, const char* key, double* out) {
   return true;
 }
 
-// Like ReadNumber for an integer field (JSON integers or integral floats).
+// Largest magnitude of an integer a JSON number carries exactly (2^53); it also keeps every
+// sum or difference of two such times or ids far from int64 overflow.
+constexpr double kMaxExactInteger = 9007199254740992.0;
+
+// Like ReadNumber for an integer field (JSON integers or integral floats) of at most 2^53.
 bool ReadInteger(const json& object, const char* key, std::int64_t* out) {
   double value = 0;
-  if (!ReadNumber(object, key, &value) || value != std::floor(value)) return false;
+  if (!ReadNumber(object, key, &value) || value != std::floor(value) ||
+      std::abs(value) > kMaxExactInteger) {
+    return false;
+  }
   *out = static_cast<std::int64_t>(value);
   return true;
 }
@@ -240,7 +248,10 @@ LeapJsonDecoder::VisibleTimeMemory& LeapJsonDecoder::MemoryFor(std::int32_t hand
 // (or the time this hand id has been in the recording, when none is known yet).
 std::int64_t LeapJsonDecoder::VisibleTimeUs(std::int32_t hand_id, double reported_s,
                                             std::int64_t timestamp_us) {
-  const auto reported_us = static_cast<std::int64_t>(std::llround(reported_s * 1e6));
+  // Bounded like every integer field, so the sums below cannot overflow for a corrupt value.
+  constexpr double kMaxSeconds = kMaxExactInteger * 1e-6;
+  const double bounded_s = std::clamp(reported_s, -kMaxSeconds, kMaxSeconds);
+  const auto reported_us = static_cast<std::int64_t>(std::llround(bounded_s * 1e6));
   if (!repair_visible_time_) return reported_us;
   VisibleTimeMemory& memory = MemoryFor(hand_id, timestamp_us);
   const double timestamp_s = static_cast<double>(timestamp_us) * 1e-6;

@@ -1,8 +1,8 @@
 // operator_station: the operator's program. Reads the hand (Leap, a recording or the scripted
 // operator), maps it onto the arm's workspace and drives the robot over DDS.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
   app.add_option("--source", source,
-                 "Hand source: scripted, leapc, or a recording file (.ndjson[.gz]); default from "
+                 "Hand source: scripted, leapc, or a recording file (.ndjson[.gz], or a handpick "
+                 ".mcap); default from "
                  "the config (scripted)");
   app.add_option("--fruits", fruits, "Scripted operator: number of fruits to pick")
       ->check(CLI::Range(1, 1000));
@@ -56,6 +57,13 @@ int main(int argc, char** argv) {
                "Exit when the source has ended and the robot has finished its last pick");
   app.add_option("--duration", options.duration_s, "Stop after this many seconds (0 = no limit)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--console-port", options.console_port,
+                 "Browser console's TCP port (0 = off); when the default port is busy the "
+                 "console is off with a warning")
+      ->capture_default_str();
+  app.add_option("--console-bind", options.console_bind,
+                 "Address the console listens on (0.0.0.0 for phones and laptops on the LAN)")
+      ->capture_default_str();
   app.add_flag("--json", json, "Print the session summary as one JSON line on stdout at the end");
   return app::RunProgram(app, argc, argv, common, [&]() {
     auto config = config::LoadOperatorConfig(common.config_path());
@@ -70,6 +78,7 @@ int main(int argc, char** argv) {
     options.config = config;
     options.dds = dds_flags;
     options.script = station::ParseCommandScript(script);
+    options.console_port_explicit = app.count("--console-port") > 0;
     options.interactive = isatty(STDIN_FILENO) && isatty(STDERR_FILENO);
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);

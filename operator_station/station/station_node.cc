@@ -87,9 +87,11 @@ StationNode::StationNode(StationOptions options)
   logging::Get("station")->info("station '{}' for robot '{}' on domain {}: {}", options_.station_id,
                                 options_.config.robot_id(), options_.dds.domain_id,
                                 source_->Describe());
+  StartConsole();
 }
 
 StationNode::~StationNode() {
+  if (console_) console_->Stop();
   hand_stop_ = true;
   if (hand_thread_.joinable()) hand_thread_.join();
 }
@@ -239,8 +241,9 @@ void StationNode::PollRobot() {
       if (state.applied_target_seq != 0 && state.applied_target_seq != last_latency_seq_ &&
           state.applied_target_capture_time_us > 0) {
         last_latency_seq_ = state.applied_target_seq;
-        const double latency_ms = static_cast<double>(state.goal_write_time_us -
-                                                      state.applied_target_capture_time_us) /
+        // In double: a hostile or garbled sample must not overflow a 64-bit subtraction.
+        const double latency_ms = (static_cast<double>(state.goal_write_time_us) -
+                                   static_cast<double>(state.applied_target_capture_time_us)) /
                                   1000.0;
         latency_ms_.Add(latency_ms);
         recent_latency_ms_.Add(latency_ms);
@@ -270,6 +273,61 @@ void StationNode::PollRobot() {
   }
 }
 
+void StationNode::StartConsole() {
+  if (options_.console_port == 0) return;
+  console::ConsoleOptions console_options;
+  console_options.bind_address = options_.console_bind;
+  console_options.port = options_.console_port;
+  console_options.robot_id = options_.config.robot_id();
+  console_options.title = "handpick console (" + options_.station_id + ")";
+  console_options.geometry = console::GeometryFrom(options_.config);
+  console_ = std::make_unique<console::ConsoleService>(
+      participant_, console_options,
+      [this](const console::ConsoleCommand& command) { return OnConsoleCommand(command); });
+  try {
+    console_->Start();
+  } catch (const std::runtime_error& e) {
+    console_.reset();
+    if (options_.console_port_explicit) {
+      throw std::invalid_argument("--console-port " + std::to_string(options_.console_port) +
+                                  ": " + e.what());
+    }
+    const std::string why = e.what();
+    if (why.find("in use") != std::string::npos) {
+      logging::Get("console")->warn(
+          "console port {} is in use: console off; pass --console-port N to choose",
+          options_.console_port);
+    } else {
+      logging::Get("console")->warn("console off: {}; pass --console-port N or --console-bind ADDR",
+                                    why);
+    }
+  }
+}
+
+console::CommandReply StationNode::OnConsoleCommand(const console::ConsoleCommand& command) {
+  const auto kind = CommandByName(command.name);
+  if (!kind) return {false, "unknown command '" + command.name + "'"};
+  if (!console_inbox_.Push({*kind, command.value})) {
+    return {false, "station busy: " + std::to_string(ConsoleCommandInbox::kCapacity) +
+                       " commands already waiting; try again"};
+  }
+  return {true, std::string(command.name) + " queued for the robot"};
+}
+
+void StationNode::LogConsoleCounters() const {
+  if (!console_) return;
+  const console::ConsoleCounters c = console_->counters();
+  logging::Get("console")->info(
+      "console: {} snapshots, {} messages ({:.1f} kB) to pages, {} dropped, {} commands "
+      "accepted, {} refused",
+      c.snapshots, c.messages_sent, static_cast<double>(c.bytes_sent) / 1e3, c.messages_dropped,
+      c.commands_accepted, c.commands_refused);
+}
+
+void StationNode::DrainConsoleCommands() {
+  console_inbox_.Drain([this](const QueuedCommand& c) { SendCommand(c.kind, c.value); });
+}
+
 bool StationNode::RobotSeen() const { return robot_seen_ && joint_state_seen_; }
 
 // The robot applied the ready command (its status echoes the command's seq) and its arm has
@@ -285,6 +343,7 @@ bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const
                           bool (StationNode::*ready)() const) {
   const std::int64_t deadline = SteadyNowUs() + static_cast<std::int64_t>(timeout_s * 1e6);
   while (!stop && SteadyNowUs() < deadline) {
+    DrainConsoleCommands();  // an e-stop from the console must not wait for the start-up
     PollRobot();
     if ((this->*ready)()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -403,6 +462,7 @@ int StationNode::Run(const std::atomic<bool>& stop) {
   std::int64_t next_status = 0;
   const std::int64_t script_start = SteadyNowUs();
   while (!stop) {
+    DrainConsoleCommands();
     PollRobot();
     const std::int64_t now = SteadyNowUs();
     while (next_script_item_ < options_.script.size() &&
@@ -428,6 +488,7 @@ int StationNode::Run(const std::atomic<bool>& stop) {
   PollRobot();
   if (options_.interactive) std::fprintf(stderr, "\n");
   ShowStatus(true);
+  LogConsoleCounters();
   return app::kExitOk;
 }
 

@@ -14,7 +14,11 @@
 #include "handpick/config/operator.pb.h"
 #include "handpick_operator.h"
 #include "handpick_robot.h"
+#include "operator_station/console/console_command.h"
+#include "operator_station/console/console_options.h"
+#include "operator_station/console/console_service.h"
 #include "operator_station/sources/hand_source_interface.h"
+#include "operator_station/station/console_command_inbox.h"
 #include "operator_station/station/operator_commands.h"
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/participant.h"
@@ -35,6 +39,11 @@ struct StationOptions {
   double duration_s = 0;       // stop after this long; 0 = no limit
   bool interactive = false;    // keys from the terminal, live status line
   double hand_sample_rate_hz = 30;  // HandFrameSample publication for monitors
+  // The browser console (0 = off). A busy default port only turns it off with a warning; a
+  // port asked for explicitly (console_port_explicit) that cannot be bound is an error.
+  std::uint16_t console_port = console::kDefaultConsolePort;
+  bool console_port_explicit = false;
+  std::string console_bind = "127.0.0.1";  // 0.0.0.0 for phones and laptops on the LAN
 };
 
 // What a session achieved, for the closing summary.
@@ -83,6 +92,13 @@ class StationNode {
   bool RobotTracking() const;
   bool WorkDone() const;
   void HandleKey(char key);
+  // Starts the browser console when a port is set (start-up; throws on an explicit busy port).
+  void StartConsole();
+  // A page's command, on the web server's thread: checked by name and queued, never sent here.
+  console::CommandReply OnConsoleCommand(const console::ConsoleCommand& command);
+  // Sends the console's queued commands (main thread).
+  void DrainConsoleCommands();
+  void LogConsoleCounters() const;
   void ShowStatus(bool final_line);
 
   StationOptions options_;
@@ -136,6 +152,10 @@ class StationNode {
   std::int64_t idle_since_us_ = 0;
   std::size_t next_script_item_ = 0;
   std::uint32_t fruits_total_ = 0;
+
+  // The browser console: its own thread and DDS readers; last, so it stops first.
+  ConsoleCommandInbox console_inbox_;
+  std::unique_ptr<console::ConsoleService> console_;
 };
 
 }  // namespace handpick::station

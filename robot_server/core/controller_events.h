@@ -53,7 +53,11 @@ class EventQueue {
   // Appends an event with printf-style text (truncated to fit).
   template <typename... Args>
   void Push(ControllerEvent event, const char* format, Args... args) {
-    std::snprintf(event.text.data(), event.text.size(), format, args...);
+    if constexpr (sizeof...(Args) == 0) {
+      std::snprintf(event.text.data(), event.text.size(), "%s", format);  // plain text
+    } else {
+      std::snprintf(event.text.data(), event.text.size(), format, args...);
+    }
     if (size_ == kCapacity) {
       head_ = (head_ + 1) % kCapacity;
       --size_;

@@ -51,6 +51,13 @@ double MotionLimiter::StepJoint(int j, double goal, double dt_s, double scale) {
   // Reaching the goal this step at a speed that one step of braking can absorb: land on it;
   // the next step brakes the remaining speed to zero.
   if ((goal - next) * error <= 0 && std::abs(v) <= max_change * (1 + 1e-9)) next = goal;
+  // A step longer than the ones before (a late cycle) could carry the joint past its goal, and
+  // so could the speed left after landing on it: stop on the goal instead, so a joint never
+  // overshoots where it was sent.
+  if (error == 0 || (goal - next) * error < 0) {
+    next = goal;
+    v = 0;
+  }
   velocity_[j] = v;
   return next;
 }

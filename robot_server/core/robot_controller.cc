@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "shared/config/config_loader.h"
@@ -31,30 +32,48 @@ AbortReason AbortReasonFor(RobotMode mode) {
 
 std::string_view RobotModeName(RobotMode mode) {
   switch (mode) {
-    case RobotMode::kIdle: return "idle";
-    case RobotMode::kZero: return "zero";
-    case RobotMode::kPickingReady: return "picking-ready";
-    case RobotMode::kFruitDropping: return "fruit-dropping";
-    case RobotMode::kPicking: return "picking";
-    case RobotMode::kSafeStop: return "safe-stop";
-    case RobotMode::kEmergencyStop: return "emergency-stop";
+    case RobotMode::kIdle:
+      return "idle";
+    case RobotMode::kZero:
+      return "zero";
+    case RobotMode::kPickingReady:
+      return "picking-ready";
+    case RobotMode::kFruitDropping:
+      return "fruit-dropping";
+    case RobotMode::kPicking:
+      return "picking";
+    case RobotMode::kSafeStop:
+      return "safe-stop";
+    case RobotMode::kEmergencyStop:
+      return "emergency-stop";
   }
   return "unknown";
 }
 
 std::string_view CommandKindName(CommandKind kind) {
   switch (kind) {
-    case CommandKind::kZeroMode: return "zero";
-    case CommandKind::kPickingReadyMode: return "ready";
-    case CommandKind::kDropMode: return "drop";
-    case CommandKind::kTrackingOn: return "tracking-on";
-    case CommandKind::kTrackingOff: return "tracking-off";
-    case CommandKind::kPick: return "pick";
-    case CommandKind::kSetSpeed: return "speed";
-    case CommandKind::kEmergencyStop: return "e-stop";
-    case CommandKind::kFaultReset: return "fault-reset";
-    case CommandKind::kReArm: return "re-arm";
-    case CommandKind::kSelfCheck: return "self-check";
+    case CommandKind::kZeroMode:
+      return "zero";
+    case CommandKind::kPickingReadyMode:
+      return "ready";
+    case CommandKind::kDropMode:
+      return "drop";
+    case CommandKind::kTrackingOn:
+      return "tracking-on";
+    case CommandKind::kTrackingOff:
+      return "tracking-off";
+    case CommandKind::kPick:
+      return "pick";
+    case CommandKind::kSetSpeed:
+      return "speed";
+    case CommandKind::kEmergencyStop:
+      return "e-stop";
+    case CommandKind::kFaultReset:
+      return "fault-reset";
+    case CommandKind::kReArm:
+      return "re-arm";
+    case CommandKind::kSelfCheck:
+      return "self-check";
   }
   return "unknown";
 }
@@ -71,9 +90,9 @@ RobotController::RobotController(const config::RobotConfig& config, std::uint32_
   const kinematics::IkResult ready =
       ik_.Solve(PointToVector(config.harvest().ready_position()), JointVector::Zero());
   if (!ready.ok()) {
-    throw config::ConfigError({{"<robot config>", 0, 0, "harvest.ready_position",
-                                std::string("the arm cannot reach it: ") +
-                                    kinematics::StatusMessage(ready.status)}});
+    throw config::ConfigError(
+        {{"<robot config>", 0, 0, "harvest.ready_position",
+          std::string("the arm cannot reach it: ") + kinematics::StatusMessage(ready.status)}});
   }
   ready_joints_ = ready.joints_rad();
   basket_joints_ = CheckedPose(config.harvest().basket_pose(), "harvest.basket_pose.");
@@ -82,13 +101,13 @@ RobotController::RobotController(const config::RobotConfig& config, std::uint32_
 }
 
 JointVector RobotController::CheckedPose(const config::JointPoseDeg& pose,
-                                        const char* field_prefix) const {
+                                         const char* field_prefix) const {
   const JointVector joints = PoseToJoints(pose);
   int joint = -1;
   if (!ik_.model().WithinJointLimits(joints, &joint)) {
-    throw config::ConfigError({{"<robot config>", 0, 0,
-                                std::string(field_prefix) + kinematics::JointName(joint),
-                                "outside that joint's limits in arm { }"}});
+    throw config::ConfigError(
+        {{"<robot config>", 0, 0, std::string(field_prefix) + kinematics::JointName(joint),
+          "outside that joint's limits in arm { }"}});
   }
   return joints;
 }
@@ -129,8 +148,8 @@ TargetVerdict RobotController::OnTarget(const TargetSample& sample, std::int64_t
   if (status_.mode != RobotMode::kPickingReady || !status_.tracking || !decision.tracking_allowed) {
     return verdict;
   }
-  const kinematics::IkResult ik =
-      ik_.Solve(kinematics::IkTarget{sample.position_m, sample.approach_pitch_rad}, limiter_.position());
+  const kinematics::IkResult ik = ik_.Solve(
+      kinematics::IkTarget{sample.position_m, sample.approach_pitch_rad}, limiter_.position());
   if (ik.ok()) {
     tracking_goal_ = ik.joints_rad();
     status_.has_target = true;
@@ -189,9 +208,12 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
     return Refuse(kind, "a pick is running; only emergency stop interrupts it", now_us);
   }
   switch (kind) {
-    case CommandKind::kZeroMode: return SetMode(RobotMode::kZero, now_us);
-    case CommandKind::kPickingReadyMode: return SetMode(RobotMode::kPickingReady, now_us);
-    case CommandKind::kDropMode: return SetMode(RobotMode::kFruitDropping, now_us);
+    case CommandKind::kZeroMode:
+      return SetMode(RobotMode::kZero, now_us);
+    case CommandKind::kPickingReadyMode:
+      return SetMode(RobotMode::kPickingReady, now_us);
+    case CommandKind::kDropMode:
+      return SetMode(RobotMode::kFruitDropping, now_us);
     case CommandKind::kTrackingOn:
       if (mode != RobotMode::kPickingReady) {
         return Refuse(kind, "tracking needs picking-ready mode", now_us);
@@ -204,7 +226,8 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
       status_.tracking = false;
       status_.has_target = false;
       return {true, {}};
-    case CommandKind::kPick: return RequestPick(now_us);
+    case CommandKind::kPick:
+      return RequestPick(now_us);
     case CommandKind::kSetSpeed:
       if (!(value > 0 && value <= 1)) return Refuse(kind, "speed must be in (0, 1]", now_us);
       status_.speed_scale = value;
@@ -213,7 +236,8 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
       if (!safety_.OnReArm(now_us)) return Refuse(kind, "the operator link is not up", now_us);
       status_.has_target = false;
       return {true, {}};
-    default: return Refuse(kind, "not handled", now_us);
+    default:
+      return Refuse(kind, "not handled", now_us);
   }
 }
 
@@ -275,6 +299,7 @@ CommandResult RobotController::StartPick(std::int64_t now_us) {
   status_.mode = RobotMode::kPicking;
   status_.has_target = false;
   ++pick_number_;
+  status_.pick_number = pick_number_;
   ControllerEvent event{EventKind::kPickStarted, FaultCode::kNone, FaultSeverity::kInfo};
   event.pick_number = pick_number_;
   event.time_us = now_us;
@@ -307,16 +332,60 @@ void RobotController::OnFeedback(const hardware::JointFeedbacks& feedback, std::
   for (int j = 0; j < kinematics::kJointCount; ++j) {
     measured_[j] = feedback[j].position_rad;
     feedback_ok_ = feedback_ok_ && !feedback[j].faulted && !feedback[j].stale;
-    max_tracking_error_rad_ =
-        std::max(max_tracking_error_rad_, std::abs(feedback[j].position_rad - limiter_.position()[j]));
+    max_tracking_error_rad_ = std::max(max_tracking_error_rad_,
+                                       std::abs(feedback[j].position_rad - limiter_.position()[j]));
   }
   FeedbackMonitor::Verdicts verdicts;
   const int count = feedback_monitor_.Check(feedback, now_us, &verdicts);
   for (int i = 0; i < count; ++i) {
+    if (!verdicts[i].stop) {
+      ReportToleratedCorruption(verdicts[i], feedback[verdicts[i].joint], now_us);
+      continue;
+    }
     safety_.OnServoFault();
     StopArm(RobotMode::kSafeStop, verdicts[i].code, verdicts[i].joint,
-            FaultCodeName(verdicts[i].code), now_us);
+            DescribeServoFault(verdicts[i], feedback[verdicts[i].joint]), now_us);
   }
+}
+
+std::string_view RobotController::DescribeServoFault(const FeedbackVerdict& verdict,
+                                                     const hardware::JointFeedback& joint) {
+  const std::string_view name = FaultCodeName(verdict.code);
+  char* text = fault_text_.data();
+  if (verdict.code == FaultCode::kServoCorrupt) {
+    std::snprintf(text, fault_text_.size(), "no good reply for %.0f ms, %llu corrupt",
+                  verdict.value, static_cast<unsigned long long>(joint.corrupt_replies));
+  } else if (verdict.code == FaultCode::kServoTimeout) {
+    std::snprintf(text, fault_text_.size(), "servo silent, %.0f replies lost in a row",
+                  verdict.value);
+  } else if (verdict.code == FaultCode::kServoOverheat) {
+    std::snprintf(text, fault_text_.size(), "servo overheat, %.0f degC", verdict.value);
+  } else if (verdict.code == FaultCode::kServoOverload) {
+    std::snprintf(text, fault_text_.size(), "servo overload, load %.2f", verdict.value);
+  } else {
+    std::snprintf(text, fault_text_.size(), "%.*s (%.0f)", static_cast<int>(name.size()),
+                  name.data(), verdict.value);
+  }
+  return text;
+}
+
+void RobotController::ReportToleratedCorruption(const FeedbackVerdict& verdict,
+                                                const hardware::JointFeedback& joint,
+                                                std::int64_t now_us) {
+  ControllerEvent event{EventKind::kFault, FaultCode::kServoCorrupt, FaultSeverity::kWarning};
+  event.joint = static_cast<std::int8_t>(verdict.joint);
+  event.time_us = now_us;
+  events_.Push(event, "%s: %.0f corrupt replies tolerated, last good reading kept (%llu in all)",
+               kinematics::JointName(verdict.joint), verdict.value,
+               static_cast<unsigned long long>(joint.corrupt_replies));
+}
+
+void RobotController::HoldAfterInterruptedPick(std::int64_t now_us) {
+  safety_.OnServoFault();
+  SetMode(RobotMode::kSafeStop, now_us);
+  status_.last_fault = FaultCode::kPickAborted;
+  output_.tools = sequencer_.RestTools();
+  output_.tools.cutter_on = false;
 }
 
 void RobotController::OnToolFault(std::string_view what, std::int64_t now_us) {
@@ -346,10 +415,16 @@ void RobotController::FollowLinkChanges(const SafetyDecision& decision, std::int
 
 bool RobotController::ModeGoal(const SafetyDecision& decision, JointVector* goal) const {
   switch (status_.mode) {
-    case RobotMode::kZero: *goal = zero_joints_; return true;
-    case RobotMode::kFruitDropping: *goal = basket_joints_; return true;
-    case RobotMode::kPickingReady: break;
-    default: return false;  // idle, stopped: hold where the arm is
+    case RobotMode::kZero:
+      *goal = zero_joints_;
+      return true;
+    case RobotMode::kFruitDropping:
+      *goal = basket_joints_;
+      return true;
+    case RobotMode::kPickingReady:
+      break;
+    default:
+      return false;  // idle, stopped: hold where the arm is
   }
   if (!status_.tracking) {
     *goal = ready_joints_;
@@ -361,9 +436,14 @@ bool RobotController::ModeGoal(const SafetyDecision& decision, JointVector* goal
   }
   if (decision.link != LinkState::kTimedOut) return false;
   switch (config_.safety().safe_state()) {
-    case config::SAFE_READY_POSE: *goal = ready_joints_; return true;
-    case config::SAFE_ZERO_POSE: *goal = zero_joints_; return true;
-    default: return false;
+    case config::SAFE_READY_POSE:
+      *goal = ready_joints_;
+      return true;
+    case config::SAFE_ZERO_POSE:
+      *goal = zero_joints_;
+      return true;
+    default:
+      return false;
   }
 }
 

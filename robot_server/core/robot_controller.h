@@ -5,6 +5,7 @@
 // Nothing here allocates, blocks or throws after construction.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -32,8 +33,17 @@ enum class RobotMode : std::uint8_t {
 std::string_view RobotModeName(RobotMode mode);
 
 enum class CommandKind : std::uint8_t {
-  kZeroMode, kPickingReadyMode, kDropMode, kTrackingOn, kTrackingOff, kPick, kSetSpeed,
-  kEmergencyStop, kFaultReset, kReArm, kSelfCheck,
+  kZeroMode,
+  kPickingReadyMode,
+  kDropMode,
+  kTrackingOn,
+  kTrackingOff,
+  kPick,
+  kSetSpeed,
+  kEmergencyStop,
+  kFaultReset,
+  kReArm,
+  kSelfCheck,
 };
 std::string_view CommandKindName(CommandKind kind);
 
@@ -60,6 +70,7 @@ struct ControllerStatus {
   bool has_target = false;
   bool arm_moving = false;  // the setpoint stream is still moving
   SafetyDecision safety;
+  std::uint32_t pick_number = 0;  // of the running or last pick, 1-based since start
   std::uint32_t fruits_picked = 0;
   std::uint32_t picks_aborted = 0;
   double last_pick_duration_s = 0;
@@ -73,8 +84,8 @@ struct ControllerStatus {
 };
 
 struct ControlOutput {
-  JointVector setpoint = JointVector::Zero();      // joint goals for the bus, radians
-  JointVector speed_rad_s = JointVector::Zero();   // |velocity| of the setpoint stream
+  JointVector setpoint = JointVector::Zero();     // joint goals for the bus, radians
+  JointVector speed_rad_s = JointVector::Zero();  // |velocity| of the setpoint stream
   ToolCommand tools;
 };
 
@@ -95,6 +106,9 @@ class RobotController {
   void OnFeedback(const hardware::JointFeedbacks& feedback, std::int64_t now_us);
   // A tool driver failed: the arm stops like on a servo fault.
   void OnToolFault(std::string_view what, std::int64_t now_us);
+  // The last run stopped during a pick (the caller reports it): hold in safe stop, cutter off,
+  // gripper at rest, until a fault reset.
+  void HoldAfterInterruptedPick(std::int64_t now_us);
 
   // One control cycle: the setpoint for the bus and the tool command.
   const ControlOutput& Tick(std::int64_t now_us, double dt_s);
@@ -113,7 +127,13 @@ class RobotController {
   CommandResult RequestPick(std::int64_t now_us);
   void StartRequestedPick(std::int64_t now_us);
   CommandResult StartPick(std::int64_t now_us);
-  void StopArm(RobotMode mode, FaultCode code, int joint, std::string_view what, std::int64_t now_us);
+  void StopArm(RobotMode mode, FaultCode code, int joint, std::string_view what,
+               std::int64_t now_us);
+  // What stopped the joint, e.g. "servo silent, 5 replies lost in a row", in fault_text_.
+  std::string_view DescribeServoFault(const FeedbackVerdict& verdict,
+                                      const hardware::JointFeedback& joint);
+  void ReportToleratedCorruption(const FeedbackVerdict& verdict,
+                                 const hardware::JointFeedback& joint, std::int64_t now_us);
   void FollowLinkChanges(const SafetyDecision& decision, std::int64_t now_us);
   void RunPick(const SafetyDecision& decision, std::int64_t now_us, double dt_s);
   void EndPick(const HarvestStep& step, std::int64_t now_us);
@@ -143,6 +163,7 @@ class RobotController {
   std::int64_t pick_requested_until_us_ = 0;  // a pick waits for the arm until then; 0 = none
   ControllerStatus status_;
   ControlOutput output_;
+  std::array<char, 96> fault_text_{};  // scratch for fault messages, so they never allocate
 };
 
 }  // namespace handpick::robot

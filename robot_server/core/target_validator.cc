@@ -19,8 +19,29 @@ std::string_view TargetVerdictName(TargetVerdict verdict) {
     case TargetVerdict::kOutOfOrder: return "sequence number older than the last accepted";
     case TargetVerdict::kStale: return "stale source timestamp";
     case TargetVerdict::kOutsideWorkspace: return "outside the workspace";
+    case TargetVerdict::kImplausible: return "implausible time, session, sequence or angle";
   }
   return "unknown";
+}
+
+namespace {
+// 2100-01-01 in µs since the Unix epoch: no real clock or counter of a station reaches it.
+constexpr std::int64_t kLatestUs = 4'102'444'800'000'000;
+bool InRange(std::int64_t value) { return value >= 0 && value <= kLatestUs; }
+bool InRange(std::uint64_t value) { return value <= static_cast<std::uint64_t>(kLatestUs); }
+}  // namespace
+
+bool IsPlausibleStamp(std::uint64_t session_id, std::uint64_t sequence, std::int64_t time_us) {
+  return InRange(session_id) && InRange(sequence) && InRange(time_us);
+}
+
+bool IsPlausible(const TargetSample& s) {
+  return IsPlausibleStamp(s.session_id, s.sequence, s.source_time_us) &&
+         InRange(s.capture_time_us) && InRange(s.send_time_us) && InRange(s.hand_frame_id);
+}
+
+bool AnglesInRange(const TargetSample& s) {
+  return std::abs(s.approach_pitch_rad) <= M_PI && std::abs(s.wrist_twist_rad) <= M_PI;
 }
 
 bool IsFaultVerdict(TargetVerdict verdict) {
@@ -50,6 +71,8 @@ bool TargetValidator::InsideWorkspace(const Eigen::Vector3d& p) const {
 TargetVerdict TargetValidator::Check(const TargetSample& s) {
   if (s.robot_id != robot_id_) return TargetVerdict::kWrongRobot;
   if (s.wire_version != wire_version_) return TargetVerdict::kWireVersion;
+  // Before the session and sequence checks: an implausible value must not become history.
+  if (!IsPlausible(s)) return TargetVerdict::kImplausible;
   if (has_session_ && s.session_id < session_id_) return TargetVerdict::kOldSession;
   if (!has_session_ || s.session_id > session_id_) StartSession(s.session_id);
   if (has_last_ && s.sequence == last_sequence_) return TargetVerdict::kDuplicate;
@@ -64,6 +87,7 @@ TargetVerdict TargetValidator::Check(const TargetSample& s) {
       !std::isfinite(s.wrist_twist_rad)) {
     return TargetVerdict::kNotFinite;
   }
+  if (!AnglesInRange(s)) return TargetVerdict::kImplausible;
   if (!InsideWorkspace(s.position_m)) return TargetVerdict::kOutsideWorkspace;
   Remember(s);
   return TargetVerdict::kAccept;

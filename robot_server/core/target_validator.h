@@ -19,6 +19,9 @@ struct TargetSample {
   std::uint64_t session_id = 0;      // the sending station's session (its start time, µs)
   std::uint64_t sequence = 0;
   std::int64_t source_time_us = 0;   // operator's clock
+  std::int64_t capture_time_us = 0;  // station wall clock when the frame was taken, µs
+  std::int64_t send_time_us = 0;     // station wall clock when the sample was written, µs
+  std::int64_t hand_frame_id = 0;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // robot base frame
   double approach_pitch_rad = 0;
   double wrist_twist_rad = 0;
@@ -36,6 +39,7 @@ enum class TargetVerdict : std::uint8_t {
   kOutOfOrder,        // older than the last accepted sequence
   kStale,             // source time too far behind the newest target seen
   kOutsideWorkspace,  // position outside the configured workspace limits
+  kImplausible,       // a session, sequence, time, frame id or angle outside any real range
 };
 
 // Readable text for a verdict, e.g. "outside the workspace".
@@ -43,6 +47,19 @@ std::string_view TargetVerdictName(TargetVerdict verdict);
 
 // True for verdicts that mean a faulty or hostile sender (reported as faults).
 bool IsFaultVerdict(TargetVerdict verdict);
+
+// True when the session, sequence, times and frame id of `sample` lie in [0, year 2100 in µs],
+// a range no real station leaves. Refuses corrupt or hostile values that would otherwise pass
+// and become history (a huge sequence or session id would lock out the real station).
+bool IsPlausible(const TargetSample& sample);
+
+// The same range check for the (session, sequence, time) stamp of a command or gesture, which
+// the sequence gate would otherwise take as history.
+bool IsPlausibleStamp(std::uint64_t session_id, std::uint64_t sequence, std::int64_t time_us);
+
+// True when both angles of `sample` are within ±π rad; a larger one would wrap into an
+// arbitrary pose instead of being refused.
+bool AnglesInRange(const TargetSample& sample);
 
 // Remembers what was accepted, so duplicates, reordering and stale samples are refused.
 class TargetValidator {

@@ -1,7 +1,6 @@
 // robot_server: the program on the arm's computer. Subscribes to the operator's targets,
 // gestures and commands over DDS, runs the controller and drives the servos.
 #include <CLI/CLI.hpp>
-
 #include <atomic>
 #include <csignal>
 
@@ -41,13 +40,19 @@ int main(int argc, char** argv) {
   dds::DdsFlags dds_flags;
   std::string hardware;
   double duration_s = 0;
+  std::string state_dir = robot::DefaultStateDirectory().string();
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
   app.add_option("--hardware", hardware,
                  "Servo bus: sim (simulated arm) or dynamixel:DEVICE (e.g. dynamixel:/dev/ttyUSB0, "
                  "or a handpick-virtual-bus link); default from the config (sim)");
-  app.add_option("--duration", duration_s, "Stop after this many seconds (0 = until SIGINT/SIGTERM)")
+  app.add_option("--duration", duration_s,
+                 "Stop after this many seconds (0 = until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--state-dir", state_dir,
+                 "Directory of the crash-safe pick journal (pick-journal-ROBOT_ID.txt), read at "
+                 "start to report a pick the last run left unfinished")
+      ->capture_default_str();
   return app::RunProgram(app, argc, argv, common, [&]() {
     auto config = config::LoadRobotConfig(common.config_path());
     ApplyHardwareFlag(hardware, &config);
@@ -57,7 +62,7 @@ int main(int argc, char** argv) {
     if (common.print_config) return app::PrintConfig(config);
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
-    robot::RobotNode node({config, dds_flags, duration_s});
+    robot::RobotNode node({config, dds_flags, duration_s, state_dir});
     return node.Run(g_stop);
   });
 }

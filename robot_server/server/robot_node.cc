@@ -3,9 +3,11 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "robot_server/hardware/joint_bus_factory.h"
 #include "robot_server/hardware/tool_drivers/tool_drivers_factory.h"
+#include "robot_server/server/startup_position.h"
 #include "robot_server/server/wire_conversion.h"
 #include "shared/app/program.h"
 #include "shared/dds/text_field.h"
@@ -24,6 +26,10 @@ std::int64_t SteadyMicros() {
       .count();
 }
 
+// A noisy line (corrupted replies) can spoil one bring-up; each attempt starts from configure.
+constexpr int kBringUpAttempts = 20;
+constexpr std::chrono::milliseconds kBringUpPause{50};
+
 std::int64_t PeriodUs(double rate_hz) { return static_cast<std::int64_t>(1e6 / rate_hz); }
 
 hardware::ToolClock::time_point ToolTime(std::int64_t now_us) {
@@ -35,10 +41,10 @@ bool StatusChanged(const handpick_RobotStatus& a, const handpick_RobotStatus& b)
   return a.mode != b.mode || a.harvest_phase != b.harvest_phase ||
          a.operator_link != b.operator_link || a.tracking_on != b.tracking_on ||
          a.estop_latched != b.estop_latched || a.fault_latched != b.fault_latched ||
-         a.arm_moving != b.arm_moving ||
-         a.rearm_required != b.rearm_required || a.fruit_count != b.fruit_count ||
-         a.picks_aborted != b.picks_aborted || a.speed_fraction != b.speed_fraction ||
-         a.harvest_gesture != b.harvest_gesture || a.last_command_seq != b.last_command_seq;
+         a.arm_moving != b.arm_moving || a.rearm_required != b.rearm_required ||
+         a.fruit_count != b.fruit_count || a.picks_aborted != b.picks_aborted ||
+         a.speed_fraction != b.speed_fraction || a.harvest_gesture != b.harvest_gesture ||
+         a.last_command_seq != b.last_command_seq;
 }
 
 }  // namespace
@@ -56,7 +62,9 @@ RobotNode::RobotNode(const RobotNodeOptions& options)
       waitset_(participant_),
       bus_(hardware::MakeJointBus(options.config.servo_bus(), options.config.arm())),
       tools_(hardware::MakeToolDrivers(options.config.tools())),
-      controller_(options.config, dds::kWireVersion) {
+      controller_(options.config, dds::kWireVersion),
+      journal_(options.state_dir, options.config.robot_id()),
+      journal_writer_(journal_) {
   waitset_.AttachData(targets_.handle(), kWakeTargets);
   waitset_.AttachData(commands_.handle(), kWakeCommands);
   waitset_.AttachData(gestures_.handle(), kWakeGestures);
@@ -73,35 +81,106 @@ RobotNode::~RobotNode() {
   bus_->Close();
 }
 
+std::optional<JointVector> RobotNode::TryBringUpBus(std::string* failure) {
+  const auto failed = [&](const char* step, hardware::BusStatus status) {
+    *failure = std::string(step) + " (" + std::string(hardware::BusStatusName(status)) + ")";
+    return std::nullopt;
+  };
+  if (const auto s = bus_->Configure(); s != hardware::BusStatus::kOk) {
+    return failed("configure", s);
+  }
+  // Read the servos' actual positions before torque: the arm starts where it is, also after a
+  // crash mid-motion, and two agreeing reads keep one corrupted reply from becoming the goal.
+  const std::optional<JointVector> agreed = ReadAgreedPositions(*bus_, {}, &feedback_);
+  if (!agreed) return failed("no two position reads agreed", feedback_[0].last_status);
+  // Hold the measured position first so enabling torque cannot move the arm.
+  hardware::JointGoals hold{};
+  for (int j = 0; j < 4; ++j) hold[j] = {(*agreed)[j], 0.0};
+  if (const auto s = bus_->SetTorque(true); s != hardware::BusStatus::kOk) {
+    return failed("torque on", s);
+  }
+  if (const auto s = bus_->WriteGoals(hold); s != hardware::BusStatus::kOk) {
+    return failed("holding goals", s);
+  }
+  return agreed;
+}
+
 void RobotNode::BringUpHardware() {
   auto log = logging::Get("robot.hardware");
-  if (const auto s = bus_->Configure(); s != hardware::BusStatus::kOk) {
-    throw std::runtime_error("servo bus " + std::string(bus_->name()) + ": configure failed (" +
-                             std::string(hardware::BusStatusName(s)) +
-                             "); check power, wiring, IDs and baud with handpick-dxl scan");
+  std::string failure;
+  std::optional<JointVector> measured;
+  for (int attempt = 1; attempt <= kBringUpAttempts && !measured; ++attempt) {
+    measured = TryBringUpBus(&failure);
+    if (!measured) {
+      log->warn("servo bus {}: bring-up attempt {}/{} failed: {}", bus_->name(), attempt,
+                kBringUpAttempts, failure);
+      std::this_thread::sleep_for(kBringUpPause);  // late replies of the failed try drain
+    }
   }
-  // Read the servos' actual positions before torque: the arm starts where it is.
-  if (const auto s = bus_->ReadStates(&feedback_); s != hardware::BusStatus::kOk) {
-    throw std::runtime_error("servo bus " + std::string(bus_->name()) +
-                             ": first read failed (" + std::string(hardware::BusStatusName(s)) +
-                             ")");
+  if (!measured) {
+    throw std::runtime_error("servo bus " + std::string(bus_->name()) + ": " + failure +
+                             "; check power, wiring, IDs, baud and noise with handpick-dxl scan");
   }
   const std::int64_t now = SteadyMicros();
   if (tools_->Open(ToolTime(now)) != hardware::ToolStatus::kOk) {
     throw std::runtime_error("tool drivers " + std::string(tools_->name()) + ": " +
                              std::string(tools_->last_error()));
   }
-  JointVector measured;
-  for (int j = 0; j < 4; ++j) measured[j] = feedback_[j].position_rad;
-  controller_.Start(measured, now);
-  // Hold the measured position first so enabling torque cannot move the arm.
-  hardware::JointGoals hold{};
-  for (int j = 0; j < 4; ++j) hold[j] = {measured[j], 0.0};
-  if (bus_->SetTorque(true) != hardware::BusStatus::kOk || bus_->WriteGoals(hold) != hardware::BusStatus::kOk) {
-    throw std::runtime_error("servo bus " + std::string(bus_->name()) + ": torque on failed");
+  controller_.Start(*measured, now);
+  ReportInterruptedPick(now);
+  log->info("{} ready on {} with tools {}; holding at the measured joints",
+            options_.config.robot_id(), bus_->name(), tools_->name());
+}
+
+void RobotNode::ReportInterruptedPick(std::int64_t now_us) {
+  PickRecord record;
+  const JournalRead read = journal_.Read(&record);
+  if (read == JournalRead::kNone || (read == JournalRead::kRecord && !record.in_progress())) {
+    return;
   }
-  log->info("{} ready on {} with tools {}; holding at the measured joints", options_.config.robot_id(),
-            bus_->name(), tools_->name());
+  controller_.HoldAfterInterruptedPick(now_us);
+  PublishInterruptedPick(record, read);
+  // Reported once: the journal now says no pick is in progress.
+  journaled_ = {record.pick_number, HarvestPhase::kIdle, 0, dds::WallClockMicros()};
+  if (!journal_.Write(journaled_)) {
+    logging::Get("robot.journal")->error("cannot clear {}", journal_.path().string());
+  }
+}
+
+void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead read) {
+  const std::string phase =
+      read == JournalRead::kRecord ? std::string(HarvestPhaseName(record.phase)) : "unknown";
+  const std::string what = "pick " + std::to_string(record.pick_number) +
+                           " interrupted by restart in phase " + phase +
+                           "; check the gripper, then fault-reset";
+  harvest_.pick_number = record.pick_number;
+  harvest_.phase = ToWire(record.phase);
+  harvest_.outcome = handpick_OUTCOME_INTERRUPTED;
+  harvest_.duration_us = 0;
+  harvest_.time_us = dds::WallClockMicros();
+  dds::SetText(harvest_.reason, what);
+  NoteWrite(harvest_writer_.Write(harvest_));
+  fault_.seq = ++fault_seq_;
+  fault_.code = handpick_FAULT_PICK_INTERRUPTED;
+  fault_.severity = handpick_SEVERITY_ERROR;
+  fault_.active = true;
+  fault_.joint_index = -1;
+  fault_.time_us = harvest_.time_us;
+  dds::SetText(fault_.text, what);
+  NoteWrite(fault_writer_.Write(fault_));
+  logging::Get("robot.journal")->warn("{} (journal {})", what, journal_.path().string());
+}
+
+void RobotNode::JournalPick() {
+  const ControllerStatus& status = controller_.status();
+  if (status.phase != journaled_.phase || status.pick_number != journaled_.pick_number) {
+    const std::int64_t wall = dds::WallClockMicros();
+    const bool starting = !journaled_.in_progress() && status.phase != HarvestPhase::kIdle;
+    journaled_ = {status.pick_number, status.phase, starting ? wall : journaled_.started_time_us,
+                  wall};
+    journal_post_pending_ = true;
+  }
+  if (journal_post_pending_ && journal_writer_.TryPost(journaled_)) journal_post_pending_ = false;
 }
 
 int RobotNode::Run(const std::atomic<bool>& stop) {
@@ -112,10 +191,12 @@ int RobotNode::Run(const std::atomic<bool>& stop) {
                                : INT64_MAX;
   std::int64_t next_tick = start + period;
   last_cycle_us_ = start;
+  systemd_.Ready();  // a Type=notify unit counts as started from here
   while (!stop.load(std::memory_order_relaxed)) {
     std::int64_t now = SteadyMicros();
     if (now >= end) break;
-    const auto woke = waitset_.Wait(std::chrono::microseconds(std::max<std::int64_t>(0, next_tick - now)));
+    const auto woke =
+        waitset_.Wait(std::chrono::microseconds(std::max<std::int64_t>(0, next_tick - now)));
     now = SteadyMicros();
     const bool periodic = now >= next_tick;
     if (periodic) {
@@ -126,7 +207,10 @@ int RobotNode::Run(const std::atomic<bool>& stop) {
       }
     }
     if (woke.ok() || periodic) Cycle(now, periodic);
+    // The watchdog hears from the periodic cycle only: a stalled loop gets the unit restarted.
+    if (periodic) systemd_.PetWatchdogIfDue(now);
   }
+  systemd_.Stopping();
   logging::Get("robot")->info("stopping: {} picks, {} bus failures, {} loop overruns",
                               controller_.status().fruits_picked, bus_failures_, overruns_);
   return app::kExitOk;
@@ -140,6 +224,7 @@ void RobotNode::Cycle(std::int64_t now_us, bool periodic) {
   const double dt_s = static_cast<double>(now_us - last_cycle_us_) / 1e6;
   last_cycle_us_ = now_us;
   last_output_ = controller_.Tick(now_us, dt_s);
+  JournalPick();
   WriteActuators(last_output_, now_us);
   Publish(now_us, periodic);
 }
@@ -165,6 +250,10 @@ void RobotNode::TakeCommands(std::int64_t now_us) {
       log->error("{}", dds::DescribeWireMismatch(command));
       continue;
     }
+    if (!IsPlausibleStamp(command.session_id, command.seq, command.time_us)) {
+      RefuseImplausible("command", command.session_id, command.seq, command.time_us);
+      continue;
+    }
     if (!command_gate_.Admit(command).accepted()) continue;
     last_command_seq_ = command.seq;
     if (command.kind == handpick_CMD_SET_HARVEST_GESTURE) {
@@ -175,8 +264,19 @@ void RobotNode::TakeCommands(std::int64_t now_us) {
     if (!kind) continue;
     const CommandResult result = controller_.OnCommand(*kind, command.speed_fraction, now_us);
     log->info("command {} #{} from {}: {}{}", CommandKindName(*kind), command.seq,
-              dds::TextOf(command.station_id), result.applied ? "applied" : "refused: ",
-              result.reason);
+              dds::TextOf(command.station_id),
+              result.applied ? "applied" : "refused: ", result.reason);
+  }
+}
+
+void RobotNode::RefuseImplausible(const char* what, std::uint64_t session_id, std::uint64_t seq,
+                                  std::int64_t time_us) {
+  ++commands_refused_;
+  if (refusal_log_.Allow(std::chrono::steady_clock::now())) {
+    logging::Get("robot.commands")
+        ->error("{} refused: implausible session {} / seq {} / time {} us (corrupt or hostile "
+                "sender; {} refused so far)",
+                what, session_id, seq, time_us, commands_refused_);
   }
 }
 
@@ -185,12 +285,17 @@ void RobotNode::TakeGestures(std::int64_t now_us) {
   if (!taken.ok()) return;
   for (const handpick_GestureEvent& gesture : taken->samples) {
     if (dds::CheckWireVersion(gesture) != dds::WireCheck::kMatch) continue;
+    if (!IsPlausibleStamp(gesture.session_id, gesture.seq, gesture.time_us)) {
+      RefuseImplausible("gesture", gesture.session_id, gesture.seq, gesture.time_us);
+      continue;
+    }
     if (!gesture_gate_.Admit(gesture).accepted()) continue;
     last_command_seq_ = gesture.seq;
     if (gesture.kind != handpick_GESTURE_HARVEST) continue;
     const CommandResult result = controller_.OnHarvestGesture(now_us);
-    logging::Get("robot.commands")->info("harvest gesture #{}: {}{}", gesture.seq,
-                                         result.applied ? "pick started" : "refused: ", result.reason);
+    logging::Get("robot.commands")
+        ->info("harvest gesture #{}: {}{}", gesture.seq,
+               result.applied ? "pick started" : "refused: ", result.reason);
   }
 }
 
@@ -212,7 +317,8 @@ void RobotNode::WriteActuators(const ControlOutput& output, std::int64_t now_us)
   const auto when = ToolTime(now_us);
   bool tools_ok = tools_->SetGripperAngle(output.tools.gripper_deg) == hardware::ToolStatus::kOk &&
                   tools_->SetWristTwistAngle(output.tools.twist_deg) == hardware::ToolStatus::kOk;
-  tools_ok = tools_->SetCutter(output.tools.cutter_on, when) == hardware::ToolStatus::kOk && tools_ok;
+  tools_ok =
+      tools_->SetCutter(output.tools.cutter_on, when) == hardware::ToolStatus::kOk && tools_ok;
   const hardware::ToolStatus update = tools_->Update(when);
   if ((!tools_ok || update == hardware::ToolStatus::kIoError) &&
       controller_.status().mode != RobotMode::kSafeStop) {
@@ -225,8 +331,8 @@ void RobotNode::Publish(std::int64_t now_us, bool periodic) {
     next_joint_state_us_ = now_us + PeriodUs(options_.config.control().joint_state_rate_hz());
     joint_state_.seq = ++joint_state_seq_;
     joint_state_.time_us = dds::WallClockMicros();
-    FillJointState({&feedback_, &last_output_, applied_target_seq_,
-                    applied_capture_time_us_, goal_write_time_us_},
+    FillJointState({&feedback_, &last_output_, applied_target_seq_, applied_capture_time_us_,
+                    goal_write_time_us_},
                    &joint_state_);
     NoteWrite(joint_state_writer_.Write(joint_state_));
   }
@@ -238,6 +344,12 @@ void RobotNode::PublishStatus(std::int64_t now_us) {
   handpick_RobotStatus next = status_;
   FillStatus(controller_.status(), harvest_gesture_, last_command_seq_, &next);
   if (!StatusChanged(next, status_) && now_us < next_status_us_) return;
+  next.servo_timeouts = next.servo_corrupt_replies = next.servo_error_replies = 0;
+  for (const hardware::JointFeedback& joint : feedback_) {
+    next.servo_timeouts += joint.timeouts;
+    next.servo_corrupt_replies += joint.corrupt_replies;
+    next.servo_error_replies += joint.servo_errors;
+  }
   next_status_us_ = now_us + PeriodUs(options_.config.control().status_rate_hz());
   next.seq = ++status_seq_;
   next.time_us = dds::WallClockMicros();
@@ -252,8 +364,8 @@ void RobotNode::NoteWrite(const dds::Status& written) {
   if (written.ok()) return;
   ++write_failures_;
   if (write_log_throttle_.Allow(std::chrono::steady_clock::now())) {
-    logging::Get("robot.dds")->warn("{} ({} write failures so far)", written.ToString(),
-                                    write_failures_);
+    logging::Get("robot.dds")
+        ->warn("{} ({} write failures so far)", written.ToString(), write_failures_);
   }
 }
 

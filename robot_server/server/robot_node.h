@@ -6,7 +6,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "handpick/config/robot.pb.h"
 #include "handpick_operator.h"
@@ -14,6 +17,9 @@
 #include "robot_server/core/robot_controller.h"
 #include "robot_server/hardware/joint_bus_interface.h"
 #include "robot_server/hardware/tool_drivers/tool_drivers_interface.h"
+#include "robot_server/server/journal_writer.h"
+#include "robot_server/server/pick_journal.h"
+#include "shared/app/systemd_notify.h"
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/reader.h"
@@ -28,12 +34,14 @@ struct RobotNodeOptions {
   config::RobotConfig config;
   dds::DdsFlags dds;
   double run_seconds = 0;  // stop after this long; 0 = until asked to stop
+  std::filesystem::path state_dir = DefaultStateDirectory();  // where the pick journal lives
 };
 
 class RobotNode {
  public:
   // Start-up: DDS entities, hardware bring-up (configure, torque on), the controller at the
-  // servos' actual positions. Throws with what failed and what to do.
+  // servos' actual positions, and the report of a pick the last run left unfinished (the arm
+  // then holds in safe stop until a fault reset). Throws with what failed and what to do.
   explicit RobotNode(const RobotNodeOptions& options);
   ~RobotNode();
 
@@ -42,10 +50,21 @@ class RobotNode {
 
  private:
   void BringUpHardware();
+  // One bring-up of the servo bus: configure, agreed positions, torque on holding them. The
+  // measured joints, or empty with `failure` saying which step failed.
+  std::optional<JointVector> TryBringUpBus(std::string* failure);
+  // Reads the journal of the last run; reports and holds when it stopped mid-pick.
+  void ReportInterruptedPick(std::int64_t now_us);
+  void PublishInterruptedPick(const PickRecord& record, JournalRead read);
+  // Posts the pick's phase to the journal writer when it changed (never blocks).
+  void JournalPick();
   void Cycle(std::int64_t now_us, bool periodic);
   void TakeTargets(std::int64_t now_us);
   void TakeCommands(std::int64_t now_us);
   void TakeGestures(std::int64_t now_us);
+  // Counts and logs (throttled) a command or gesture whose stamp no real station produces.
+  void RefuseImplausible(const char* what, std::uint64_t session_id, std::uint64_t seq,
+                         std::int64_t time_us);
   void ReadServos(std::int64_t now_us);
   void WriteActuators(const ControlOutput& output, std::int64_t now_us);
   void Publish(std::int64_t now_us, bool periodic);
@@ -70,6 +89,10 @@ class RobotNode {
   std::unique_ptr<hardware::JointBusInterface> bus_;
   std::unique_ptr<hardware::ToolDriversInterface> tools_;
   RobotController controller_;
+  PickJournal journal_;
+  JournalWriter journal_writer_;
+  PickRecord journaled_;  // the newest record handed (or to hand) to the writer
+  bool journal_post_pending_ = false;
 
   hardware::JointFeedbacks feedback_{};
   ControlOutput last_output_;
@@ -94,6 +117,9 @@ class RobotNode {
   std::uint64_t bus_failures_ = 0;
   std::uint64_t overruns_ = 0;
   std::uint64_t write_failures_ = 0;
+  std::uint64_t commands_refused_ = 0;  // implausible commands and gestures
+  logging::LogThrottle refusal_log_{std::chrono::seconds(1)};
+  app::SystemdNotifier systemd_ = app::SystemdNotifier::FromEnvironment();  // off outside systemd
   logging::LogThrottle write_log_throttle_{std::chrono::seconds(1)};
 };
 

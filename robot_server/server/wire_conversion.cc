@@ -25,6 +25,9 @@ TargetSample ToTargetSample(const handpick_TargetPose& pose) {
   sample.session_id = pose.session_id;
   sample.sequence = pose.seq;
   sample.source_time_us = pose.source_time_us;
+  sample.capture_time_us = pose.capture_time_us;
+  sample.send_time_us = pose.send_time_us;
+  sample.hand_frame_id = pose.hand_frame_id;
   sample.position_m = {pose.position_m.x, pose.position_m.y, pose.position_m.z};
   sample.approach_pitch_rad = pose.approach_pitch_rad;
   sample.wrist_twist_rad = pose.wrist_twist_rad;

@@ -1,2 +1,6 @@
-handpick_library(handpick_app SOURCES program.cc DEPS handpick_config handpick_logging CLI11::CLI11)
-target_compile_definitions(handpick_app PRIVATE HANDPICK_VERSION="${PROJECT_VERSION}")
+handpick_library(handpick_app SOURCES program.cc data_paths.cc systemd_notify.cc
+  DEPS handpick_config handpick_logging CLI11::CLI11 fmt::fmt)
+target_compile_definitions(handpick_app PRIVATE HANDPICK_VERSION="${PROJECT_VERSION}"
+  HANDPICK_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  HANDPICK_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/deploy"
+  HANDPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handpick")

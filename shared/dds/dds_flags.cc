@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "handpick.h"
+#include "shared/dds/security_files.h"
+#include "shared/dds/security_participant.h"
 
 namespace handpick::dds {
 namespace {
@@ -66,6 +68,16 @@ void AddDdsFlags(CLI::App& app, DdsFlags& flags) {
       ->check(ValidateRobotId)
       ->capture_default_str()
       ->group(group);
+  app.add_option("--dds-security", flags.security_dir,
+                 "DDS Security directory made by deploy/security/make-identities.sh: turns "
+                 "authentication, access control and encryption on")
+      ->envname("HANDPICK_SECURITY_DIR")
+      ->group(group);
+  app.add_option("--dds-identity", flags.identity,
+                 "DDS Security identity this program runs as (operator, robot, monitor)")
+      ->envname("HANDPICK_IDENTITY")
+      ->check(ValidateIdentityName)
+      ->group(group);
 }
 
 ParticipantOptions ToParticipantOptions(const DdsFlags& flags) {
@@ -76,11 +88,20 @@ ParticipantOptions ToParticipantOptions(const DdsFlags& flags) {
     parts.push_back("file://" + std::filesystem::absolute(flags.profile).string());
   }
   for (const std::string& peer : flags.peers) parts.push_back(PeerFragment(peer));
+  if (!flags.security_dir.empty() && !ProfileConfiguresSecurity(flags.profile)) {
+    parts.push_back(SecurityConfigFragment(SecurityFilesFor(flags.security_dir, flags.identity)));
+  }
   options.config = fmt::format("{}", fmt::join(parts, ","));
   return options;
 }
 
+bool SecurityRequested(const DdsFlags& flags) {
+  return !flags.security_dir.empty() || ProfileConfiguresSecurity(flags.profile);
+}
+
 Participant MakeParticipant(const DdsFlags& flags) {
+  if (SecurityRequested(flags)) return MakeSecureParticipant(flags);
+  RejectIdentityWithoutSecurity(flags);
   return Participant(ToParticipantOptions(flags));
 }
 

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "handpick.h"
+#include "shared/dds/security_identity_registry.h"
 #include "shared/dds/topic.h"
 
 namespace handpick::dds {
@@ -39,7 +40,12 @@ Result<StatusT> GetStatus(dds_entity_t entity, Getter get, const char* operation
   return status;
 }
 
-std::string CreationAdvice(const char* topic_name) {
+// What to do when creating an endpoint failed with `rc`.
+std::string CreationAdvice(dds_return_t rc, const Participant& participant, const char* topic_name,
+                           EndpointKind kind) {
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+    return DescribeEndpointRefusal(participant.handle(), topic_name, kind);
+  }
   return fmt::format(
       "the QoS or the topic type for '{}' is invalid; this is a programming error "
       "in the program that creates it",
@@ -78,12 +84,14 @@ ReaderEndpoint::ReaderEndpoint(const Participant& participant,
   if (!robot_id_->empty()) {
     ThrowIfError(dds_set_topic_filter_and_arg(topic_.get(), RobotIdFilter, robot_id_.get()),
                  fmt::format("cannot filter topic '{}' by robot id", topic_name),
-                 CreationAdvice(topic_name));
+                 CreationAdvice(DDS_RETCODE_ERROR, participant, topic_name, EndpointKind::kReader));
   }
   const Listener listener = Listener::ForReader(events_.get());
-  reader_ = Entity(ThrowIfError(
-      dds_create_reader(participant.handle(), topic_.get(), qos.get(), listener.get()),
-      fmt::format("cannot create a DDS reader for '{}'", topic_name), CreationAdvice(topic_name)));
+  const dds_entity_t reader =
+      dds_create_reader(participant.handle(), topic_.get(), qos.get(), listener.get());
+  reader_ =
+      Entity(ThrowIfError(reader, fmt::format("cannot create a DDS reader for '{}'", topic_name),
+                          CreationAdvice(reader, participant, topic_name, EndpointKind::kReader)));
 }
 
 Result<dds_requested_deadline_missed_status_t> ReaderEndpoint::DeadlineMissed() const {
@@ -127,9 +135,11 @@ WriterEndpoint::WriterEndpoint(const Participant& participant,
       events_(std::make_unique<WriterEvents>(std::move(events))),
       topic_(CreateTopicEntity(participant, descriptor, topic_name)) {
   const Listener listener = Listener::ForWriter(events_.get());
-  writer_ = Entity(ThrowIfError(
-      dds_create_writer(participant.handle(), topic_.get(), qos.get(), listener.get()),
-      fmt::format("cannot create a DDS writer for '{}'", topic_name), CreationAdvice(topic_name)));
+  const dds_entity_t writer =
+      dds_create_writer(participant.handle(), topic_.get(), qos.get(), listener.get());
+  writer_ =
+      Entity(ThrowIfError(writer, fmt::format("cannot create a DDS writer for '{}'", topic_name),
+                          CreationAdvice(writer, participant, topic_name, EndpointKind::kWriter)));
 }
 
 Status WriterEndpoint::Write(const void* sample) const {

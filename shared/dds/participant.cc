@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "shared/dds/security_identity_registry.h"
 #include "shared/dds/status.h"
 
 namespace handpick::dds {
@@ -76,6 +77,7 @@ Participant::Participant(const ParticipantOptions& options)
 
 Participant::~Participant() {
   const bool had_participant = entity_.valid();
+  if (had_participant) ForgetParticipantIdentity(entity_.get());
   entity_ = Entity();
   if (had_participant && holds_domain_) ReleaseDomain(domain_id_);
 }

@@ -39,12 +39,13 @@ TEST(WireEnumNames, HarvestPhases) {
 
 TEST(WireEnumNames, FaultCodes) {
   ExpectNames<handpick_FaultCode>(
-      FaultCodeName, {"FAULT_NONE", "FAULT_BAD_TARGET", "FAULT_TARGET_UNREACHABLE",
-                      "FAULT_OPERATOR_LINK_LOST", "FAULT_SERVO_TIMEOUT", "FAULT_SERVO_CORRUPT",
-                      "FAULT_SERVO_OVERLOAD", "FAULT_SERVO_OVER_TEMPERATURE", "FAULT_SERVO_VOLTAGE",
-                      "FAULT_SERVO_ERROR", "FAULT_TOOL", "FAULT_EMERGENCY_STOP",
-                      "FAULT_COMMAND_REFUSED", "FAULT_PICK_ABORTED", "FAULT_WIRE_VERSION_MISMATCH",
-                      "FAULT_SELF_CHECK_FAILED", "FAULT_CONFIGURATION", "FAULT_INTERNAL"});
+      FaultCodeName,
+      {"FAULT_NONE", "FAULT_BAD_TARGET", "FAULT_TARGET_UNREACHABLE", "FAULT_OPERATOR_LINK_LOST",
+       "FAULT_SERVO_TIMEOUT", "FAULT_SERVO_CORRUPT", "FAULT_SERVO_OVERLOAD",
+       "FAULT_SERVO_OVER_TEMPERATURE", "FAULT_SERVO_VOLTAGE", "FAULT_SERVO_ERROR", "FAULT_TOOL",
+       "FAULT_EMERGENCY_STOP", "FAULT_COMMAND_REFUSED", "FAULT_PICK_ABORTED",
+       "FAULT_WIRE_VERSION_MISMATCH", "FAULT_SELF_CHECK_FAILED", "FAULT_CONFIGURATION",
+       "FAULT_INTERNAL", "FAULT_PICK_INTERRUPTED"});
 }
 
 TEST(WireEnumNames, FaultSeverities) {
@@ -71,8 +72,9 @@ TEST(WireEnumNames, SelfCheckResults) {
 }
 
 TEST(WireEnumNames, HarvestOutcomes) {
-  ExpectNames<handpick_HarvestOutcome>(HarvestOutcomeName, {"OUTCOME_STARTED", "OUTCOME_COMPLETED",
-                                                            "OUTCOME_ABORTED", "OUTCOME_TIMEOUT"});
+  ExpectNames<handpick_HarvestOutcome>(HarvestOutcomeName,
+                                       {"OUTCOME_STARTED", "OUTCOME_COMPLETED", "OUTCOME_ABORTED",
+                                        "OUTCOME_TIMEOUT", "OUTCOME_INTERRUPTED"});
 }
 
 TEST(WireEnumNames, WithoutPrefixDropsTheFirstWordOnly) {

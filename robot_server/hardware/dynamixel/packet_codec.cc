@@ -42,7 +42,9 @@ std::size_t WriteBody(const Packet& packet, PacketKind kind, std::uint8_t* out) 
 std::size_t EncodeV1(const Packet& packet, PacketKind kind, std::span<std::uint8_t> out) {
   const std::size_t length = packet.param_count + 2;
   const std::size_t total = kV1HeaderBytes + length;
-  if (length > 255 || total > out.size()) return 0;
+  // 0xFF is no 1.0 id: FF FF FF reads as a header that starts one byte later, so such a frame
+  // could never be decoded by a servo or by this code.
+  if (length > 255 || total > out.size() || packet.id == 0xFF) return 0;
   out[0] = 0xFF;
   out[1] = 0xFF;
   out[2] = packet.id;

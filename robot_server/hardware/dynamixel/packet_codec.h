@@ -14,7 +14,8 @@
 namespace handpick::hardware::dynamixel {
 
 // Writes `packet` as a frame of `kind` into `out`; returns the frame's size in bytes, or 0 when
-// it does not fit (too many parameters for the protocol or for `out`).
+// it does not fit (too many parameters for the protocol or for `out`, or the id 0xFF, which
+// protocol 1.0 cannot carry).
 std::size_t EncodeFrame(const Packet& packet, PacketKind kind, std::span<std::uint8_t> out);
 
 // Which protocols a decoder accepts: a servo-side decoder on a mixed bus accepts both.

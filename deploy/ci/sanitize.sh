@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Sanitizer CI job: builds the tree with clang-14, AddressSanitizer + UndefinedBehaviorSanitizer
+# and the libFuzzer targets (build-asan), runs the unit and integration tests, then every fuzz
+# target for a bounded time. Any sanitizer report, crash or leak fails the job.
+#
+#   deploy/ci/sanitize.sh               # everything
+#   HANDPICK_FUZZ_SECONDS=10 deploy/ci/sanitize.sh   # shorter fuzz runs
+#
+# Environment: BUILD_DIR (default <repo>/build-asan), JOBS (default: nproc),
+# HANDPICK_FUZZ_SECONDS (per fuzz target, default 30).
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${BUILD_DIR:-${repo}/build-asan}"
+jobs="${JOBS:-$(nproc)}"
+fuzz_seconds="${HANDPICK_FUZZ_SECONDS:-30}"
+start=$(date +%s)
+
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+# -O1 with line tables keeps stack traces readable and the build quick; asserts stay on (no NDEBUG).
+cmake -S "${repo}" -B "${build}" -G Ninja \
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+  -DHANDPICK_SANITIZE=ON -DHANDPICK_FUZZ=ON "${launcher[@]}"
+cmake --build "${build}" -j"${jobs}"
+built=$(date +%s)
+
+# Every sanitizer report is fatal and printed with its stack. Leak detection is on with no
+# suppressions: nothing in the tree or its libraries has needed one.
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export HANDPICK_FUZZ_SECONDS="${fuzz_seconds}"
+
+ctest --test-dir "${build}" -L 'unit|integration' --output-on-failure -j"${jobs}"
+tested=$(date +%s)
+ctest --test-dir "${build}" -L fuzz --output-on-failure -j"${jobs}"
+done_at=$(date +%s)
+
+echo "sanitize.sh: build $((built - start)) s, unit+integration $((tested - built)) s," \
+     "fuzz $((done_at - tested)) s, total $((done_at - start)) s (load: $(cut -d' ' -f1-3 /proc/loadavg))"

@@ -1,0 +1,48 @@
+#include "operator_station/console/console_feed.h"
+
+namespace handpick::console {
+namespace {
+
+dds::ReaderOptions For(const std::string& robot_id, std::size_t per_take) {
+  return {.robot_id = robot_id, .max_samples_per_take = per_take};
+}
+
+// Takes every sample of `reader` and hands each to `apply`; returns how many.
+template <class T, class Apply>
+std::size_t TakeAll(dds::Reader<T>& reader, Apply&& apply) {
+  std::size_t count = 0;
+  for (int round = 0; round < 8; ++round) {  // bounded: a flood cannot keep the loop here
+    const auto taken = reader.Take();
+    if (!taken.ok() || taken->empty()) break;
+    for (const T& sample : taken->samples) apply(sample);
+    count += taken->samples.size();
+  }
+  return count;
+}
+
+}  // namespace
+
+ConsoleFeed::ConsoleFeed(const dds::Participant& participant, const std::string& robot_id)
+    : hand_reader_(participant, For(robot_id, 4)),
+      target_reader_(participant, For(robot_id, 4)),
+      gesture_reader_(participant, For(robot_id, 16)),
+      command_reader_(participant, For(robot_id, 16)),
+      joint_reader_(participant, For(robot_id, 64)),
+      status_reader_(participant, For(robot_id, 16)),
+      harvest_reader_(participant, For(robot_id, 16)),
+      fault_reader_(participant, For(robot_id, 16)) {}
+
+std::size_t ConsoleFeed::Poll(ConsoleState& state, std::int64_t now_us) {
+  std::size_t count = 0;
+  count += TakeAll(status_reader_, [&](const auto& s) { state.OnRobotStatus(s, now_us); });
+  count += TakeAll(joint_reader_, [&](const auto& s) { state.OnJointState(s, now_us); });
+  count += TakeAll(hand_reader_, [&](const auto& s) { state.OnHandFrame(s, now_us); });
+  count += TakeAll(target_reader_, [&](const auto& s) { state.OnTarget(s, now_us); });
+  count += TakeAll(gesture_reader_, [&](const auto& s) { state.OnGesture(s); });
+  count += TakeAll(command_reader_, [&](const auto& s) { state.OnCommand(s); });
+  count += TakeAll(harvest_reader_, [&](const auto& s) { state.OnHarvestEvent(s); });
+  count += TakeAll(fault_reader_, [&](const auto& s) { state.OnFault(s); });
+  return count;
+}
+
+}  // namespace handpick::console

@@ -1,0 +1,49 @@
+#include "operator_station/console/dashboard_command.h"
+
+#include <chrono>
+#include <ostream>
+#include <stdexcept>
+#include <thread>
+
+#include "operator_station/console/console_service.h"
+#include "shared/app/program.h"
+
+namespace handpick::console {
+
+CLI::App* AddDashboardCommand(CLI::App& app, DashboardOptions& options) {
+  CLI::App* dashboard = app.add_subcommand(
+      "dashboard",
+      "Serve the operator console's page read-only over HTTP for remote viewers (phones, "
+      "laptops): live hand, arm, plots, mode, phase, faults; no controls, commands refused");
+  dashboard->add_option("--port", options.port, "TCP port (0 = any free port, printed on stdout)")
+      ->capture_default_str();
+  dashboard
+      ->add_option("--bind", options.bind_address,
+                   "Address to listen on (0.0.0.0 for every interface on the LAN)")
+      ->capture_default_str();
+  return dashboard;
+}
+
+int RunDashboard(const dds::Participant& participant, const DashboardOptions& options,
+                 const config::OperatorConfig& config, const std::function<bool()>& stop_requested,
+                 std::ostream& out) {
+  ConsoleOptions console;
+  console.bind_address = options.bind_address;
+  console.port = options.port;
+  console.read_only = true;
+  console.robot_id = options.robot_id;
+  console.title = "handpick dashboard";
+  console.geometry = GeometryFrom(config);
+  ConsoleService service(participant, console, nullptr);
+  try {
+    service.Start();
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(std::string("dashboard: ") + e.what());
+  }
+  out << "dashboard: http://" << options.bind_address << ":" << service.port() << "/" << std::endl;
+  while (!stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  service.Stop();
+  return app::kExitOk;
+}
+
+}  // namespace handpick::console

@@ -1,0 +1,13 @@
+#include "operator_station/station/console_command_inbox.h"
+
+namespace handpick::station {
+
+bool ConsoleCommandInbox::Push(const QueuedCommand& command) {
+  std::lock_guard lock(mutex_);
+  if (size_ == kCapacity) return false;
+  ring_[(head_ + size_) % kCapacity] = command;
+  ++size_;
+  return true;
+}
+
+}  // namespace handpick::station

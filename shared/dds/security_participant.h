@@ -1,0 +1,25 @@
+// Creating a participant with DDS Security: checks the identity's files before Cyclone starts
+// and turns Cyclone's refusal into one clear error naming identity, file and cause.
+#pragma once
+
+#include "shared/dds/dds_flags.h"
+#include "shared/dds/participant.h"
+#include "shared/dds/security_files.h"
+
+namespace handpick::dds {
+
+// The identity's files, after checking the flags (identity given and valid, domain id covered
+// by the governance, every file present). Throws DdsError with what to do.
+SecurityFiles CheckSecurityFlags(const DdsFlags& flags);
+
+// True when the Cyclone profile `profile` (a file; "" = none) has its own <Security> section.
+bool ProfileConfiguresSecurity(const std::string& profile);
+
+// Throws DdsError when an identity is given without a security directory (a plain participant
+// would silently ignore it).
+void RejectIdentityWithoutSecurity(const DdsFlags& flags);
+
+// The participant of MakeParticipant() when SecurityRequested(flags). Throws DdsError.
+Participant MakeSecureParticipant(const DdsFlags& flags);
+
+}  // namespace handpick::dds

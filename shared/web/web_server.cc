@@ -1,0 +1,147 @@
+#include "shared/web/web_server.h"
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/post.hpp>
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "shared/logging/logging.h"
+#include "shared/web/http_session.h"
+#include "shared/web/server_context.h"
+#include "shared/web/websocket_session.h"
+
+namespace handpick::web {
+namespace {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+using namespace std::chrono_literals;
+
+// How long Stop() waits for clients to answer the close frame before dropping them.
+constexpr auto kCloseGrace = 1s;
+
+[[noreturn]] void ThrowListenError(const WebServerOptions& options, const std::string& why,
+                                   const std::string& hint) {
+  throw std::runtime_error("cannot listen on " + options.bind_address + ":" +
+                           std::to_string(options.port) + ": " + why + " (" + hint + ")");
+}
+
+// Waits until the server has no WebSocket client left or `timeout` passed.
+bool WaitForNoClients(const ServerContext& context, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (context.ClientCount() > 0) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
+}
+
+}  // namespace
+
+struct WebServer::Impl {
+  explicit Impl(WebServerOptions options)
+      : context(std::make_shared<ServerContext>(std::move(options))) {}
+
+  void Listen();
+  void AcceptNext();
+  void CloseAll(bool force);
+
+  asio::io_context io{1};
+  std::shared_ptr<ServerContext> context;
+  std::optional<tcp::acceptor> acceptor;
+  std::thread thread;
+  std::uint16_t port = 0;
+  bool running = false;
+};
+
+void WebServer::Impl::Listen() {
+  const WebServerOptions& options = context->options();
+  boost::system::error_code error;
+  const auto address = asio::ip::make_address(options.bind_address, error);
+  if (error) ThrowListenError(options, "not an IP address", "give e.g. 127.0.0.1 or 0.0.0.0");
+  const tcp::endpoint endpoint(address, options.port);
+  acceptor.emplace(io);
+  if (acceptor->open(endpoint.protocol(), error)) {
+    ThrowListenError(options, error.message(), "check the address family");
+  }
+  acceptor->set_option(asio::socket_base::reuse_address(true), error);
+  if (acceptor->bind(endpoint, error)) {
+    ThrowListenError(options, error.message(), "choose another port or address");
+  }
+  if (acceptor->listen(asio::socket_base::max_listen_connections, error)) {
+    ThrowListenError(options, error.message(), "choose another port");
+  }
+  port = acceptor->local_endpoint().port();
+}
+
+void WebServer::Impl::AcceptNext() {
+  acceptor->async_accept([this](boost::system::error_code error, tcp::socket socket) {
+    if (error == asio::error::operation_aborted || !acceptor->is_open()) return;
+    if (error) {
+      logging::Get("web")->warn("accept failed on port {}: {}", port, error.message());
+    } else {
+      socket.set_option(tcp::no_delay(true), error);
+      std::make_shared<HttpSession>(std::move(socket), context)->Start();
+    }
+    AcceptNext();
+  });
+}
+
+void WebServer::Impl::CloseAll(bool force) {
+  asio::post(io, [this, force]() {
+    boost::system::error_code ignored;
+    if (acceptor) acceptor->close(ignored);
+    for (const auto& session : context->LiveSessions()) {
+      if (force) {
+        session->ForceClose();
+      } else {
+        session->Close("server stopping");
+      }
+    }
+  });
+}
+
+WebServer::WebServer(WebServerOptions options)
+    : impl_(std::make_unique<Impl>(std::move(options))) {}
+
+WebServer::~WebServer() { Stop(); }
+
+void WebServer::HandleHttp(std::string path,
+                           std::function<HttpResponse(const HttpRequest&)> handler) {
+  if (impl_->running) throw std::logic_error("WebServer::HandleHttp after Start()");
+  impl_->context->http_routes()[std::move(path)] = std::move(handler);
+}
+
+void WebServer::HandleWebSocket(std::string path, WebSocketHandlers handlers) {
+  if (impl_->running) throw std::logic_error("WebServer::HandleWebSocket after Start()");
+  impl_->context->websocket_routes()[std::move(path)] = std::move(handlers);
+}
+
+void WebServer::Start() {
+  if (impl_->running) return;
+  impl_->Listen();
+  impl_->running = true;
+  impl_->AcceptNext();
+  impl_->thread = std::thread([this]() { impl_->io.run(); });
+}
+
+void WebServer::Stop() {
+  if (!impl_ || !impl_->running) return;
+  impl_->CloseAll(false);
+  if (!WaitForNoClients(*impl_->context, kCloseGrace)) {
+    impl_->CloseAll(true);
+    WaitForNoClients(*impl_->context, kCloseGrace);
+  }
+  impl_->io.stop();
+  impl_->thread.join();
+  impl_->running = false;
+}
+
+std::uint16_t WebServer::port() const { return impl_->port; }
+
+std::size_t WebServer::client_count() const { return impl_->context->ClientCount(); }
+
+}  // namespace handpick::web

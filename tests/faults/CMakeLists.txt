@@ -1,0 +1,20 @@
+# Fault tests (label fault): the pick journal and the servo-fault policy in-process, and real
+# processes (robot_server on handpick-virtual-bus over a pty, operator_station, handpick-monitor)
+# killed, restarted and fed servo faults through the virtual bus's control socket.
+handpick_test(faults_unit_test LABEL fault
+  SOURCES pick_journal_test.cc servo_fault_policy_test.cc
+  DEPS handpick_robot_node)
+
+handpick_library(handpick_fault_test_support
+  SOURCES fault_rig.cc
+  DEPS handpick_system_test_support handpick_dynamixel handpick_config)
+
+handpick_test(faults_servo_test LABEL fault TIMEOUT 600
+  SOURCES servo_fault_test.cc
+  DEPS handpick_fault_test_support)
+add_dependencies(faults_servo_test robot_server handpick-virtual-bus)
+
+handpick_test(faults_process_test LABEL fault TIMEOUT 600
+  SOURCES process_fault_test.cc
+  DEPS handpick_fault_test_support)
+add_dependencies(faults_process_test robot_server operator_station handpick-monitor handpick-virtual-bus)

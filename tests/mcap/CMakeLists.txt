@@ -1,0 +1,15 @@
+# MCAP recording and replay: file format, telemetry conversions and transforms, and the
+# recorder/replayer as processes against the @mcap/core reader (tests/js/mcap_validate.mjs).
+handpick_test(mcap_file_test LABEL unit SOURCES mcap_file_test.cc DEPS handpick_mcap)
+handpick_test(telemetry_test LABEL unit
+  SOURCES telemetry_convert_test.cc link_transforms_test.cc telemetry_channels_test.cc
+  DEPS handpick_telemetry handpick_config)
+handpick_test(mcap_source_test LABEL unit SOURCES mcap_source_test.cc
+  DEPS handpick_hand_sources handpick_recording)
+handpick_test(mcap_system_test LABEL integration TIMEOUT 400
+  SOURCES mcap_system_test.cc
+  DEPS handpick_system_test_support handpick_mcap)
+add_dependencies(mcap_system_test robot_server operator_station handpick-monitor)
+handpick_benchmark(mcap_writer_bench SOURCES mcap_writer_bench.cc
+  DEPS handpick_mcap handpick_telemetry handpick_config CLI11::CLI11 fmt::fmt
+  SMOKE_ARGS --session-seconds 5)

@@ -1,0 +1,32 @@
+# Network fault tests (issue 6): the operator station and the robot server in two network
+# namespaces joined by a veth pair, Wi-Fi unicast DDS profile, the link impaired with iptables
+# (random loss, cuts) and handpick-netem-delay (NFQUEUE delay; this kernel has no netem).
+# They need root (CI runs as root) and skip with the reason otherwise.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETFILTER_QUEUE REQUIRED IMPORTED_TARGET libnetfilter_queue)
+
+handpick_library(handpick_held_packet_queue SOURCES held_packet_queue.cc)
+
+# The project's own netem delay stand-in; a test tool, not installed.
+add_executable(handpick-netem-delay nfqueue_delay.cc)
+target_include_directories(handpick-netem-delay PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(handpick-netem-delay PRIVATE ${HANDPICK_WARNINGS})
+target_link_libraries(handpick-netem-delay PRIVATE handpick_held_packet_queue
+  PkgConfig::NETFILTER_QUEUE CLI11::CLI11)
+
+handpick_library(handpick_network_test_support
+  SOURCES host_command.cc namespace_pair.cc link_impairment.cc namespace_launch.cc
+          monitor_feed.cc joint_state_json.cc
+  DEPS handpick_system_test_support handpick_held_packet_queue nlohmann_json::nlohmann_json)
+target_compile_definitions(handpick_network_test_support PRIVATE
+  HANDPICK_NETEM_DELAY_PROGRAM="$<TARGET_FILE:handpick-netem-delay>")
+
+handpick_test(held_packet_queue_test LABEL unit
+  SOURCES held_packet_queue_test.cc
+  DEPS handpick_held_packet_queue)
+
+handpick_test(network_fault_test LABEL fault TIMEOUT 400
+  SOURCES network_fault_test.cc
+  DEPS handpick_network_test_support)
+add_dependencies(network_fault_test handpick-netem-delay robot_server operator_station
+  handpick-monitor)

@@ -1,0 +1,515 @@
+// Network faults between two hosts: operator_station in one network namespace, robot_server in
+// another, joined by a veth pair, over the Wi-Fi unicast DDS profile. The robot's side of the
+// link is impaired with iptables (random loss, a full cut) and handpick-netem-delay (NFQUEUE).
+// The robot is watched by handpick-monitor processes in its own namespace, so what they see
+// crossed no impaired link. Timing bounds are generous safety limits for a loaded 2-core CI;
+// the measured figures are printed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <set>
+#include <thread>
+
+#include "shared/dds/wall_clock.h"
+#include "tests/dds/dds_test_env.h"
+#include "tests/network/joint_state_json.h"
+#include "tests/network/link_impairment.h"
+#include "tests/network/monitor_feed.h"
+#include "tests/network/namespace_launch.h"
+#include "tests/network/namespace_pair.h"
+#include "tests/system/motion_checks.h"
+#include "tests/system/system_launch.h"
+
+namespace handpick::network_testing {
+namespace {
+
+using namespace std::chrono_literals;
+using nlohmann::json;
+using system_testing::CheckSteps;
+using system_testing::ConfiguredJointSpeeds;
+using system_testing::MaxAbsVelocity;
+using system_testing::MaxDrift;
+using system_testing::StepCheck;
+
+constexpr std::int64_t kSecondUs = 1'000'000;
+constexpr std::int64_t kMsUs = 1'000;
+// "Stopped": the simulated servos report this little speed once the brake ramp is over.
+constexpr double kStillRadS = 0.02;
+// "Did not move": well below any motion a target or mode change would cause.
+constexpr double kStillRad = 0.005;
+// Slack for one control cycle of timing jitter between two joint-state samples.
+constexpr double kStepMarginRad = 0.02;
+// The robot configuration's safety timings (deploy/config/robot.default.pbtxt).
+constexpr std::int64_t kTargetDeadlineUs = 200 * kMsUs;
+constexpr std::int64_t kSafeStateAfterUs = 2 * kSecondUs;
+constexpr std::int64_t kMaxTargetAgeUs = 500 * kMsUs;
+constexpr std::uint16_t kDelayQueue = 7;  // NFQUEUE numbers are per namespace
+
+void SleepUntilWall(std::int64_t wall_us) {
+  const std::int64_t left = wall_us - dds::WallClockMicros();
+  if (left > 0) std::this_thread::sleep_for(std::chrono::microseconds(left));
+}
+
+std::int64_t TimeOf(const json& sample) { return sample.value("time_us", std::int64_t{0}); }
+
+bool Link(const json& status, const char* state) { return status["operator_link"] == state; }
+
+// The harvest gesture each test uses: the scripted operator's own one picks, PINCH never does.
+std::string NoPickStationConfig() { return system_testing::NoPickStationConfigFile().string(); }
+
+// `states` with each measured position replaced by its goal: CheckSteps on them checks that
+// the commanded goals are continuous (no jump to a stale target), whatever the servos do.
+std::vector<handpick_JointState> GoalsOnly(std::vector<handpick_JointState> states) {
+  for (handpick_JointState& state : states) {
+    for (handpick_ServoState& joint : state.joints) joint.position_rad = joint.goal_rad;
+  }
+  return states;
+}
+
+std::string StepMessage(const StepCheck& steps) {
+  return "joint " + std::to_string(steps.worst_joint) + " stepped " +
+         std::to_string(steps.worst_step_rad) + " rad, allowed " +
+         std::to_string(steps.allowed_rad);
+}
+
+class NetworkFaultTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string problem = NamespaceSupportProblem();
+    if (!problem.empty()) GTEST_SKIP() << "network fault tests skipped: " << problem;
+    NamespacePair::RemoveStale();
+  }
+
+  void TearDown() override {
+    if (HasFailure() && status_) DumpFeeds();
+    if (station_) system_testing::Stop(*station_, 10s);
+    if (robot_) {
+      EXPECT_EQ(system_testing::Stop(*robot_, 15s), 0) << "robot_server did not stop";
+    }
+  }
+
+  // The two hosts for `test_case`, robot_server on the robot host with `config_text`, and the
+  // monitors beside it; returns once a status reached them.
+  void StartRobotHost(int test_case, const std::string& robot_id, const std::string& config_text) {
+    net_ = std::make_unique<NamespacePair>(test_case);
+    link_ = std::make_unique<LinkImpairment>(net_->robot_ns(), net_->robot_interface());
+    domain_ = handpick::testing::TestDomain(test_case);
+    robot_id_ = robot_id;
+    robot_config_ = system_testing::WriteTestFile(robot_id + ".pbtxt", config_text);
+    robot_ = StartInNamespace(
+        net_->robot_ns(), system_testing::RobotServerProgram(),
+        ProgramArgs({"--config", robot_config_.string()}, net_->operator_address()));
+    status_ = Monitor("robot_status");
+    joints_ = Monitor("joint_state");
+    harvest_ = Monitor("harvest_event");
+    faults_ = Monitor("fault");
+    ASSERT_TRUE(status_->WaitFor([](const json&) { return true; }, 30s))
+        << "no robot status reached the monitor in the robot's namespace";
+  }
+
+  // A monitor of `topic` beside the robot, or with `on_operator_host` beside the station.
+  std::unique_ptr<MonitorFeed> Monitor(const std::string& topic, bool on_operator_host = false) {
+    const std::string& ns = on_operator_host ? net_->operator_ns() : net_->robot_ns();
+    const std::string& self = on_operator_host ? net_->operator_address() : net_->robot_address();
+    return std::make_unique<MonitorFeed>(ns, topic, robot_id_, WifiDdsArgs(domain_, self));
+  }
+
+  void StartStationHost(const std::vector<std::string>& extra) {
+    station_ = StartInNamespace(net_->operator_ns(), system_testing::OperatorStationProgram(),
+                                ProgramArgs(extra, net_->robot_address()));
+  }
+
+  std::vector<std::string> ProgramArgs(const std::vector<std::string>& extra,
+                                       const std::string& peer) const {
+    std::vector<std::string> args = {"--robot-id", robot_id_, "--log-level", "warn"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const std::vector<std::string> dds = WifiDdsArgs(domain_, peer);
+    args.insert(args.end(), dds.begin(), dds.end());
+    return args;
+  }
+
+  // The first status stamped at or after `since_us` that passes `test`.
+  std::optional<json> WaitStatus(std::int64_t since_us, const MonitorFeed::Test& test,
+                                 std::chrono::milliseconds timeout) const {
+    return status_->WaitFor([&](const json& s) { return TimeOf(s) >= since_us && test(s); },
+                            timeout);
+  }
+
+  // Joint states of [from_us, to_us), after waiting until to_us has passed.
+  std::vector<handpick_JointState> JointsBetween(std::int64_t from_us, std::int64_t to_us) const {
+    SleepUntilWall(to_us + 200 * kMsUs);
+    return JointStatesFromJson(joints_->Samples(), from_us, to_us);
+  }
+
+  // Writes what every monitor saw to TestDirectory(), for a failure's post-mortem.
+  void DumpFeeds() const {
+    const std::pair<const char*, const MonitorFeed*> feeds[] = {{"robot_status", status_.get()},
+                                                                {"joint_state", joints_.get()},
+                                                                {"harvest_event", harvest_.get()},
+                                                                {"fault", faults_.get()},
+                                                                {"gesture_event", gestures_.get()}};
+    for (const auto& [topic, feed] : feeds) {
+      if (feed == nullptr) continue;
+      std::string text;
+      for (const json& sample : feed->Samples()) text += sample.dump() + "\n";
+      const auto path = system_testing::WriteTestFile(robot_id_ + "-" + topic + ".ndjson", text);
+      std::printf("monitor samples of %s: %s\n", topic, path.c_str());
+    }
+  }
+
+  std::vector<json> StatusesBetween(std::int64_t from_us, std::int64_t to_us) const {
+    std::vector<json> within;
+    for (const json& s : status_->Samples()) {
+      if (TimeOf(s) >= from_us && TimeOf(s) < to_us) within.push_back(s);
+    }
+    return within;
+  }
+
+  std::unique_ptr<NamespacePair> net_;  // first: removed after every process in it is gone
+  std::unique_ptr<LinkImpairment> link_;
+  std::unique_ptr<ChildProcess> delay_;
+  std::uint32_t domain_ = 0;
+  std::string robot_id_;
+  std::filesystem::path robot_config_;
+  std::unique_ptr<ChildProcess> robot_;
+  std::unique_ptr<ChildProcess> station_;
+  std::unique_ptr<MonitorFeed> status_;
+  std::unique_ptr<MonitorFeed> joints_;
+  std::unique_ptr<MonitorFeed> harvest_;
+  std::unique_ptr<MonitorFeed> faults_;
+  std::unique_ptr<MonitorFeed> gestures_;
+};
+
+// The robot follows the hand: picking-ready, tracking on, link up, not waiting for a re-arm.
+bool Following(const json& s) {
+  return s["mode"] == "MODE_PICKING_READY" && s["tracking_on"] == true && Link(s, "LINK_OK") &&
+         s["rearm_required"] == false;
+}
+
+// Joint states stamped while the robot followed the hand (between two Following statuses).
+std::vector<handpick_JointState> WhileFollowing(const std::vector<json>& statuses,
+                                                const std::vector<handpick_JointState>& joints) {
+  std::vector<handpick_JointState> following;
+  std::size_t next = 1;
+  for (const handpick_JointState& j : joints) {
+    while (next < statuses.size() && TimeOf(statuses[next]) <= j.time_us) ++next;
+    if (next >= statuses.size()) break;
+    if (Following(statuses[next - 1]) && Following(statuses[next])) following.push_back(j);
+  }
+  return following;
+}
+
+// Ages (µs) of the applied target, joint-state time minus the target's capture time, over the
+// joint states taken while the robot follows the hand: between two consecutive statuses that
+// both show picking-ready with tracking on and the link up, and not in the first status period
+// after a pick (the pick's last target is still the applied one until the next arrives).
+std::vector<std::int64_t> TrackingTargetAges(const std::vector<json>& statuses,
+                                             const std::vector<handpick_JointState>& joints) {
+  std::vector<std::int64_t> ages;
+  for (std::size_t i = 2; i < statuses.size(); ++i) {
+    if (!Following(statuses[i - 2]) || !Following(statuses[i - 1]) || !Following(statuses[i])) {
+      continue;
+    }
+    for (const handpick_JointState& j : joints) {
+      if (j.time_us < TimeOf(statuses[i - 1]) || j.time_us >= TimeOf(statuses[i])) continue;
+      if (j.applied_target_seq == 0) continue;
+      ages.push_back(j.time_us - j.applied_target_capture_time_us);
+    }
+  }
+  return ages;
+}
+
+std::int64_t Percentile(std::vector<std::int64_t> values, double fraction) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const auto index = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
+  return values[index];
+}
+
+// What one lossy session showed, for the closing figure line.
+void PrintLossFigure(const json& summary, const json& delayed, std::uint64_t dropped,
+                     const std::vector<std::int64_t>& ages, std::uint64_t last_command_seq) {
+  const json& latency = summary["latency_ms"];
+  std::printf(
+      "[figure] loss 20%% + delay 30±10 ms: end-to-end p50 %.1f ms p99 %.1f ms max %.1f ms "
+      "(%llu samples); applied-target age p99 %.1f ms; %llu packets dropped, %llu delayed "
+      "(mean %.1f ms, delay tool stall max %.1f ms); %llu picks; last_command_seq %llu\n",
+      latency["p50"].get<double>(), latency["p99"].get<double>(), latency["max"].get<double>(),
+      static_cast<unsigned long long>(latency["samples"].get<std::uint64_t>()),
+      static_cast<double>(Percentile(ages, 0.99)) / 1000.0,
+      static_cast<unsigned long long>(dropped),
+      static_cast<unsigned long long>(delayed["held"].get<std::uint64_t>()),
+      delayed["mean_delay_ms"].get<double>(), delayed["max_stall_ms"].get<double>(),
+      static_cast<unsigned long long>(summary["fruits_picked"].get<std::uint64_t>()),
+      static_cast<unsigned long long>(last_command_seq));
+}
+
+// Pick refusals the robot reported (a harvest gesture it received but did not act on).
+std::uint64_t RefusedPicks(const std::vector<json>& faults) {
+  std::uint64_t refused = 0;
+  for (const json& f : faults) {
+    if (f["code"] == "FAULT_COMMAND_REFUSED" &&
+        f["text"].get<std::string>().rfind("command pick refused", 0) == 0) {
+      ++refused;
+    }
+  }
+  return refused;
+}
+
+TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCommandOnce) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(0, "net-lossy", system_testing::kQuickRobotConfig));
+  // Beside the station: the gestures as sent (its link to the station is not impaired).
+  gestures_ = Monitor("gesture_event", /*on_operator_host=*/true);
+  link_->AddRandomLoss(0.2);
+  delay_ = link_->AddDelay(kDelayQueue, {.mean_ms = 30, .jitter_ms = 10, .seed = 6}, 150);
+  const std::int64_t start_us = dds::WallClockMicros();
+  // Auto-start sends two commands (ready, tracking on), the script two more before the first
+  // pick (the robot refuses speed changes during one); gestures share their sequence numbers.
+  constexpr std::uint64_t kCommandsSent = 4;
+  StartStationHost({"--fruits", "3", "--auto-start", "--exit-when-done", "--duration", "100",
+                    "--json", "--commands", "0.3:speed=0.7,0.6:speed=1"});
+  const std::optional<json> summary = system_testing::ReadJsonLine(*station_, 130s);
+  ASSERT_TRUE(summary.has_value()) << "operator_station printed no summary:\n"
+                                   << station_->output();
+  EXPECT_EQ(station_->WaitForExit(10s), 0);
+  const std::int64_t end_us = dds::WallClockMicros();
+  SleepUntilWall(end_us + kSecondUs);  // the last status and events reach the monitors
+  delay_->Signal(SIGTERM);
+  const std::optional<json> delayed = system_testing::ReadJsonLine(*delay_, 10s);
+
+  // The impairment was real: packets were dropped and held for 30 ± 10 ms.
+  const std::uint64_t dropped = link_->RandomlyDropped();
+  EXPECT_GT(dropped, 100u) << "the random-loss rules dropped almost nothing";
+  ASSERT_TRUE(delayed.has_value()) << "handpick-netem-delay printed no summary";
+  EXPECT_GT((*delayed)["held"].get<std::uint64_t>(), 1000u) << delayed->dump();
+  EXPECT_NEAR((*delayed)["mean_delay_ms"].get<double>(), 30.0, 2.0) << delayed->dump();
+
+  // Tracking continued: the link never counted as lost while the station ran.
+  const auto tracking = WaitStatus(
+      start_us, [](const json& s) { return s["tracking_on"] == true; }, 0ms);
+  ASSERT_TRUE(tracking.has_value()) << "tracking was never switched on";
+  const auto statuses = StatusesBetween(TimeOf(*tracking), end_us - 500 * kMsUs);
+  for (const json& s : statuses) {
+    EXPECT_TRUE(Link(s, "LINK_OK") && s["rearm_required"] == false)
+        << "the robot lost the operator under 20 % loss: " << s.dump();
+  }
+
+  // Every harvest gesture had exactly one effect on the robot: one completed pick each, no
+  // pick twice, none aborted, and no gesture refused (which a lost link would cause).
+  const std::uint64_t harvest_gestures = (*summary)["harvest_gestures"].get<std::uint64_t>();
+  EXPECT_TRUE((*summary)["robot_seen"].get<bool>());
+  EXPECT_GE(harvest_gestures, 1u) << summary->dump();
+  std::set<std::uint64_t> completed;
+  for (const json& e : harvest_->Samples()) {
+    if (e["outcome"] == "OUTCOME_COMPLETED") {
+      EXPECT_TRUE(completed.insert(e["pick_number"].get<std::uint64_t>()).second)
+          << "pick " << e["pick_number"] << " completed twice";
+    }
+    EXPECT_NE(e["outcome"], "OUTCOME_ABORTED") << e.dump();
+  }
+  const std::uint64_t refused = RefusedPicks(faults_->Samples());
+  EXPECT_EQ(completed.size() + refused, harvest_gestures) << "a harvest gesture was lost";
+  EXPECT_EQ(refused, 0u) << "harvest gestures refused after a link loss";
+  EXPECT_EQ((*summary)["fruits_picked"].get<std::uint64_t>(), completed.size()) << summary->dump();
+
+  // No command or gesture was lost at the end: the robot's last sequence number is the
+  // station's last (commands and gestures share one sequence), and the last speed holds.
+  std::uint64_t harvest_sent = 0;
+  for (const json& g : gestures_->Samples()) harvest_sent += g["kind"] == "GESTURE_HARVEST";
+  EXPECT_EQ(harvest_sent, harvest_gestures) << "the station-side monitor missed gestures";
+  const std::vector<json> all_statuses = status_->Samples();
+  ASSERT_FALSE(all_statuses.empty());
+  const json& last = all_statuses.back();
+  const std::uint64_t last_seq = last["last_command_seq"].get<std::uint64_t>();
+  EXPECT_EQ(last_seq, kCommandsSent + gestures_->size());
+  EXPECT_EQ(last["fruit_count"].get<std::uint64_t>(), completed.size());
+  EXPECT_DOUBLE_EQ(last["speed_fraction"].get<double>(), 1.0) << "the last speed command is lost";
+
+  // Targets converge to the latest: the applied target never goes back to an older one (the
+  // delay reorders packets) and stays fresh while the arm follows the hand.
+  const auto joints = JointStatesFromJson(joints_->Samples(), TimeOf(*tracking), end_us);
+  ASSERT_GT(joints.size(), 200u);
+  for (std::size_t i = 1; i < joints.size(); ++i) {
+    ASSERT_GE(joints[i].applied_target_seq, joints[i - 1].applied_target_seq)
+        << "an older target was applied after a newer one at " << joints[i].time_us;
+  }
+  // Up to the last pick: then the scripted hand is done and the station sends no hand.
+  std::int64_t last_pick_us = TimeOf(*tracking);
+  for (const json& e : harvest_->Samples()) last_pick_us = std::max(last_pick_us, TimeOf(e));
+  const std::vector<std::int64_t> ages =
+      TrackingTargetAges(StatusesBetween(TimeOf(*tracking), last_pick_us), joints);
+  ASSERT_GT(ages.size(), 100u) << "too few joint states while following the hand";
+  EXPECT_LT(*std::max_element(ages.begin(), ages.end()), kMaxTargetAgeUs);
+
+  // The arm followed smoothly: no step beyond its limits while following, goals continuous.
+  const auto following = WhileFollowing(statuses, joints);
+  EXPECT_GT(MaxDrift(following), 0.05) << "the arm did not follow the hand";
+  const auto speeds = ConfiguredJointSpeeds(robot_config_);
+  const StepCheck steps = CheckSteps(following, speeds, kStepMarginRad);
+  EXPECT_LE(steps.excess_rad, 0.0) << "while following: " << StepMessage(steps);
+  const StepCheck goal_steps = CheckSteps(GoalsOnly(joints), speeds, kStepMarginRad);
+  EXPECT_LE(goal_steps.excess_rad, 0.0) << "goals: " << StepMessage(goal_steps);
+
+  const json& latency = (*summary)["latency_ms"];
+  EXPECT_GT(latency["samples"].get<std::uint64_t>(), 20u);
+  EXPECT_LT(latency["p99"].get<double>(), 500.0) << "end-to-end p99 past any usable bound";
+  PrintLossFigure(*summary, *delayed, dropped, ages, last_seq);
+}
+
+TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(1, "net-cut", system_testing::kQuickRobotConfig));
+  // The script's clock starts once tracking is on: the cut is at ~3 s, the link back at ~8 s,
+  // the re-arm at 14 s, so targets flow for seconds before it.
+  // Many fruits, so the scripted hand still moves after the re-arm (none is picked).
+  StartStationHost({"--fruits", "20", "--auto-start", "--duration", "30", "--config",
+                    NoPickStationConfig(), "--commands", "14:re-arm"});
+  const auto tracking = WaitStatus(
+      0, [](const json& s) { return s["tracking_on"] == true; }, 90s);
+  ASSERT_TRUE(tracking.has_value()) << "the station never switched tracking on";
+  SleepUntilWall(TimeOf(*tracking) + 3 * kSecondUs);
+  const std::int64_t cut_us = dds::WallClockMicros();
+  link_->Cut();
+  SleepUntilWall(cut_us + 5 * kSecondUs);
+  const std::int64_t restore_us = dds::WallClockMicros();
+  link_->Restore();
+
+  // Lost (holding) within the deadline, then timed out (safe state) after safe_state_after.
+  const auto fault = faults_->WaitFor(
+      [&](const json& f) { return f["code"] == "FAULT_OPERATOR_LINK_LOST" && TimeOf(f) >= cut_us; },
+      5s);
+  ASSERT_TRUE(fault.has_value()) << "no FAULT_OPERATOR_LINK_LOST after the cut";
+  const std::int64_t detection_us = TimeOf(*fault) - cut_us;
+  EXPECT_GE(detection_us, kTargetDeadlineUs / 2) << "reported before the deadline could pass";
+  EXPECT_LT(detection_us, kTargetDeadlineUs + 800 * kMsUs) << fault->dump();
+  const auto lost = WaitStatus(
+      cut_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 5s);
+  ASSERT_TRUE(lost.has_value()) << "the status never showed LINK_LOST";
+  const auto timed_out = WaitStatus(
+      cut_us, [](const json& s) { return Link(s, "LINK_TIMED_OUT"); }, 5s);
+  ASSERT_TRUE(timed_out.has_value()) << "the status never showed LINK_TIMED_OUT (safe state)";
+  EXPECT_GE(TimeOf(*timed_out) - cut_us, kSafeStateAfterUs) << "safe state before its time";
+  EXPECT_LT(TimeOf(*timed_out) - cut_us, kSafeStateAfterUs + kSecondUs);
+
+  // The arm stopped and held for the rest of the cut.
+  const auto held = JointsBetween(cut_us + kSecondUs, restore_us);
+  ASSERT_GE(held.size(), 50u);
+  EXPECT_LT(MaxAbsVelocity(held), kStillRadS);
+  EXPECT_LT(MaxDrift(held), kStillRad);
+
+  // Back: the link is up with targets flowing, but the arm waits for the re-arm.
+  const auto back = WaitStatus(
+      restore_us, [](const json& s) { return Link(s, "LINK_OK"); }, 15s);
+  ASSERT_TRUE(back.has_value()) << "the link never came back after the cut";
+  EXPECT_TRUE((*back)["rearm_required"].get<bool>()) << "the link came back already re-armed";
+  const auto rearmed = WaitStatus(
+      restore_us, [](const json& s) { return s["rearm_required"] == false && Link(s, "LINK_OK"); },
+      20s);
+  ASSERT_TRUE(rearmed.has_value()) << "the re-arm was not applied";
+  EXPECT_GT(TimeOf(*rearmed) - TimeOf(*back), kSecondUs) << "too short a window to prove waiting";
+  const auto waiting = JointsBetween(cut_us + kSecondUs, TimeOf(*rearmed) - 200 * kMsUs);
+  EXPECT_LT(MaxDrift(waiting), kStillRad) << "the arm moved to a target before the re-arm";
+
+  // Then it follows again, with no step beyond its speed limits anywhere in the run.
+  const auto following =
+      JointsBetween(TimeOf(*rearmed) - 200 * kMsUs, TimeOf(*rearmed) + 3 * kSecondUs);
+  EXPECT_GT(MaxDrift(following), 0.05) << "the arm did not follow the hand after the re-arm";
+  const auto speeds = ConfiguredJointSpeeds(robot_config_);
+  const StepCheck follow_steps = CheckSteps(following, speeds, kStepMarginRad);
+  EXPECT_LE(follow_steps.excess_rad, 0.0) << "after the re-arm: " << StepMessage(follow_steps);
+  const auto run =
+      JointStatesFromJson(joints_->Samples(), TimeOf(*tracking), TimeOf(*rearmed) + 3 * kSecondUs);
+  const StepCheck steps = CheckSteps(GoalsOnly(run), speeds, kStepMarginRad);
+  EXPECT_LE(steps.excess_rad, 0.0) << "goals: " << StepMessage(steps);
+  std::printf(
+      "[figure] 5 s cut mid-tracking: link lost reported after %.0f ms (status LINK_LOST at "
+      "%.0f ms), safe state at %.0f ms; drift while cut %.4f rad; re-arm %.1f s after the link "
+      "came back, worst step excess %.4f rad\n",
+      static_cast<double>(detection_us) / 1000.0,
+      static_cast<double>(TimeOf(*lost) - cut_us) / 1000.0,
+      static_cast<double>(TimeOf(*timed_out) - cut_us) / 1000.0, MaxDrift(held),
+      static_cast<double>(TimeOf(*rearmed) - TimeOf(*back)) / 1e6, steps.excess_rad);
+}
+
+// A cut while the automatic pick runs, for each setting of safety.pick_on_link_loss.
+struct PickCutCase {
+  const char* policy;   // safety.pick_on_link_loss
+  const char* outcome;  // the harvest event that must end the pick
+  int test_case;
+  const char* robot_id;
+};
+
+class NetworkPickCutTest : public NetworkFaultTest,
+                           public ::testing::WithParamInterface<PickCutCase> {};
+
+TEST_P(NetworkPickCutTest, ACutMidPickEndsThePickAsConfiguredAndReportsIt) {
+  const PickCutCase& c = GetParam();
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(c.test_case, c.robot_id,
+                                         std::string(system_testing::kQuickRobotConfig) +
+                                             "safety { pick_on_link_loss: " + c.policy + " }\n"));
+  StartStationHost({"--fruits", "1", "--auto-start", "--duration", "60"});
+  const auto picking = WaitStatus(
+      0, [](const json& s) { return s["mode"] == "MODE_HARVESTING"; }, 90s);
+  ASSERT_TRUE(picking.has_value()) << "the robot never started a pick";
+  const std::int64_t cut_us = dds::WallClockMicros();
+  link_->Cut();
+
+  const auto ended = harvest_->WaitFor(
+      [&](const json& e) {
+        return e["outcome"] != "OUTCOME_STARTED" && TimeOf(e) >= TimeOf(*picking);
+      },
+      20s);
+  ASSERT_TRUE(ended.has_value()) << "the pick never ended during the cut";
+  EXPECT_EQ((*ended)["outcome"], c.outcome) << ended->dump();
+  EXPECT_GT(TimeOf(*ended) - cut_us, kTargetDeadlineUs)
+      << "the pick ended before the robot could notice the cut: not a cut mid-pick";
+  const auto lost = WaitStatus(
+      cut_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 0ms);
+  ASSERT_TRUE(lost.has_value()) << "the status never showed the link lost";
+  EXPECT_LT(TimeOf(*lost), TimeOf(*ended)) << "the link loss was noticed only after the pick";
+  if (std::string(c.outcome) == "OUTCOME_ABORTED") {
+    EXPECT_NE((*ended)["reason"].get<std::string>().find("link"), std::string::npos)
+        << ended->dump();
+  }
+
+  // After the pick the arm holds, the cutter off, until the link is back; then it waits.
+  const auto held = JointsBetween(TimeOf(*ended) + kSecondUs, TimeOf(*ended) + 3 * kSecondUs);
+  ASSERT_GE(held.size(), 50u);
+  EXPECT_LT(MaxAbsVelocity(held), kStillRadS);
+  EXPECT_LT(MaxDrift(held), kStillRad);
+  for (const handpick_JointState& j : held)
+    EXPECT_FALSE(j.cutter_on) << "cutter on at " << j.time_us;
+  const std::int64_t restore_us = dds::WallClockMicros();
+  link_->Restore();
+  const auto back = WaitStatus(
+      restore_us, [](const json& s) { return Link(s, "LINK_OK"); }, 15s);
+  ASSERT_TRUE(back.has_value()) << "the link never came back after the cut";
+  EXPECT_TRUE((*back)["rearm_required"].get<bool>());
+  const bool completed = std::string(c.outcome) == "OUTCOME_COMPLETED";
+  EXPECT_EQ((*back)["fruit_count"].get<std::uint64_t>(), completed ? 1u : 0u) << back->dump();
+  EXPECT_EQ((*back)["picks_aborted"].get<std::uint64_t>(), completed ? 0u : 1u) << back->dump();
+
+  const auto run = JointsBetween(TimeOf(*picking) - kSecondUs, TimeOf(*ended) + 3 * kSecondUs);
+  const StepCheck steps =
+      CheckSteps(GoalsOnly(run), ConfiguredJointSpeeds(robot_config_), kStepMarginRad);
+  EXPECT_LE(steps.excess_rad, 0.0) << "goals: " << StepMessage(steps);
+  std::printf(
+      "[figure] cut mid-pick, %s: %s %.0f ms after the cut (%s), link lost reported at %.0f ms; "
+      "drift while held %.4f rad, worst step excess %.4f rad\n",
+      c.policy, (*ended)["outcome"].get<std::string>().c_str(),
+      static_cast<double>(TimeOf(*ended) - cut_us) / 1000.0,
+      (*ended)["reason"].get<std::string>().c_str(),
+      static_cast<double>(TimeOf(*lost) - cut_us) / 1000.0, MaxDrift(held), steps.excess_rad);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PickOnLinkLoss, NetworkPickCutTest,
+    ::testing::Values(PickCutCase{"PICK_COMPLETE", "OUTCOME_COMPLETED", 2, "net-pick-complete"},
+                      PickCutCase{"PICK_ABORT", "OUTCOME_ABORTED", 3, "net-pick-abort"}),
+    [](const ::testing::TestParamInfo<PickCutCase>& info) {
+      return std::string(info.param.policy) == "PICK_ABORT" ? "Abort" : "Complete";
+    });
+
+}  // namespace
+}  // namespace handpick::network_testing

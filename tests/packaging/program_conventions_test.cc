@@ -1,0 +1,135 @@
+// The command-line conventions of issue 7, checked on every program handpick installs (the
+// HANDPICK_PROGRAMS list of handpick_program): --help and --version exit 0 on stdout with
+// nothing on stderr; --help lists --config, --print-config, --log-level, --version and documents
+// the exit codes; programs that talk DDS list --domain; --print-config prints the effective
+// configuration on stdout. Known gaps are listed below with their owner; a listed gap that
+// gets fixed fails the test too, so the list stays true.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/packaging/program_run.h"
+
+namespace {
+
+using handpick::packaging_testing::ProgramOutput;
+using handpick::packaging_testing::RunToCompletion;
+
+struct Program {
+  std::string name;
+  std::string path;
+};
+
+const std::vector<Program> kPrograms = {
+#include "installed_programs.inc"
+};
+
+// Programs that join a DDS domain, with the subcommands whose --help must list --domain.
+const std::vector<std::pair<std::string, std::vector<std::string>>> kDdsPrograms = {
+    {"robot_server", {}},
+    {"operator_station", {}},
+    {"handpick-monitor", {"status", "echo", "stats"}},
+};
+
+enum class Convention { kExitCodesInHelp, kPrintConfigAlone };
+
+// Gaps found by this test, reported to their owners; remove an entry when it is fixed.
+const std::set<std::pair<std::string, Convention>> kKnownGaps = {
+    // shared/app/program.cc: AddCommonFlags could add the exit-code table as the help footer.
+    {"robot_server", Convention::kExitCodesInHelp},
+    {"operator_station", Convention::kExitCodesInHelp},
+    {"handpick-monitor", Convention::kExitCodesInHelp},
+    {"handpick-dxl", Convention::kExitCodesInHelp},
+    {"handpick-kinematics", Convention::kExitCodesInHelp},
+    {"handpick-virtual-bus", Convention::kExitCodesInHelp},
+    {"handpick-hand", Convention::kExitCodesInHelp},
+    {"handpick-hand-eval", Convention::kExitCodesInHelp},
+    // A required subcommand / --link makes `--print-config` alone a usage error (exit 2).
+    {"handpick-dxl", Convention::kPrintConfigAlone},
+    {"handpick-virtual-bus", Convention::kPrintConfigAlone},
+};
+
+bool Contains(const std::string& text, const std::string& word) {
+  return text.find(word) != std::string::npos;
+}
+
+// Checks one convention: holds unless listed as a gap; a listed gap must still be a gap.
+void ExpectConvention(const Program& p, Convention c, bool holds, const std::string& what) {
+  const bool known_gap = kKnownGaps.count({p.name, c}) > 0;
+  if (known_gap) {
+    EXPECT_FALSE(holds) << p.name << " now " << what
+                        << ": remove it from kKnownGaps in tests/packaging/";
+  } else {
+    EXPECT_TRUE(holds) << p.name << " does not " << what;
+  }
+}
+
+class ProgramConventionsTest : public ::testing::TestWithParam<Program> {};
+
+TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
+  const Program& p = GetParam();
+  const ProgramOutput help = RunToCompletion(p.path, {"--help"});
+  ASSERT_EQ(help.exit_code, 0) << p.name << " --help\n" << help.err;
+  EXPECT_EQ(help.err, "") << p.name << " --help writes to stderr";
+  for (const char* flag : {"--config", "--print-config", "--log-level", "--version"}) {
+    EXPECT_TRUE(Contains(help.out, flag)) << p.name << " --help does not list " << flag;
+  }
+  ExpectConvention(p, Convention::kExitCodesInHelp, Contains(help.out, "Exit codes"),
+                   "document its exit codes (\"Exit codes\") in --help");
+}
+
+TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
+  const Program& p = GetParam();
+  const ProgramOutput version = RunToCompletion(p.path, {"--version"});
+  EXPECT_EQ(version.exit_code, 0) << version.err;
+  EXPECT_EQ(version.out, p.name + " " + HANDPICK_VERSION + "\n");
+  EXPECT_EQ(version.err, "");
+}
+
+TEST_P(ProgramConventionsTest, PrintConfigAlonePrintsTheConfigurationOnStdout) {
+  const Program& p = GetParam();
+  const ProgramOutput config = RunToCompletion(p.path, {"--print-config"});
+  const bool holds = config.exit_code == 0 && Contains(config.out, "robot_id:") && config.err == "";
+  ExpectConvention(p, Convention::kPrintConfigAlone, holds,
+                   "print its configuration for `--print-config` alone (exit 0, stdout only)");
+}
+
+TEST_P(ProgramConventionsTest, DdsProgramsTakeDomain) {
+  const Program& p = GetParam();
+  const auto dds = std::find_if(kDdsPrograms.begin(), kDdsPrograms.end(),
+                                [&](const auto& entry) { return entry.first == p.name; });
+  if (dds == kDdsPrograms.end()) GTEST_SKIP() << p.name << " does not talk DDS";
+  std::vector<std::vector<std::string>> invocations;
+  if (dds->second.empty()) invocations.push_back({"--help"});
+  for (const std::string& sub : dds->second) invocations.push_back({sub, "--help"});
+  for (const auto& args : invocations) {
+    const ProgramOutput help = RunToCompletion(p.path, args);
+    EXPECT_EQ(help.exit_code, 0) << p.name << " " << args.front();
+    EXPECT_TRUE(Contains(help.out, "--domain")) << p.name << " " << args.front() << " --help";
+  }
+}
+
+TEST(ProgramConventionsListTest, EveryKnownProgramIsChecked) {
+  std::set<std::string> names;
+  for (const Program& p : kPrograms) names.insert(p.name);
+  for (const char* expected : {"robot_server", "operator_station", "handpick-monitor",
+                               "handpick-dxl", "handpick-kinematics"}) {
+    EXPECT_EQ(names.count(expected), 1u) << expected << " is not in HANDPICK_PROGRAMS";
+  }
+  for (const auto& [name, convention] : kKnownGaps) {
+    EXPECT_EQ(names.count(name), 1u) << "kKnownGaps names " << name << ", not a program";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Installed, ProgramConventionsTest, ::testing::ValuesIn(kPrograms),
+                         [](const ::testing::TestParamInfo<Program>& info) {
+                           std::string name = info.param.name;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+}  // namespace

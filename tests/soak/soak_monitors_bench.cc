@@ -1,0 +1,79 @@
+// Load: 20 handpick-monitor processes subscribed at once against none, in the same run
+// (issue 6, "Load and soak"). Two phases on fresh processes, same settings: the robot's
+// control-loop period p99 and the end-to-end latency p99 (hand frame captured -> goal written,
+// as in handpick_system_latency) with the monitors over without; target ratio <= 1.10.
+// Reports; exit 1 only when the run itself broke.
+//   handpick_soak_monitors [--seconds 60] [--monitors 20] [--rate 120] [--json]
+#include <fmt/format.h>
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "tests/dds/dds_test_env.h"
+#include "tests/soak/soak_report.h"
+
+namespace {
+
+constexpr double kMaxRatio = 1.10;
+
+double Ratio(double loaded, double baseline) { return baseline > 0 ? loaded / baseline : 0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace handpick;
+  CLI::App app{"handpick load: N monitors subscribed vs none", "handpick_soak_monitors"};
+  soak::PhaseOptions o;
+  o.target_rate_hz = 120;
+  o.warmup_s = 5;
+  int monitors = 20;
+  bool json = false;
+  app.add_option("--seconds", o.seconds, "Measured seconds per phase")
+      ->check(CLI::Range(1.0, 3600.0));
+  app.add_option("--monitors", monitors, "Monitors in the loaded phase")->check(CLI::Range(1, 100));
+  app.add_option("--rate", o.target_rate_hz, "Targets per second")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--loop-rate", o.loop_rate_hz, "Robot control loop rate, Hz")
+      ->check(CLI::Range(1.0, 2000.0));
+  app.add_option("--warmup", o.warmup_s, "Seconds before counting")->check(CLI::Range(1.0, 600.0));
+  app.add_flag("--json", json, "Print one JSON object instead of the table");
+  CLI11_PARSE(app, argc, argv);
+  signal(SIGPIPE, SIG_IGN);
+  soak::UseThisSourceTreeByDefault();
+  o.progress = false;
+  try {
+    o.label = "baseline";
+    const soak::PhaseResult baseline = soak::RunPhase(testing::TestDomain(0), o);
+    o.label = "monitors";
+    o.monitors = monitors;
+    const soak::PhaseResult loaded = soak::RunPhase(testing::TestDomain(1), o);
+    const double period_us = 1e6 / o.loop_rate_hz;
+    const double loop_ratio = Ratio(loaded.loop.interval_us.p99, baseline.loop.interval_us.p99);
+    const double latency_ratio = Ratio(soak::LatencyP99Ms(loaded), soak::LatencyP99Ms(baseline));
+    const bool met = loop_ratio <= kMaxRatio && latency_ratio <= kMaxRatio &&
+                     loaded.monitors_reporting == monitors;
+    if (json) {
+      const nlohmann::json report = {{"seconds", o.seconds},
+                                     {"monitors", monitors},
+                                     {"baseline", soak::PhaseJson(baseline, period_us)},
+                                     {"loaded", soak::PhaseJson(loaded, period_us)},
+                                     {"loop_period_p99_ratio", loop_ratio},
+                                     {"latency_p99_ratio", latency_ratio},
+                                     {"target_met", met}};
+      std::printf("%s\n", report.dump().c_str());
+      return 0;
+    }
+    soak::PrintPhase(
+        fmt::format("no monitors, {:.0f} s at {:.0f} targets/s", o.seconds, o.target_rate_hz),
+        baseline, period_us);
+    soak::PrintPhase(fmt::format("{} monitors subscribed ({} reported joint states)", monitors,
+                                 loaded.monitors_reporting),
+                     loaded, period_us);
+    std::printf("with/without: loop period p99 x%.3f, end-to-end p99 x%.3f (target <= %.2f): %s\n",
+                loop_ratio, latency_ratio, kMaxRatio, met ? "met" : "NOT met");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "handpick_soak_monitors: %s\n", e.what());
+    return 1;
+  }
+}
