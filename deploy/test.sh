@@ -1,11 +1,27 @@
 #!/usr/bin/env bash
-# The whole test suite from a fresh clone: install dependencies, configure, build once, run
-# every test kind except benchmarks. Extra arguments go to ctest (e.g. -L unit).
+# The whole test suite from a fresh clone: install dependencies, build once with GCC and run
+# every test kind except benchmarks (unit, integration, fault, security, browser); then build
+# and install the Debian packages and run them from their installed paths; then the sanitizer
+# job (clang-14 ASan+UBSan build of the unit and integration tests, and the bounded fuzz runs).
+#
+# Extra arguments go to the first ctest run (e.g. -L unit). HANDPICK_PACKAGE_JOB=0 and
+# HANDPICK_SANITIZE_JOB=0 skip the package and sanitizer jobs (they need root / take longest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+SECONDS=0
 bash deploy/install-deps.sh
 bash deploy/js-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
+echo "test.sh: build done at ${SECONDS} s"
 ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@"
+echo "test.sh: tests done at ${SECONDS} s"
+if [[ ${HANDPICK_PACKAGE_JOB:-1} == 1 ]]; then
+  bash deploy/ci/package.sh build
+  echo "test.sh: packages done at ${SECONDS} s"
+fi
+if [[ ${HANDPICK_SANITIZE_JOB:-1} == 1 ]]; then
+  HANDPICK_FUZZ_SECONDS=${HANDPICK_FUZZ_SECONDS:-15} bash deploy/ci/sanitize.sh
+  echo "test.sh: sanitizer job done at ${SECONDS} s"
+fi

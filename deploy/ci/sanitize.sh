@@ -28,7 +28,14 @@ cmake -S "${repo}" -B "${build}" -G Ninja \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DHANDPICK_SANITIZE=ON -DHANDPICK_FUZZ=ON "${launcher[@]}"
-cmake --build "${build}" -j"${jobs}"
+# Only what the sanitized tests need (their targets pull in the programs they start): the
+# benchmarks and the fault, security and browser tests stay in the GCC job, which keeps this
+# job's build a third shorter.
+mapfile -t targets < <(ctest --test-dir "${build}" -N -L 'unit|integration|fuzz' |
+  sed -n 's/^ *Test *#[0-9]*: \([A-Za-z0-9_-]*\)$/\1/p' | sed 's/_replay$//' | sort -u)
+((${#targets[@]} > 0)) || { echo "sanitize.sh: no test targets found in ${build}" >&2; exit 1; }
+echo "sanitize.sh: building ${#targets[@]} test targets"
+cmake --build "${build}" -j"${jobs}" --target "${targets[@]}"
 built=$(date +%s)
 
 # Every sanitizer report is fatal and printed with its stack. Leak detection is on with no
