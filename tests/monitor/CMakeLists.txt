@@ -20,8 +20,8 @@ target_link_libraries(monitor_test_publisher PRIVATE handpick_dds CLI11::CLI11)
 
 # Reuses tests/dds's ChildProcess and loopback test environment (domain + tag per process).
 handpick_test(monitor_integration_test LABEL integration TIMEOUT 300
-  SOURCES monitor_integration_test.cc process_run.cc
-  DEPS handpick_dds_test_support nlohmann_json::nlohmann_json)
+  SOURCES monitor_integration_test.cc
+  DEPS handpick_dds_test_support handpick_test_process_run nlohmann_json::nlohmann_json)
 target_compile_definitions(monitor_integration_test PRIVATE
   HANDPICK_MONITOR_PROGRAM="$<TARGET_FILE:handpick-monitor>"
   HANDPICK_MONITOR_TEST_PUBLISHER="$<TARGET_FILE:monitor_test_publisher>")

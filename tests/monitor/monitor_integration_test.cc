@@ -16,9 +16,12 @@
 #include "tests/dds/child_process.h"
 #include "tests/dds/dds_test_env.h"
 #include "tests/monitor/monitor_test_values.h"
-#include "tests/monitor/process_run.h"
+#include "tests/support/process_run.h"
 
 namespace handpick::monitor::testing {
+
+using handpick::testing::ProcessResult;
+using handpick::testing::RunProcess;
 namespace {
 
 using namespace std::chrono_literals;

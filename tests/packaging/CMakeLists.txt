@@ -9,7 +9,7 @@ endforeach()
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/installed_programs.inc CONTENT "${program_rows}")
 
 handpick_test(packaging_conventions_test LABEL integration TIMEOUT 120
-  SOURCES program_conventions_test.cc program_run.cc)
+  SOURCES program_conventions_test.cc DEPS handpick_test_process_run)
 target_include_directories(packaging_conventions_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(packaging_conventions_test PRIVATE
   HANDPICK_VERSION="${PROJECT_VERSION}")

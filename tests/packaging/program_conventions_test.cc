@@ -7,17 +7,22 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "tests/packaging/program_run.h"
+#include "tests/support/process_run.h"
 
 namespace {
 
-using handpick::packaging_testing::ProgramOutput;
-using handpick::packaging_testing::RunToCompletion;
+using handpick::testing::ProcessResult;
+
+// --help, --version and --print-config answer at once; a minute means the program hangs.
+ProcessResult RunToCompletion(const std::string& program, const std::vector<std::string>& args) {
+  return handpick::testing::RunProcess(program, args, std::chrono::minutes(1));
+}
 
 struct Program {
   std::string name;
@@ -72,7 +77,7 @@ class ProgramConventionsTest : public ::testing::TestWithParam<Program> {};
 
 TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
   const Program& p = GetParam();
-  const ProgramOutput help = RunToCompletion(p.path, {"--help"});
+  const ProcessResult help = RunToCompletion(p.path, {"--help"});
   ASSERT_EQ(help.exit_code, 0) << p.name << " --help\n" << help.err;
   EXPECT_EQ(help.err, "") << p.name << " --help writes to stderr";
   for (const char* flag : {"--config", "--print-config", "--log-level", "--version"}) {
@@ -84,7 +89,7 @@ TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
 
 TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
   const Program& p = GetParam();
-  const ProgramOutput version = RunToCompletion(p.path, {"--version"});
+  const ProcessResult version = RunToCompletion(p.path, {"--version"});
   EXPECT_EQ(version.exit_code, 0) << version.err;
   EXPECT_EQ(version.out, p.name + " " + HANDPICK_VERSION + "\n");
   EXPECT_EQ(version.err, "");
@@ -92,7 +97,7 @@ TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
 
 TEST_P(ProgramConventionsTest, PrintConfigAlonePrintsTheConfigurationOnStdout) {
   const Program& p = GetParam();
-  const ProgramOutput config = RunToCompletion(p.path, {"--print-config"});
+  const ProcessResult config = RunToCompletion(p.path, {"--print-config"});
   const bool holds = config.exit_code == 0 && Contains(config.out, "robot_id:") && config.err == "";
   ExpectConvention(p, Convention::kPrintConfigAlone, holds,
                    "print its configuration for `--print-config` alone (exit 0, stdout only)");
@@ -107,7 +112,7 @@ TEST_P(ProgramConventionsTest, DdsProgramsTakeDomain) {
   if (dds->second.empty()) invocations.push_back({"--help"});
   for (const std::string& sub : dds->second) invocations.push_back({sub, "--help"});
   for (const auto& args : invocations) {
-    const ProgramOutput help = RunToCompletion(p.path, args);
+    const ProcessResult help = RunToCompletion(p.path, args);
     EXPECT_EQ(help.exit_code, 0) << p.name << " " << args.front();
     EXPECT_TRUE(Contains(help.out, "--domain")) << p.name << " " << args.front() << " --help";
   }

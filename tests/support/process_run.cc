@@ -1,4 +1,4 @@
-#include "tests/monitor/process_run.h"
+#include "tests/support/process_run.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -13,7 +13,7 @@
 
 extern char** environ;
 
-namespace handpick::monitor::testing {
+namespace handpick::testing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -92,4 +92,4 @@ ProcessResult RunProcess(const std::string& program, const std::vector<std::stri
   return result;
 }
 
-}  // namespace handpick::monitor::testing
+}  // namespace handpick::testing

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace handpick::monitor::testing {
+namespace handpick::testing {
 
 struct ProcessResult {
   int exit_code = -1;  // the exit code, or 128 + signal
@@ -19,4 +19,4 @@ struct ProcessResult {
 ProcessResult RunProcess(const std::string& program, const std::vector<std::string>& args,
                          std::chrono::milliseconds timeout);
 
-}  // namespace handpick::monitor::testing
+}  // namespace handpick::testing
