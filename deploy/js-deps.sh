@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Node.js packages of tests/js (exact versions from its package-lock.json) unless they
 # are already there: the MCAP reader, the Foxglove client and Playwright that check our output.
+# Without the registry it warns and the tests that need them skip with the reason.
 set -euo pipefail
 cd "$(dirname "$0")/../tests/js"
 command -v npm >/dev/null || { echo "js-deps: npm is missing; run deploy/install-deps.sh" >&2; exit 2; }
@@ -9,4 +10,9 @@ if [[ -f node_modules/.package-lock.json && node_modules/.package-lock.json -nt 
   exit 0
 fi
 echo "js-deps: npm ci in tests/js (node $(node --version))"
-npm ci --no-audit --no-fund --loglevel=error
+if ! npm ci --no-audit --no-fund --loglevel=error; then
+  # Everything else still builds and runs; the tests that need these packages say they skip.
+  echo "js-deps: WARNING: npm ci failed (registry unreachable or untrusted TLS on this network?);" \
+       "the @mcap/core, @foxglove/ws-protocol and Chromium checks will be skipped" >&2
+  rm -rf node_modules
+fi

@@ -15,6 +15,7 @@
 
 #include "shared/dds/wall_clock.h"
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/js_checks.h"
 #include "tests/system/motion_checks.h"
 #include "tests/system/robot_observer.h"
 #include "tests/system/system_launch.h"
@@ -83,6 +84,9 @@ class ConsoleBrowserTest : public ::testing::Test {
     if (access(kChromium, X_OK) != 0 || access(kNode, X_OK) != 0) {
       GTEST_SKIP() << "needs " << kChromium << " and " << kNode
                    << " (apt-get install chromium nodejs)";
+    }
+    if (const auto reason = handpick::testing::JsChecksUnavailable("playwright-core")) {
+      GTEST_SKIP() << *reason;
     }
     std::filesystem::create_directories(ArtifactsDir());
   }

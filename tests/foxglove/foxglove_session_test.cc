@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/js_checks.h"
 #include "tests/system/system_launch.h"
 #include "tests/web/web_test_client.h"
 
@@ -58,6 +59,9 @@ class FoxgloveSessionTest : public ::testing::Test {
   void SetUp() override {
     if (std::string(HANDPICK_NODE_PROGRAM).empty()) {
       GTEST_SKIP() << "node was not found at configure time; install nodejs (Debian 12: 18)";
+    }
+    if (const auto reason = handpick::testing::JsChecksUnavailable("@foxglove/ws-protocol")) {
+      GTEST_SKIP() << *reason;
     }
   }
 };

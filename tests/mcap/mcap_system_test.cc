@@ -10,6 +10,7 @@
 
 #include "shared/mcap/mcap_reader.h"
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/js_checks.h"
 #include "tests/system/system_launch.h"
 
 namespace handpick::system_testing {
@@ -48,7 +49,9 @@ std::uint64_t CountWithOurReader(const std::string& path, mcap::ReadEnd* end) {
 class McapSystemTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "node not found";
+    if (const auto reason = handpick::testing::JsChecksUnavailable("@mcap/core")) {
+      GTEST_SKIP() << *reason;
+    }
   }
 };
 
