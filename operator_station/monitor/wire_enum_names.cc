@@ -2,13 +2,20 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 namespace handpick::monitor {
 namespace {
 
 // Each table lists the names in the IDL's declaration order, so index == enum value.
-template <std::size_t N>
-std::string_view NameAt(const std::array<std::string_view, N>& names, int value) {
+// The field is read as the 32-bit integer it is on the wire: a value outside the enum (a newer or
+// broken sender) must be named "unknown", and loading it as the enum type would be undefined.
+template <std::size_t N, typename Enum>
+std::string_view NameAt(const std::array<std::string_view, N>& names, const Enum& field) {
+  static_assert(sizeof(Enum) == sizeof(std::int32_t));
+  std::int32_t value = 0;
+  std::memcpy(&value, &field, sizeof value);
   if (value < 0 || static_cast<std::size_t>(value) >= N) return kUnknownEnumName;
   return names[static_cast<std::size_t>(value)];
 }
@@ -76,25 +83,31 @@ static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_INTERRUPTED + 1);
 
 }  // namespace
 
-std::string_view GestureKindName(handpick_GestureKind value) {
+std::string_view GestureKindName(const handpick_GestureKind& value) {
   return NameAt(kGestureKinds, value);
 }
-std::string_view RobotModeName(handpick_RobotMode value) { return NameAt(kRobotModes, value); }
-std::string_view HarvestPhaseName(handpick_HarvestPhase value) {
+std::string_view RobotModeName(const handpick_RobotMode& value) {
+  return NameAt(kRobotModes, value);
+}
+std::string_view HarvestPhaseName(const handpick_HarvestPhase& value) {
   return NameAt(kHarvestPhases, value);
 }
-std::string_view FaultCodeName(handpick_FaultCode value) { return NameAt(kFaultCodes, value); }
-std::string_view FaultSeverityName(handpick_FaultSeverity value) {
+std::string_view FaultCodeName(const handpick_FaultCode& value) {
+  return NameAt(kFaultCodes, value);
+}
+std::string_view FaultSeverityName(const handpick_FaultSeverity& value) {
   return NameAt(kFaultSeverities, value);
 }
-std::string_view CommandKindName(handpick_CommandKind value) {
+std::string_view CommandKindName(const handpick_CommandKind& value) {
   return NameAt(kCommandKinds, value);
 }
-std::string_view LinkStateName(handpick_LinkState value) { return NameAt(kLinkStates, value); }
-std::string_view SelfCheckResultName(handpick_SelfCheckResult value) {
+std::string_view LinkStateName(const handpick_LinkState& value) {
+  return NameAt(kLinkStates, value);
+}
+std::string_view SelfCheckResultName(const handpick_SelfCheckResult& value) {
   return NameAt(kSelfCheckResults, value);
 }
-std::string_view HarvestOutcomeName(handpick_HarvestOutcome value) {
+std::string_view HarvestOutcomeName(const handpick_HarvestOutcome& value) {
   return NameAt(kHarvestOutcomes, value);
 }
 

@@ -12,15 +12,15 @@ namespace handpick::monitor {
 
 inline constexpr std::string_view kUnknownEnumName = "UNKNOWN";
 
-std::string_view GestureKindName(handpick_GestureKind value);
-std::string_view RobotModeName(handpick_RobotMode value);
-std::string_view HarvestPhaseName(handpick_HarvestPhase value);
-std::string_view FaultCodeName(handpick_FaultCode value);
-std::string_view FaultSeverityName(handpick_FaultSeverity value);
-std::string_view CommandKindName(handpick_CommandKind value);
-std::string_view LinkStateName(handpick_LinkState value);
-std::string_view SelfCheckResultName(handpick_SelfCheckResult value);
-std::string_view HarvestOutcomeName(handpick_HarvestOutcome value);
+std::string_view GestureKindName(const handpick_GestureKind& value);
+std::string_view RobotModeName(const handpick_RobotMode& value);
+std::string_view HarvestPhaseName(const handpick_HarvestPhase& value);
+std::string_view FaultCodeName(const handpick_FaultCode& value);
+std::string_view FaultSeverityName(const handpick_FaultSeverity& value);
+std::string_view CommandKindName(const handpick_CommandKind& value);
+std::string_view LinkStateName(const handpick_LinkState& value);
+std::string_view SelfCheckResultName(const handpick_SelfCheckResult& value);
+std::string_view HarvestOutcomeName(const handpick_HarvestOutcome& value);
 
 // The name without its IDL prefix, for narrow displays: "MODE_PICKING_READY" -> "PICKING_READY".
 std::string_view WithoutPrefix(std::string_view enum_name);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <string>
@@ -208,7 +209,8 @@ TEST(SampleJson, HarvestEventAndFault) {
 
 TEST(SampleJson, UnknownEnumValuesAreNamedUnknown) {
   handpick_Fault f{};
-  f.code = static_cast<handpick_FaultCode>(99);
+  const std::int32_t newer_code = 99;  // as a newer peer's bytes land in the field
+  std::memcpy(&f.code, &newer_code, sizeof newer_code);
   EXPECT_EQ(ToJson(f)["code"], "UNKNOWN");
 }
 
