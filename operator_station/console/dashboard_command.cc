@@ -1,5 +1,6 @@
 #include "operator_station/console/dashboard_command.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <ostream>
 #include <stdexcept>

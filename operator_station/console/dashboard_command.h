@@ -2,7 +2,6 @@
 // controls on the page, and the server refuses every command message).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -10,6 +9,7 @@
 
 #include "handpick/config/operator.pb.h"
 #include "operator_station/console/console_options.h"
+#include "shared/app/cli_fwd.h"
 #include "shared/dds/participant.h"
 
 namespace handpick::console {

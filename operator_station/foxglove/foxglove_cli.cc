@@ -1,5 +1,7 @@
 #include "operator_station/foxglove/foxglove_cli.h"
 
+#include <CLI/CLI.hpp>
+
 namespace handpick::foxglove_bridge {
 
 CLI::App* AddFoxgloveCommand(CLI::App& app, FoxgloveOptions& options) {

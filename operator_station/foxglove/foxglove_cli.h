@@ -1,9 +1,8 @@
 // The `foxglove` subcommand's options on a CLI11 app (handpick-monitor registers it).
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include "operator_station/foxglove/foxglove_command.h"
+#include "shared/app/cli_fwd.h"
 
 namespace handpick::foxglove_bridge {
 

@@ -1,5 +1,6 @@
 #include "operator_station/monitor/monitor_cli.h"
 
+#include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <filesystem>

@@ -1,5 +1,6 @@
 #include "operator_station/recording/recording_cli.h"
 
+#include <CLI/CLI.hpp>
 #include <optional>
 
 #include "operator_station/recording/record_command.h"
@@ -69,6 +70,8 @@ kinematics::ArmModel ArmOf(const std::string& robot_config) {
 }
 
 }  // namespace
+
+bool RecordingCommands::parsed() const { return record->parsed() || replay->parsed(); }
 
 RecordingCommands AddRecordingCommands(CLI::App& app, RecordingFlags& flags) {
   return RecordingCommands{AddRecord(app, flags), AddReplay(app, flags)};

@@ -2,12 +2,12 @@
 // monitor_cli.cc registers them; the stop flag and the passive reader QoS come from there.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstddef>
 #include <functional>
 #include <string>
 
 #include "operator_station/recording/replay_command.h"
+#include "shared/app/cli_fwd.h"
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/qos.h"
 
@@ -26,7 +26,7 @@ struct RecordingFlags {
 struct RecordingCommands {
   CLI::App* record = nullptr;
   CLI::App* replay = nullptr;
-  bool parsed() const { return record->parsed() || replay->parsed(); }
+  bool parsed() const;  // either of the two was on the command line
 };
 
 // Adds `record` and `replay` to `app`.

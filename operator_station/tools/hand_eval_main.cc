@@ -2,6 +2,7 @@
 // filters (scripted ground truth and real recordings), gestures (scripted labels, the Leap
 // service's keyTaps, no-tap recordings) and robustness (target steps, malformed input).
 //   handpick-hand-eval [--config FILE] [--data-dir DIR] [--tune] [--section NAME]...
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 #include <string>

@@ -3,6 +3,7 @@
 //   handpick-hand FILE... [--summary-only] [--config FILE]
 //   handpick-hand --source scripted [--fruits N] [--seed N]
 // Exit code 1 when an input cannot be read (the others are still processed).
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 #include <stdexcept>

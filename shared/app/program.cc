@@ -1,5 +1,6 @@
 #include "shared/app/program.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "shared/config/config_loader.h"

@@ -2,14 +2,14 @@
 // into messages and documented exit codes.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
 
 #include <google/protobuf/message.h>
+
+#include "shared/app/cli_fwd.h"
 
 namespace handpick::app {
 

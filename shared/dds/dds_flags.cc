@@ -1,5 +1,6 @@
 #include "shared/dds/dds_flags.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 

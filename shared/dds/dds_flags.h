@@ -1,11 +1,11 @@
 // The DDS command-line flags every handpick program takes, and the participant they describe.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "shared/app/cli_fwd.h"
 #include "shared/dds/participant.h"
 
 namespace handpick::dds {

@@ -1,11 +1,16 @@
-# handpick_web: HTTP/1.1 + WebSocket server (Boost.Beast, header-only) on one I/O thread.
+# handpick_web: HTTP/1.1 + WebSocket server (Boost.Beast) on one I/O thread. Every target that
+# includes Asio or Beast links this library: it carries their separately compiled sources and
+# the definitions that select them (mixing the two modes would break the one-definition rule).
 find_package(Boost 1.81 REQUIRED)
 find_package(Threads REQUIRED)
 handpick_library(handpick_web
   SOURCES
+    beast_sources.cc
     client_handle.cc
     http_session.cc
     server_context.cc
     web_server.cc
     websocket_session.cc
   DEPS Boost::headers Threads::Threads handpick_logging)
+target_compile_definitions(handpick_web PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
+                                                BOOST_BEAST_SEPARATE_COMPILATION)

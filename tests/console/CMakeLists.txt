@@ -5,11 +5,9 @@ handpick_test(console_unit_test LABEL unit
   SOURCES console_state_test.cc console_command_test.cc
   DEPS handpick_console handpick_station)
 
-find_package(Boost 1.81 REQUIRED)
-find_package(Threads REQUIRED)
 handpick_library(handpick_console_test_support
   SOURCES ws_test_client.cc
-  DEPS Boost::headers Threads::Threads)
+  DEPS handpick_web)
 
 handpick_test(console_service_test LABEL integration
   SOURCES console_service_test.cc

@@ -1,5 +1,6 @@
 #include "shared/dds/dds_flags.h"
 
+#include <CLI/CLI.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -11,13 +11,13 @@ if(NOT HANDPICK_NODE)
   set(HANDPICK_NODE "")
 endif()
 handpick_test(foxglove_session_test LABEL integration TIMEOUT 400
-  SOURCES foxglove_session_test.cc ../web/web_test_client.cc
-  DEPS handpick_system_test_support handpick_web nlohmann_json::nlohmann_json)
+  SOURCES foxglove_session_test.cc
+  DEPS handpick_system_test_support handpick_web_test_client nlohmann_json::nlohmann_json)
 target_compile_definitions(foxglove_session_test PRIVATE HANDPICK_NODE_PROGRAM="${HANDPICK_NODE}")
 add_dependencies(foxglove_session_test robot_server operator_station handpick-monitor)
 
 # Publish cost with N subscribers vs none, per-client rate and added latency (label bench).
 handpick_benchmark(foxglove_fanout_bench
-  SOURCES foxglove_fanout_bench.cc ../web/web_test_client.cc
-  DEPS handpick_foxglove CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+  SOURCES foxglove_fanout_bench.cc
+  DEPS handpick_foxglove handpick_web_test_client CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
   SMOKE_ARGS --clients 2 --messages 2000)

@@ -54,14 +54,19 @@ std::string RunToolOrThrow(const std::string& tool, const std::vector<std::strin
   return result.output;
 }
 
+std::vector<std::string> InNamespaceArgs(const std::string& ns, const std::string& program,
+                                         const std::vector<std::string>& args) {
+  std::vector<std::string> full = {"--net=/run/netns/" + ns, "--", program};
+  full.insert(full.end(), args.begin(), args.end());
+  return full;
+}
+
 void RunInNamespaceOrThrow(const std::string& ns, const std::string& tool,
                            const std::vector<std::string>& args) {
   const std::string path = FindTool(tool);
   if (path.empty())
     throw std::runtime_error(tool + " is not installed (see deploy/install-deps.sh)");
-  std::vector<std::string> full = {"netns", "exec", ns, path};
-  full.insert(full.end(), args.begin(), args.end());
-  RunToolOrThrow("ip", full);
+  RunToolOrThrow("nsenter", InNamespaceArgs(ns, path, args));
 }
 
 }  // namespace handpick::network_testing

@@ -24,7 +24,13 @@ CommandResult RunTool(const std::string& tool, const std::vector<std::string>& a
 // RunTool, throwing std::runtime_error naming the command and its exit code on failure.
 std::string RunToolOrThrow(const std::string& tool, const std::vector<std::string>& args);
 
-// Runs `tool args` inside network namespace `ns` (ip netns exec); throws on failure.
+// The argument list of `nsenter` that runs `program args` in the network namespace `ns` (made
+// by `ip netns add`). nsenter joins the network namespace only; `ip netns exec` and `ip -n`
+// also make a mount namespace, which fails in a chroot, where "/" is not a mount point.
+std::vector<std::string> InNamespaceArgs(const std::string& ns, const std::string& program,
+                                         const std::vector<std::string>& args);
+
+// Runs `tool args` inside network namespace `ns`; throws on failure.
 void RunInNamespaceOrThrow(const std::string& ns, const std::string& tool,
                            const std::vector<std::string>& args);
 

@@ -59,11 +59,11 @@ std::unique_ptr<handpick::testing::ChildProcess> LinkImpairment::AddDelay(std::u
   // Bind first, so the rules never queue packets that nobody takes (--queue-bypass would
   // pass them undelayed anyway).
   auto tool = std::make_unique<handpick::testing::ChildProcess>(
-      FindTool("ip"),
-      std::vector<std::string>{
-          "netns", "exec", ns_, NetemDelayProgram(), "--queue", std::to_string(queue), "--delay-ms",
-          Number(delay.mean_ms), "--jitter-ms", Number(delay.jitter_ms), "--seed",
-          std::to_string(delay.seed), "--seconds", Number(seconds), "--realtime"});
+      FindTool("nsenter"),
+      InNamespaceArgs(ns_, NetemDelayProgram(),
+                      {"--queue", std::to_string(queue), "--delay-ms", Number(delay.mean_ms),
+                       "--jitter-ms", Number(delay.jitter_ms), "--seed", std::to_string(delay.seed),
+                       "--seconds", Number(seconds), "--realtime"}));
   const std::optional<std::string> ready = tool->ReadLine(10s);
   if (!ready || ready->rfind("ready", 0) != 0) {
     throw std::runtime_error("handpick-netem-delay did not bind NFQUEUE " + std::to_string(queue) +
@@ -88,8 +88,8 @@ void LinkImpairment::Restore() {
 }
 
 std::uint64_t LinkImpairment::RandomlyDropped() const {
-  const CommandResult listed = RunTool(
-      "ip", {"netns", "exec", ns_, FindTool("iptables"), "-w", "5", "-L", "-v", "-x", "-n"});
+  const CommandResult listed =
+      RunTool("nsenter", InNamespaceArgs(ns_, FindTool("iptables"), {"-w", "5", "-L", "-v", "-x", "-n"}));
   std::uint64_t dropped = 0;
   std::istringstream lines(listed.output);
   for (std::string line; std::getline(lines, line);) {

@@ -17,9 +17,7 @@ std::vector<std::string> WifiDdsArgs(std::uint32_t domain, const std::string& pe
 
 std::unique_ptr<ChildProcess> StartInNamespace(const std::string& ns, const std::string& program,
                                                const std::vector<std::string>& args) {
-  std::vector<std::string> full = {"netns", "exec", ns, program};
-  full.insert(full.end(), args.begin(), args.end());
-  return std::make_unique<ChildProcess>(FindTool("ip"), full);
+  return std::make_unique<ChildProcess>(FindTool("nsenter"), InNamespaceArgs(ns, program, args));
 }
 
 }  // namespace handpick::network_testing

@@ -29,6 +29,7 @@ std::string NamespaceSupportProblem() {
   if (geteuid() != 0) return "needs root (network namespaces and iptables); CI runs as root";
   if (FindTool("ip").empty()) return "the ip tool (iproute2) is not installed";
   if (FindTool("iptables").empty()) return "iptables is not installed";
+  if (FindTool("nsenter").empty()) return "nsenter (util-linux) is not installed";
   if (!RunTool("ip", {"netns", "list"}).ok()) return "`ip netns` is not available here";
   return "";
 }
@@ -62,9 +63,9 @@ void NamespacePair::Create() {
                         "peer", "name", robot_interface_, "netns", robot_ns_});
   const auto configure = [](const std::string& ns, const std::string& interface,
                             const std::string& address) {
-    RunToolOrThrow("ip", {"-n", ns, "link", "set", "lo", "up"});
-    RunToolOrThrow("ip", {"-n", ns, "addr", "add", address + "/30", "dev", interface});
-    RunToolOrThrow("ip", {"-n", ns, "link", "set", interface, "up"});
+    RunInNamespaceOrThrow(ns, "ip", {"link", "set", "lo", "up"});
+    RunInNamespaceOrThrow(ns, "ip", {"addr", "add", address + "/30", "dev", interface});
+    RunInNamespaceOrThrow(ns, "ip", {"link", "set", interface, "up"});
   };
   configure(operator_ns_, operator_interface_, operator_address_);
   configure(robot_ns_, robot_interface_, robot_address_);

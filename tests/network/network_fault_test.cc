@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <ostream>
 #include <set>
 #include <thread>
 
@@ -439,6 +440,9 @@ struct PickCutCase {
   int test_case;
   const char* robot_id;
 };
+
+// Names the case in failure messages (gtest would print the struct's bytes).
+void PrintTo(const PickCutCase& c, std::ostream* out) { *out << c.policy << " -> " << c.outcome; }
 
 class NetworkPickCutTest : public NetworkFaultTest,
                            public ::testing::WithParamInterface<PickCutCase> {};

@@ -1,6 +1,7 @@
 // handpick-dxl: set-up tool for the arm's Dynamixel servos — find them (scan), identify them
 // (ping, info), read and write control-table items by name in SI units, change id and baud
 // rate, switch torque off, reboot. Talks to a real bus or to handpick-virtual-bus.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>

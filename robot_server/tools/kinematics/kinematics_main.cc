@@ -2,6 +2,7 @@
 //   handpick-kinematics fk θ1 θ2 θ3 θ4               (degrees)
 //   handpick-kinematics ik X Y Z [--pitch DEG] [--from θ1,θ2,θ3,θ4] [--candidates]  (metres)
 // --json prints machine-readable results; exit code 3 means the target is unreachable.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 #include <stdexcept>

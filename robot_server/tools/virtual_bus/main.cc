@@ -1,5 +1,6 @@
 // handpick-virtual-bus: an emulated Dynamixel servo chain on a pseudo-terminal, for running
 // the real serial driver and handpick-dxl without hardware.
+#include <CLI/CLI.hpp>
 #include <signal.h>
 
 #include <cstdio>
