@@ -9,6 +9,7 @@
 #
 # Both builds go through ccache with a cache outside the clone (~/.cache/handpick-ccache), so a
 # machine that runs CI again recompiles only what changed; CCACHE_DISABLE=1 measures a cold run.
+# Depend mode hashes the compiler's own dependency list, so a miss costs no extra preprocessing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -16,7 +17,8 @@ SECONDS=0
 bash deploy/install-deps.sh
 bash deploy/js-deps.sh
 export CCACHE_DIR=${CCACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/handpick-ccache}
-export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-4G}
+export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true CCACHE_DEPEND=true
+export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-4G}
 # "N hits, M misses" since the start of this run.
 cache_summary() {
   ccache --print-stats | awk -F'\t' '$1 ~ /^(direct|preprocessed)_cache_hit$/ {hit += $2}

@@ -88,8 +88,8 @@ void LinkImpairment::Restore() {
 }
 
 std::uint64_t LinkImpairment::RandomlyDropped() const {
-  const CommandResult listed =
-      RunTool("nsenter", InNamespaceArgs(ns_, FindTool("iptables"), {"-w", "5", "-L", "-v", "-x", "-n"}));
+  const CommandResult listed = RunTool(
+      "nsenter", InNamespaceArgs(ns_, FindTool("iptables"), {"-w", "5", "-L", "-v", "-x", "-n"}));
   std::uint64_t dropped = 0;
   std::istringstream lines(listed.output);
   for (std::string line; std::getline(lines, line);) {

@@ -46,6 +46,9 @@ constexpr double kStepMarginRad = 0.02;
 constexpr std::int64_t kTargetDeadlineUs = 200 * kMsUs;
 constexpr std::int64_t kSafeStateAfterUs = 2 * kSecondUs;
 constexpr std::int64_t kMaxTargetAgeUs = 500 * kMsUs;
+// The robot times its deadlines from the last target it received, which left the station up to
+// a frame interval (≈ 9 ms) before the cut: a deadline can expire that much before cut + limit.
+constexpr std::int64_t kLastTargetBeforeCutUs = 20 * kMsUs;
 constexpr std::uint16_t kDelayQueue = 7;  // NFQUEUE numbers are per namespace
 
 void SleepUntilWall(std::int64_t wall_us) {
@@ -390,7 +393,8 @@ TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm)
   const auto timed_out = WaitStatus(
       cut_us, [](const json& s) { return Link(s, "LINK_TIMED_OUT"); }, 5s);
   ASSERT_TRUE(timed_out.has_value()) << "the status never showed LINK_TIMED_OUT (safe state)";
-  EXPECT_GE(TimeOf(*timed_out) - cut_us, kSafeStateAfterUs) << "safe state before its time";
+  EXPECT_GE(TimeOf(*timed_out) - cut_us, kSafeStateAfterUs - kLastTargetBeforeCutUs)
+      << "safe state before its time";
   EXPECT_LT(TimeOf(*timed_out) - cut_us, kSafeStateAfterUs + kSecondUs);
 
   // The arm stopped and held for the rest of the cut.
@@ -466,7 +470,7 @@ TEST_P(NetworkPickCutTest, ACutMidPickEndsThePickAsConfiguredAndReportsIt) {
       20s);
   ASSERT_TRUE(ended.has_value()) << "the pick never ended during the cut";
   EXPECT_EQ((*ended)["outcome"], c.outcome) << ended->dump();
-  EXPECT_GT(TimeOf(*ended) - cut_us, kTargetDeadlineUs)
+  EXPECT_GT(TimeOf(*ended) - cut_us, kTargetDeadlineUs - kLastTargetBeforeCutUs)
       << "the pick ended before the robot could notice the cut: not a cut mid-pick";
   const auto lost = WaitStatus(
       cut_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 0ms);

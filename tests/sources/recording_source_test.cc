@@ -190,7 +190,7 @@ TEST(RecordingSourceTest, TimeVisibleIsSecondsInTheJsonAndMicrosecondsInTheFrame
   EXPECT_GE(source.visible_time_repairs(), 1u);
 }
 
-TEST(RecordingSourceTest, RealtimeReplayTakesAboutTheRecordedTimeAndFastDoesNot) {
+TEST(RecordingSourceTest, RealtimeReplayTakesAboutTheRecordedTimeAndFastNeverWaits) {
   HANDPICK_LEAP_RECORDING_OR_SKIP(path, "waiting-short");  // 118 frames over 1.087 s
   for (const bool realtime : {true, false}) {
     RecordingSource source = Open(path, realtime);
@@ -215,8 +215,10 @@ TEST(RecordingSourceTest, RealtimeReplayTakesAboutTheRecordedTimeAndFastDoesNot)
       EXPECT_LT(elapsed_s, 10 * recorded_s);
       EXPECT_GT(no_frame, 0);  // 2 ms timeouts run out between frames ~9 ms apart
     } else {
-      EXPECT_LT(elapsed_s, recorded_s);
+      // Never waiting for a frame's time is what "fast" means; how fast depends on the build (an
+      // -O0 sanitizer build parses this file slower than real time), so no timing is asserted.
       EXPECT_EQ(no_frame, 0);
+      EXPECT_LT(elapsed_s, 10 * recorded_s);
     }
   }
 }
