@@ -16,7 +16,7 @@ jobs=$(nproc)
 SECONDS=0
 bash deploy/install-deps.sh
 bash deploy/js-deps.sh
-export CCACHE_DIR=${CCACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/handpick-ccache}
+export CCACHE_DIR=${CCACHE_DIR:-${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/handpick-ccache}
 export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true CCACHE_DEPEND=true
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-4G}
 # "N hits, M misses" since the start of this run.

@@ -216,7 +216,7 @@ TEST(RecordingSourceTest, RealtimeReplayTakesAboutTheRecordedTimeAndFastNeverWai
       EXPECT_GT(no_frame, 0);  // 2 ms timeouts run out between frames ~9 ms apart
     } else {
       // Never waiting for a frame's time is what "fast" means; how fast depends on the build (an
-      // -O0 sanitizer build parses this file slower than real time), so no timing is asserted.
+      // -O0 sanitizer build parses this file slower than real time): only a generous bound.
       EXPECT_EQ(no_frame, 0);
       EXPECT_LT(elapsed_s, 10 * recorded_s);
     }

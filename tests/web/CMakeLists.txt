@@ -1,4 +1,5 @@
 # Tests of shared/web over real loopback sockets (Beast clients in the test process).
+
 # Blocking HTTP and WebSocket clients, shared with the Foxglove tests.
 handpick_library(handpick_web_test_client SOURCES web_test_client.cc DEPS handpick_web)
 
