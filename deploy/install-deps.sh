@@ -2,26 +2,40 @@
 # Installs every Debian package handpick needs to build, test and run. Idempotent: packages
 # already present are skipped and `apt-get update` runs at most once per call.
 # Works as root or through sudo. Nothing else is ever installed by hand.
+#
+#   deploy/install-deps.sh            everything: build, run, every test and CI job
+#   deploy/install-deps.sh --demo     only what building and running the programs needs
+#                                     (deploy/run-demo.sh: no test tools, clang or Chromium)
 set -euo pipefail
 
+# Building and running the programs.
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates ccache
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libprotobuf-dev protobuf-compiler
-  libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev zlib1g-dev
-  liborocos-kdl-dev
+  libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libzstd-dev liblz4-dev libgpiod-dev
+  libboost1.81-dev libssl-dev
+)
+# The tests, the benchmarks and the CI jobs.
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev
+  liborocos-kdl-dev  # the IK benchmark's baseline (KDL)
   zstd lz4  # command-line tools: tests/js/mcap_validate.mjs decompresses MCAP chunks (Node 18)
   iproute2 openssl procps
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump
   chromium dpkg-dev file systemd
-  libboost1.81-dev libssl-dev
 )
-# Node.js and npm for the checks in tests/js; a machine that already has a newer Node.js
-# (with its own npm) keeps it.
-command -v npm >/dev/null || packages+=(nodejs npm)
+case "${1:-}" in
+  --demo) ;;
+  "") packages+=("${test_packages[@]}")
+      # Node.js and npm for the checks in tests/js; a machine that already has a newer Node.js
+      # (with its own npm) keeps it.
+      command -v npm >/dev/null || packages+=(nodejs npm) ;;
+  -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "install-deps: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+esac
 
 sudo_cmd=()
 if [[ $(id -u) != 0 ]]; then
@@ -40,5 +54,8 @@ fi
 echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# unsafe-io: dpkg skips its fsync after every unpacked file (slow on a fresh root's many
+# files); an install cut off by a power loss is redone by running this again.
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+  -o Dpkg::Options::=--force-unsafe-io "${missing[@]}" >/dev/null
 echo "install-deps: done"

@@ -25,10 +25,17 @@ while (($#)); do
   esac
 done
 
-if [[ ! -x build/robot_server/server/robot_server || ${HANDPICK_DEMO_REBUILD:-1} == 1 ]]; then
-  echo "run-demo: installing dependencies and building (first run takes a while)" >&2
-  bash deploy/install-deps.sh >&2
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The four programs the demo runs, and only what they need: the packages of
+# `install-deps.sh --demo` and, on a first run, a build without the tests (deploy/test.sh
+# later adds them to the same build directory and reuses every object).
+source deploy/ccache-env.sh
+if [[ ! -f build/build.ninja ]]; then
+  echo "run-demo: installing dependencies and building (the first run takes a few minutes)" >&2
+  bash deploy/install-deps.sh --demo >&2
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDPICK_BUILD_TESTS=OFF \
+    "${handpick_ccache_flags[@]}" >/dev/null
+fi
+if [[ ${HANDPICK_DEMO_REBUILD:-1} == 1 ]]; then
   cmake --build build -j"$(nproc)" --target robot_server operator_station handpick-monitor \
     handpick-virtual-bus >&2
 fi

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Sanitizer CI job: builds the tree with clang-14, AddressSanitizer + UndefinedBehaviorSanitizer
-# and the libFuzzer targets (build-asan), runs the unit and integration tests, then every fuzz
-# target for a bounded time. Any sanitizer report, crash or leak fails the job.
+# Sanitizer CI job: builds with clang-14, AddressSanitizer + UndefinedBehaviorSanitizer and the
+# libFuzzer targets (build-asan) the tests labelled `sanitize` (handpick_test(... SANITIZE):
+# parsers, state machines, the DDS layer, the control loop and the servo driver, where memory
+# and undefined-behaviour bugs hide; the console, Foxglove and whole-system tests run in the
+# GCC job only), runs them, then every fuzz target for a bounded time. Any sanitizer report,
+# crash or leak fails the job.
 #
 #   deploy/ci/sanitize.sh               # everything
 #   HANDPICK_FUZZ_SECONDS=10 deploy/ci/sanitize.sh   # shorter fuzz runs
@@ -28,10 +31,8 @@ cmake -S "${repo}" -B "${build}" -G Ninja \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DHANDPICK_SANITIZE=ON -DHANDPICK_FUZZ=ON "${launcher[@]}"
-# Only what the sanitized tests need (their targets pull in the programs they start): the
-# benchmarks and the fault, security and browser tests stay in the GCC job, which keeps this
-# job's build a third shorter.
-mapfile -t targets < <(ctest --test-dir "${build}" -N -L 'unit|integration|fuzz' |
+# Only what the sanitized tests need (their targets pull in the programs they start).
+mapfile -t targets < <(ctest --test-dir "${build}" -N -L 'sanitize|fuzz' |
   sed -n 's/^ *Test *#[0-9]*: \([A-Za-z0-9_-]*\)$/\1/p' | sed 's/_replay$//' | sort -u)
 ((${#targets[@]} > 0)) || { echo "sanitize.sh: no test targets found in ${build}" >&2; exit 1; }
 echo "sanitize.sh: building ${#targets[@]} test targets"
@@ -44,10 +45,14 @@ export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stac
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export HANDPICK_FUZZ_SECONDS="${fuzz_seconds}"
 
-ctest --test-dir "${build}" -L 'unit|integration' --output-on-failure -j"${jobs}"
+rm -rf "${build}/test-results"
+status=0
+ctest --test-dir "${build}" -L sanitize --output-on-failure -j"${jobs}" || status=1
 tested=$(date +%s)
-ctest --test-dir "${build}" -L fuzz --output-on-failure -j"${jobs}"
+ctest --test-dir "${build}" -L fuzz --output-on-failure -j"${jobs}" || status=1
 done_at=$(date +%s)
+bash "${repo}/deploy/ci/test-summary.sh" "${build}" "asan+ubsan" || status=1
 
-echo "sanitize.sh: build $((built - start)) s, unit+integration $((tested - built)) s," \
+echo "sanitize.sh: build $((built - start)) s, sanitize tests $((tested - built)) s," \
      "fuzz $((done_at - tested)) s, total $((done_at - start)) s (load: $(cut -d' ' -f1-3 /proc/loadavg))"
+exit "${status}"

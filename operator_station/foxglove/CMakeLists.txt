@@ -1,6 +1,6 @@
 # handpick_foxglove: the Foxglove live view (`handpick-monitor foxglove`): foxglove.websocket.v1
 # over shared/web, fed by shared/telemetry's DDS tap. Pure protocol pieces are unit-tested.
-handpick_library(handpick_foxglove
+handpick_library(handpick_foxglove NO_UNITY
   SOURCES
     base64.cc
     channel_registry.cc

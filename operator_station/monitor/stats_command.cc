@@ -18,7 +18,7 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-constexpr auto kWaitSlice = 100ms;
+constexpr auto kStatsWaitSlice = 100ms;
 // Values kept per latency/duration series: an hour of 1 kHz targets.
 constexpr std::size_t kSeriesCapacityMax = 3'600'000;
 
@@ -87,7 +87,7 @@ int RunStats(const dds::Participant& participant, const StatsOptions& options, s
   while (!StopRequested()) {
     const auto now = Clock::now();
     if (now >= end) break;
-    if (!feed.Poll(std::min<Clock::duration>(kWaitSlice, end - now), collector)) {
+    if (!feed.Poll(std::min<Clock::duration>(kStatsWaitSlice, end - now), collector)) {
       return app::kExitFailure;
     }
   }

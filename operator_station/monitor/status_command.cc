@@ -21,8 +21,8 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-constexpr dds::WaitToken kData = 1;
-constexpr auto kWaitSlice = 100ms;
+constexpr dds::WaitToken kSampleArrived = 1;
+constexpr auto kStatusWaitSlice = 100ms;
 constexpr auto kRedrawPeriod = 200ms;  // ~5 Hz
 // --once without --robot-id: after the first status, how long more robots may still appear.
 constexpr auto kDiscoverySettle = 500ms;
@@ -36,7 +36,7 @@ class StatusFeed {
                               .max_samples_per_take = 64,
                               .qos = MonitorReaderQos(dds::Role::kStatus)}),
         waitset_(participant) {
-    waitset_.AttachData(reader_.handle(), kData);
+    waitset_.AttachData(reader_.handle(), kSampleArrived);
   }
 
   // Waits up to `timeout` and folds what arrived into the board; calls `on_change(robot_id)`
@@ -100,7 +100,7 @@ int RunOnce(StatusFeed& feed, const StatusOptions& options, std::uint32_t domain
                                            std::chrono::duration<double>(options.timeout_s));
   Clock::time_point first_seen{};
   while (!OnceComplete(feed, options, first_seen) && Clock::now() < deadline && !StopRequested()) {
-    if (!feed.Poll(kWaitSlice, [&](const std::string&) {
+    if (!feed.Poll(kStatusWaitSlice, [&](const std::string&) {
           if (first_seen == Clock::time_point{}) first_seen = Clock::now();
         })) {
       return app::kExitFailure;
@@ -117,7 +117,7 @@ int RunOnce(StatusFeed& feed, const StatusOptions& options, std::uint32_t domain
 int RunRedraw(StatusFeed& feed, std::uint32_t domain, std::ostream& out) {
   auto next_draw = Clock::now();
   while (!StopRequested()) {
-    if (!feed.Poll(kWaitSlice, [](const std::string&) {})) return app::kExitFailure;
+    if (!feed.Poll(kStatusWaitSlice, [](const std::string&) {})) return app::kExitFailure;
     if (Clock::now() < next_draw) continue;
     next_draw += kRedrawPeriod;
     out << kClearScreen;
@@ -134,7 +134,7 @@ int RunRedraw(StatusFeed& feed, std::uint32_t domain, std::ostream& out) {
 int RunLines(StatusFeed& feed, std::ostream& out) {
   bool header_printed = false;
   while (!StopRequested()) {
-    const bool ok = feed.Poll(kWaitSlice, [&](const std::string& robot_id) {
+    const bool ok = feed.Poll(kStatusWaitSlice, [&](const std::string& robot_id) {
       if (!header_printed) out << StatusHeader() << "\n";
       header_printed = true;
       out << feed.board().LineOf(robot_id, dds::WallClockMicros()) << "\n" << std::flush;

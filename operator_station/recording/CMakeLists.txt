@@ -1,6 +1,6 @@
 # MCAP recording and replay of the DDS domain: `handpick-monitor record` / `replay`
 # (registered in operator_station/monitor/monitor_cli.cc).
-handpick_library(handpick_recording
+handpick_library(handpick_recording NO_UNITY
   SOURCES
     mcap_recorder.cc
     record_command.cc

@@ -18,7 +18,7 @@ struct DomainEntry {
   int participants = 0;
 };
 
-std::mutex& RegistryMutex() {
+std::mutex& DomainRegistryMutex() {
   static std::mutex mutex;
   return mutex;
 }
@@ -30,7 +30,7 @@ std::map<std::uint32_t, DomainEntry>& Registry() {
 
 // Creates (or joins) the configured domain; returns true when the caller holds a reference.
 bool AcquireDomain(const ParticipantOptions& options) {
-  std::lock_guard lock(RegistryMutex());
+  std::lock_guard lock(DomainRegistryMutex());
   auto& domains = Registry();
   auto it = domains.find(options.domain_id);
   if (it != domains.end()) {
@@ -54,7 +54,7 @@ bool AcquireDomain(const ParticipantOptions& options) {
 }
 
 void ReleaseDomain(std::uint32_t domain_id) {
-  std::lock_guard lock(RegistryMutex());
+  std::lock_guard lock(DomainRegistryMutex());
   auto& domains = Registry();
   auto it = domains.find(domain_id);
   if (it == domains.end() || --it->second.participants > 0) return;

@@ -8,7 +8,7 @@
 namespace handpick::dds {
 namespace {
 
-std::mutex& RegistryMutex() {
+std::mutex& IdentityRegistryMutex() {
   static std::mutex mutex;
   return mutex;
 }
@@ -21,17 +21,17 @@ std::map<dds_entity_t, std::string>& Identities() {
 }  // namespace
 
 void RememberParticipantIdentity(dds_entity_t participant, const std::string& identity) {
-  std::lock_guard lock(RegistryMutex());
+  std::lock_guard lock(IdentityRegistryMutex());
   Identities()[participant] = identity;
 }
 
 void ForgetParticipantIdentity(dds_entity_t participant) {
-  std::lock_guard lock(RegistryMutex());
+  std::lock_guard lock(IdentityRegistryMutex());
   Identities().erase(participant);
 }
 
 std::optional<std::string> IdentityOf(dds_entity_t participant) {
-  std::lock_guard lock(RegistryMutex());
+  std::lock_guard lock(IdentityRegistryMutex());
   const auto it = Identities().find(participant);
   if (it == Identities().end()) return std::nullopt;
   return it->second;

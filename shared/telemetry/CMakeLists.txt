@@ -22,7 +22,7 @@ add_library(handpick_telemetry_proto STATIC ${TELEMETRY_PROTO_SOURCES})
 target_link_libraries(handpick_telemetry_proto PUBLIC protobuf::libprotobuf)
 target_include_directories(handpick_telemetry_proto PUBLIC ${TELEMETRY_GEN_ROOT})
 
-handpick_library(handpick_telemetry
+handpick_library(handpick_telemetry NO_UNITY
   SOURCES
     descriptor_set.cc
     link_transforms.cc

@@ -3,7 +3,7 @@
 # the definitions that select them (mixing the two modes would break the one-definition rule).
 find_package(Boost 1.81 REQUIRED)
 find_package(Threads REQUIRED)
-handpick_library(handpick_web
+handpick_library(handpick_web NO_UNITY
   SOURCES
     beast_sources.cc
     client_handle.cc

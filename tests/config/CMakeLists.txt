@@ -1,1 +1,1 @@
-handpick_test(config_loader_test LABEL unit SOURCES config_loader_test.cc DEPS handpick_config)
+handpick_test(config_loader_test LABEL unit SANITIZE SOURCES config_loader_test.cc DEPS handpick_config)

@@ -11,15 +11,15 @@ target_include_directories(handpick_dds_test_peer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick_dds_test_peer PRIVATE ${HANDPICK_WARNINGS})
 target_link_libraries(handpick_dds_test_peer PRIVATE handpick_dds)
 
-handpick_test(dds_unit_test LABEL unit
+handpick_test(dds_unit_test LABEL unit SANITIZE
   SOURCES sequence_gate_test.cc qos_test.cc wire_version_test.cc dds_flags_test.cc
   DEPS handpick_dds)
 
-handpick_test(dds_layer_test LABEL integration TIMEOUT 180
+handpick_test(dds_layer_test LABEL integration SANITIZE TIMEOUT 180
   SOURCES dds_layer_test.cc
   DEPS handpick_dds_test_support)
 
-handpick_test(dds_two_process_test LABEL integration TIMEOUT 300
+handpick_test(dds_two_process_test LABEL integration SANITIZE TIMEOUT 300
   SOURCES dds_two_process_test.cc
   DEPS handpick_dds_test_support)
 add_dependencies(dds_two_process_test handpick_dds_test_peer)

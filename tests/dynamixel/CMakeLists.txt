@@ -1,18 +1,18 @@
 # Dynamixel layer: codecs and control tables (unit), the real serial driver against the
 # virtual bus over a pty and the set-up tool against the virtual bus program (integration).
-handpick_test(dynamixel_protocol_test LABEL unit
+handpick_test(dynamixel_protocol_test LABEL unit SANITIZE
   SOURCES protocol_codec_test.cc control_table_test.cc
   DEPS handpick_dynamixel_protocol)
-handpick_test(dynamixel_decoder_robustness_test LABEL unit
+handpick_test(dynamixel_decoder_robustness_test LABEL unit SANITIZE
   SOURCES decoder_robustness_test.cc
   DEPS handpick_dynamixel_protocol)
-handpick_test(dynamixel_bring_up_test LABEL unit
+handpick_test(dynamixel_bring_up_test LABEL unit SANITIZE
   SOURCES bring_up_sequence_test.cc
   DEPS handpick_dynamixel handpick_virtual_bus)
-handpick_test(dynamixel_joint_bus_test LABEL integration
+handpick_test(dynamixel_joint_bus_test LABEL integration SANITIZE
   SOURCES dynamixel_joint_bus_test.cc
   DEPS handpick_dynamixel handpick_virtual_bus handpick_test_allocation_counter TIMEOUT 300)
-handpick_test(dynamixel_dxl_tool_test LABEL integration
+handpick_test(dynamixel_dxl_tool_test LABEL integration SANITIZE
   SOURCES dxl_tool_test.cc
   DEPS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(dynamixel_dxl_tool_test handpick-dxl handpick-virtual-bus)

@@ -1,7 +1,7 @@
 # Fault tests (label fault): the pick journal and the servo-fault policy in-process, and real
 # processes (robot_server on handpick-virtual-bus over a pty, operator_station, handpick-monitor)
 # killed, restarted and fed servo faults through the virtual bus's control socket.
-handpick_test(faults_unit_test LABEL fault
+handpick_test(faults_unit_test LABEL fault SANITIZE
   SOURCES pick_journal_test.cc servo_fault_policy_test.cc
   DEPS handpick_robot_node)
 

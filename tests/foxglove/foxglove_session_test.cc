@@ -54,7 +54,8 @@ nlohmann::json RunCheck(const std::vector<std::string>& args, int* exit_code) {
   return summary.value_or(nlohmann::json::object());
 }
 
-class FoxgloveSessionTest : public ::testing::Test {
+// The tests that drive @foxglove/ws-protocol's client under Node.js.
+class FoxgloveClientTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (std::string(HANDPICK_NODE_PROGRAM).empty()) {
@@ -66,7 +67,7 @@ class FoxgloveSessionTest : public ::testing::Test {
   }
 };
 
-TEST_F(FoxgloveSessionTest, OfficialClientDecodesMovingJointsNextToASlowClient) {
+TEST_F(FoxgloveClientTest, OfficialClientDecodesMovingJointsNextToASlowClient) {
   const std::uint32_t domain = TestDomain(0);
   auto robot = StartRobot(domain, "fox-arm",
                           {"--hardware", "sim", "--config", QuickRobotConfigFile().string()});
@@ -91,7 +92,7 @@ TEST_F(FoxgloveSessionTest, OfficialClientDecodesMovingJointsNextToASlowClient) 
   EXPECT_EQ(Stop(*robot, 15s), 0);
 }
 
-TEST_F(FoxgloveSessionTest, BusyPortFailsWithAClearMessage) {
+TEST(FoxgloveSessionTest, BusyPortFailsWithAClearMessage) {
   const std::uint32_t domain = TestDomain(1);
   std::unique_ptr<ChildProcess> first;
   const auto url = StartFoxglove(domain, &first);
@@ -102,7 +103,7 @@ TEST_F(FoxgloveSessionTest, BusyPortFailsWithAClearMessage) {
   EXPECT_EQ(Stop(*first, 10s), 0);
 }
 
-TEST_F(FoxgloveSessionTest, RefusesClientsWithoutTheFoxgloveSubprotocol) {
+TEST(FoxgloveSessionTest, RefusesClientsWithoutTheFoxgloveSubprotocol) {
   const std::uint32_t domain = TestDomain(2);
   std::unique_ptr<ChildProcess> monitor;
   const auto url = StartFoxglove(domain, &monitor);

@@ -19,19 +19,24 @@ function(handpick_fuzz_target name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${HANDPICK_WARNINGS})
   target_link_libraries(${name} PRIVATE handpick_fuzz_support ${ARG_DEPS})
-  set(env "HANDPICK_SOURCE_DIR=${PROJECT_SOURCE_DIR};HANDPICK_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
   if(HANDPICK_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
     add_test(NAME ${name} COMMAND ${HANDPICK_FUZZ_RUNNER} $<TARGET_FILE:${name}> ${corpus}
-                                  ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
+                                  ${artifacts})
     # The run is bounded by HANDPICK_FUZZ_SECONDS; the timeout only catches a hung runner.
+    handpick_test_environment(env ${name} fuzz)
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 900 ENVIRONMENT "${env}")
-    add_test(NAME ${name}_replay COMMAND ${name} -runs=0 ${corpus})
+    add_test(NAME ${name}_replay COMMAND ${HANDPICK_FUZZ_RUNNER} --replay
+                                         $<TARGET_FILE:${name}> ${corpus} ${artifacts})
   else()
     target_sources(${name} PRIVATE fuzz_replay_main.cc)
+    target_link_libraries(${name} PRIVATE handpick_test_results)
     add_test(NAME ${name}_replay COMMAND ${name} ${corpus})
   endif()
-  set_tests_properties(${name}_replay PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "${env}")
+  handpick_test_environment(env ${name}_replay unit)
+  set_tests_properties(${name}_replay PROPERTIES LABELS "unit;sanitize" TIMEOUT 300
+                                                ENVIRONMENT "${env}")
 endfunction()
 
 handpick_fuzz_target(fuzz_dynamixel_status CORPUS dynamixel_status

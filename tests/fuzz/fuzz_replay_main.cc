@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tests/fuzz/fuzz_target.h"
+#include "tests/support/test_results.h"
 
 namespace {
 
@@ -61,5 +62,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("%zu inputs replayed without a crash or a violated invariant\n", replayed);
+  const std::string program = std::filesystem::path(argv[0]).filename().string();
+  handpick::testing::RecordTestResult(program + "_replay", "seed corpus",
+                                      handpick::testing::TestOutcome::kPassed);
   return 0;
 }

@@ -38,7 +38,10 @@ class HandEvalTargetsTest : public ::testing::Test {
     delete recordings_;
   }
   void SetUp() override {
-    if (recordings_ == nullptr) GTEST_SKIP() << "shared Leap recordings not found at " << DataDir();
+    if (recordings_ == nullptr) {
+      GTEST_SKIP() << "the shared Leap recordings are not at " << DataDir()
+                   << " (the project's ../shared/data/leap beside the clone)";
+    }
     ASSERT_EQ(recordings_->size(), 17u);
     for (const CapturedStream& r : *recordings_) {
       ASSERT_GT(r.frames.size(), 100u) << r.name;  // every shared recording has 111 frames or more
@@ -50,11 +53,12 @@ class HandEvalTargetsTest : public ::testing::Test {
 config::HandPipelineConfig* HandEvalTargetsTest::base_ = nullptr;
 std::vector<CapturedStream>* HandEvalTargetsTest::recordings_ = nullptr;
 
-TEST_F(HandEvalTargetsTest, ScriptedDoubleTapsAreDetectedAtEveryFrameRate) {
+TEST(HandEvalScriptedTest, ScriptedDoubleTapsAreDetectedAtEveryFrameRate) {
+  const config::HandPipelineConfig base = config::LoadOperatorConfig(std::nullopt).hand();
   DoubleTapScore total;
   for (const double rate_hz : {37.0, 57.0, 74.0, 115.0}) {
-    for (const CapturedStream& run : CaptureScriptedRuns(*base_, {1, 2, 3, 4, 5}, rate_hz, 6)) {
-      const DoubleTapScore score = ScoreDoubleTaps(RunPipeline(*base_, run.frames), run.events);
+    for (const CapturedStream& run : CaptureScriptedRuns(base, {1, 2, 3, 4, 5}, rate_hz, 6)) {
+      const DoubleTapScore score = ScoreDoubleTaps(RunPipeline(base, run.frames), run.events);
       Accumulate(score, &total);
       for (double latency_ms : score.latencies_ms) {
         EXPECT_LE(latency_ms, score.max_frame_interval_ms) << run.name;  // within one frame

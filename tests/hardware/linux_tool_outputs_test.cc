@@ -228,15 +228,16 @@ TEST(GpiodOutputLineTest, MissingChipFailsNamingItAndWhatToDo) {
 }
 
 TEST(GpiodOutputLineTest, LinuxFactoryFailsAtStartUpWithoutTheChip) {
-  if (fs::exists("/dev/gpiochip0")) GTEST_SKIP() << "this machine has /dev/gpiochip0";
+  const std::string chip = "/dev/handpick-test-no-such-gpiochip";
   auto config = config::LoadRobotConfig(std::nullopt).tools();
   config.set_backend("linux");
+  config.set_cutter_gpio_chip(chip);
   EXPECT_THROW(
       {
         try {
           MakeToolDrivers(config);
         } catch (const std::runtime_error& error) {
-          EXPECT_THAT(error.what(), HasSubstr("/dev/gpiochip0"));
+          EXPECT_THAT(error.what(), HasSubstr(chip));
           throw;
         }
       },

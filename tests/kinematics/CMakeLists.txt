@@ -4,7 +4,7 @@ handpick_library(handpick_kinematics_testing
   SOURCES reachable_targets.cc
   DEPS handpick_kinematics)
 
-handpick_test(kinematics_test LABEL unit
+handpick_test(kinematics_test LABEL unit SANITIZE
   SOURCES arm_model_test.cc arm_config_validation_test.cc inverse_kinematics_test.cc
           table2_oracle_test.cc ik_continuity_test.cc
   DEPS handpick_kinematics handpick_kinematics_testing handpick_config)

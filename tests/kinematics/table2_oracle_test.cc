@@ -78,8 +78,10 @@ TEST_P(TableTwoTest, SelectionPicksTheOptimizedRowFromZeroMode) {
   EXPECT_LE(result.position_error_m(), 1e-9);
 }
 
-TEST_P(TableTwoTest, RandomRowIsAmongTheRejectedCandidatesWhenItDiffers) {
-  if (row().random_deg.isApprox(row().optimized_deg)) GTEST_SKIP() << "row prints one solution";
+// The rows whose random solution differs from the optimized one (the others print one).
+class TableTwoTwoSolutionTest : public TableTwoTest {};
+
+TEST_P(TableTwoTwoSolutionTest, RandomRowIsAmongTheRejectedCandidates) {
   const IkResult result =
       InverseKinematics(arm_).Solve(IkTarget{row().target_m, 0.0}, JointVector::Zero());
   bool found = false;
@@ -104,10 +106,21 @@ TEST(TableTwoMisprintTest, PrintedAnglesOfRowsAAndEMissTheTarget) {
             0.1);
 }
 
-INSTANTIATE_TEST_SUITE_P(SeedRows, TableTwoTest, ::testing::Range(0, 5),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return std::string("Point") + SeedTableTwo()[info.param].point;
-                         });
+std::string RowName(const ::testing::TestParamInfo<int>& info) {
+  return std::string("Point") + SeedTableTwo()[info.param].point;
+}
+
+std::vector<int> RowsWithTwoSolutions() {
+  std::vector<int> rows;
+  for (int i = 0; i < 5; ++i) {
+    if (!SeedTableTwo()[i].random_deg.isApprox(SeedTableTwo()[i].optimized_deg)) rows.push_back(i);
+  }
+  return rows;
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedRows, TableTwoTest, ::testing::Range(0, 5), RowName);
+INSTANTIATE_TEST_SUITE_P(SeedRows, TableTwoTwoSolutionTest,
+                         ::testing::ValuesIn(RowsWithTwoSolutions()), RowName);
 
 }  // namespace
 }  // namespace handpick::kinematics

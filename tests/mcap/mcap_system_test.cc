@@ -46,7 +46,8 @@ std::uint64_t CountWithOurReader(const std::string& path, mcap::ReadEnd* end) {
   return messages;
 }
 
-class McapSystemTest : public ::testing::Test {
+// The tests that check the files with @mcap/core under Node.js.
+class McapValidatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (const auto reason = handpick::testing::JsChecksUnavailable("@mcap/core")) {
@@ -55,7 +56,7 @@ class McapSystemTest : public ::testing::Test {
   }
 };
 
-TEST_F(McapSystemTest, ARecordedSessionPassesTheMcapCoreValidator) {
+TEST_F(McapValidatorTest, ARecordedSessionPassesTheMcapCoreValidator) {
   const std::uint32_t domain = TestDomain(0);
   const std::string path = McapPath("session");
   auto robot = StartRobot(domain, "arm1", {"--config", QuickRobotConfigFile().string()});
@@ -86,7 +87,7 @@ TEST_F(McapSystemTest, ARecordedSessionPassesTheMcapCoreValidator) {
   EXPECT_EQ(end, mcap::ReadEnd::kComplete);
 }
 
-TEST_F(McapSystemTest, AKilledRecorderLeavesEveryCompleteMessageReadable) {
+TEST_F(McapValidatorTest, AKilledRecorderLeavesEveryCompleteMessageReadable) {
   const std::uint32_t domain = TestDomain(1);
   const std::string path = McapPath("killed");
   auto robot = StartRobot(domain, "arm1", {"--config", QuickRobotConfigFile().string()});
@@ -114,7 +115,7 @@ TEST_F(McapSystemTest, AKilledRecorderLeavesEveryCompleteMessageReadable) {
   EXPECT_EQ(report["stream_messages"].get<std::uint64_t>(), ours);
 }
 
-TEST_F(McapSystemTest, ReplayRepublishesTheRecordedTelemetry) {
+TEST(McapSystemTest, ReplayRepublishesTheRecordedTelemetry) {
   const std::uint32_t record_domain = TestDomain(2);
   const std::uint32_t replay_domain = TestDomain(3);
   const std::string path = McapPath("replay");

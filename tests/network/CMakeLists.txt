@@ -21,7 +21,7 @@ handpick_library(handpick_network_test_support
 target_compile_definitions(handpick_network_test_support PRIVATE
   HANDPICK_NETEM_DELAY_PROGRAM="$<TARGET_FILE:handpick-netem-delay>")
 
-handpick_test(held_packet_queue_test LABEL unit
+handpick_test(held_packet_queue_test LABEL unit SANITIZE
   SOURCES held_packet_queue_test.cc
   DEPS handpick_held_packet_queue)
 

@@ -27,9 +27,9 @@ std::string AddressAt(int test_case, int host) {
 
 std::string NamespaceSupportProblem() {
   if (geteuid() != 0) return "needs root (network namespaces and iptables); CI runs as root";
-  if (FindTool("ip").empty()) return "the ip tool (iproute2) is not installed";
-  if (FindTool("iptables").empty()) return "iptables is not installed";
-  if (FindTool("nsenter").empty()) return "nsenter (util-linux) is not installed";
+  if (FindTool("ip").empty()) return "the ip tool is not installed (deploy/install-deps.sh installs iproute2)";
+  if (FindTool("iptables").empty()) return "iptables is not installed (deploy/install-deps.sh installs it)";
+  if (FindTool("nsenter").empty()) return "nsenter is not installed (Debian's util-linux has it)";
   if (!RunTool("ip", {"netns", "list"}).ok()) return "`ip netns` is not available here";
   return "";
 }

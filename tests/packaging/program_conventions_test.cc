@@ -103,11 +103,14 @@ TEST_P(ProgramConventionsTest, PrintConfigAlonePrintsTheConfigurationOnStdout) {
                    "print its configuration for `--print-config` alone (exit 0, stdout only)");
 }
 
-TEST_P(ProgramConventionsTest, DdsProgramsTakeDomain) {
+// The programs of kDdsPrograms.
+class DdsProgramConventionsTest : public ::testing::TestWithParam<Program> {};
+
+TEST_P(DdsProgramConventionsTest, TakesDomain) {
   const Program& p = GetParam();
   const auto dds = std::find_if(kDdsPrograms.begin(), kDdsPrograms.end(),
                                 [&](const auto& entry) { return entry.first == p.name; });
-  if (dds == kDdsPrograms.end()) GTEST_SKIP() << p.name << " does not talk DDS";
+  ASSERT_NE(dds, kDdsPrograms.end());
   std::vector<std::vector<std::string>> invocations;
   if (dds->second.empty()) invocations.push_back({"--help"});
   for (const std::string& sub : dds->second) invocations.push_back({sub, "--help"});
@@ -128,13 +131,30 @@ TEST(ProgramConventionsListTest, EveryKnownProgramIsChecked) {
   for (const auto& [name, convention] : kKnownGaps) {
     EXPECT_EQ(names.count(name), 1u) << "kKnownGaps names " << name << ", not a program";
   }
+  for (const auto& [name, subcommands] : kDdsPrograms) {
+    EXPECT_EQ(names.count(name), 1u) << "kDdsPrograms names " << name << ", not a program";
+  }
+}
+
+std::string ProgramName(const ::testing::TestParamInfo<Program>& info) {
+  std::string name = info.param.name;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+std::vector<Program> DdsPrograms() {
+  std::vector<Program> programs;
+  for (const Program& p : kPrograms) {
+    for (const auto& entry : kDdsPrograms) {
+      if (entry.first == p.name) programs.push_back(p);
+    }
+  }
+  return programs;
 }
 
 INSTANTIATE_TEST_SUITE_P(Installed, ProgramConventionsTest, ::testing::ValuesIn(kPrograms),
-                         [](const ::testing::TestParamInfo<Program>& info) {
-                           std::string name = info.param.name;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         ProgramName);
+INSTANTIATE_TEST_SUITE_P(Installed, DdsProgramConventionsTest, ::testing::ValuesIn(DdsPrograms()),
+                         ProgramName);
 
 }  // namespace

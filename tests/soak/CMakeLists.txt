@@ -7,6 +7,9 @@ handpick_library(handpick_soak_support
   DEPS handpick_system_test_support handpick_stats fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(handpick_soak_support PRIVATE
   HANDPICK_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
+if(NOT HANDPICK_BUILD_BENCHMARKS)
+  set_target_properties(handpick_soak_support PROPERTIES EXCLUDE_FROM_ALL ON)  # benchmarks only
+endif()
 
 handpick_benchmark(handpick_soak
   SOURCES soak_memory_bench.cc

@@ -9,7 +9,7 @@ handpick_library(handpick_leapc_on_fake SOURCES ${HANDPICK_LEAPC_SOURCE_FILE}
 
 foreach(test recording_source_test recording_robustness_test scripted_operator_test
              hand_recorder_test hand_source_factory_test)
-  handpick_test(${test} LABEL unit SOURCES ${test}.cc
+  handpick_test(${test} LABEL unit SANITIZE SOURCES ${test}.cc
     DEPS handpick_hand_sources nlohmann_json::nlohmann_json ZLIB::ZLIB)
 endforeach()
-handpick_test(leapc_source_test LABEL unit SOURCES leapc_source_test.cc DEPS handpick_leapc_on_fake)
+handpick_test(leapc_source_test LABEL unit SANITIZE SOURCES leapc_source_test.cc DEPS handpick_leapc_on_fake)

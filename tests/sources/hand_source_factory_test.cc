@@ -75,10 +75,14 @@ TEST(HandSourceFactoryTest, MissingFileIsAConfigErrorNamingFieldAndPath) {
   EXPECT_NE(error.find("scripted"), std::string::npos) << error;
 }
 
-TEST(HandSourceFactoryTest, LeapcWithoutTheSdkSaysHowToGetIt) {
-  if (LeapCAvailable()) GTEST_SKIP() << "this build has the LeapC SDK";
+TEST(HandSourceFactoryTest, LeapcIsAcceptedOnlyWithTheSdkAndOtherwiseSaysHowToGetIt) {
   config::HandPipelineConfig config = Defaults();
   config.mutable_source()->set_source("leapc");
+  const auto issues = CheckHandSourceConfig(config.source());
+  if (LeapCAvailable()) {
+    EXPECT_TRUE(issues.empty()) << issues.front().reason;
+    return;
+  }
   const std::string error = ErrorOf(config);
   EXPECT_NE(error.find("LeapC SDK"), std::string::npos) << error;
   EXPECT_NE(error.find("LeapSDK_DIR"), std::string::npos) << error;
