@@ -1,12 +1,10 @@
 # Sourced by deploy/test.sh and deploy/run-demo.sh: every build compiles through ccache with its
 # cache outside the clone (~/.cache/handpick-ccache), so a machine that built once recompiles
 # only what changed, whichever of the two built first. CCACHE_DISABLE=1 measures a cold build.
-# Depend mode hashes the compiler's own dependency list, so a miss costs no extra preprocessing;
-# the sloppiness lets the tests' precompiled header and the objects built with it be reused.
+# Depend mode hashes the compiler's own dependency list, so a miss costs no extra preprocessing.
 export CCACHE_DIR=${CCACHE_DIR:-${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/handpick-ccache}
 export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true CCACHE_DEPEND=true
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-4G}
-export CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
 handpick_ccache_flags=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 
 # "N hits, M misses" since the last `ccache --zero-stats`.

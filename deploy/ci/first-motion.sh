@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# How long `deploy/run-demo.sh` takes to move the arm: seconds from its start to the first
+# joint state with a joint moving faster than 0.01 rad/s, watched by handpick-monitor. For an
+# already built tree (the demo's rebuild check included); the figure is in the README's CI table.
+#
+#   deploy/ci/first-motion.sh
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+monitor=build/operator_station/monitor/handpick-monitor
+[[ -x $monitor ]] || { echo "first-motion: build the tree first (deploy/run-demo.sh)" >&2; exit 2; }
+domain=$(( ($$ % 100) + 120 ))
+log=$(mktemp /tmp/handpick-first-motion-XXXX.log)
+started=$(date +%s%N)
+deploy/run-demo.sh --fruits 1 --domain "$domain" >"$log" 2>&1 &
+demo=$!
+coproc MONITOR { timeout 120 "$monitor" echo joint_state --json --domain "$domain" \
+                   --dds-profile deploy/dds/loopback.xml 2>/dev/null; }
+trap 'kill "$demo" "$MONITOR_PID" 2>/dev/null || true; pkill -f "echo joint_state --json --domain $domain" || true; wait 2>/dev/null || true; rm -f "$log"' EXIT
+moved=""
+while read -r line <&"${MONITOR[0]}"; do
+  if grep -oE '"velocity_rad_s":-?[0-9.e+-]+' <<<"$line" | cut -d: -f2 |
+       awk '{ if ($1 > 0.01 || $1 < -0.01) found = 1 } END { exit !found }'; then
+    moved=$(( ($(date +%s%N) - started) / 1000000 ))
+    break
+  fi
+done
+[[ -n $moved ]] || { echo "first-motion: the arm did not move within 120 s" >&2; cat "$log" >&2; exit 1; }
+echo "first-motion: the arm moved $((moved / 1000)).$(printf %03d $((moved % 1000))) s after deploy/run-demo.sh started"
