@@ -36,7 +36,7 @@ cmake --build build -j"$jobs"
 part_done "GCC build" "$(cache_summary)"
 
 status=0
-rm -rf build/test-results
+bash deploy/ci/test-summary.sh --reset build
 ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@" || status=1
 bash deploy/ci/test-summary.sh build gcc || status=1
 part_done tests

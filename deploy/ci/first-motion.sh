@@ -15,7 +15,13 @@ deploy/run-demo.sh --fruits 1 --domain "$domain" >"$log" 2>&1 &
 demo=$!
 coproc MONITOR { timeout 120 "$monitor" echo joint_state --json --domain "$domain" \
                    --dds-profile deploy/dds/loopback.xml 2>/dev/null; }
-trap 'kill "$demo" "$MONITOR_PID" 2>/dev/null || true; pkill -f "echo joint_state --json --domain $domain" || true; wait 2>/dev/null || true; rm -f "$log"' EXIT
+stop_all() {
+  kill "$demo" "$MONITOR_PID" 2>/dev/null || true
+  pkill -f "echo joint_state --json --domain $domain" || true
+  wait 2>/dev/null || true
+  rm -f "$log"
+}
+trap stop_all EXIT
 moved=""
 while read -r line <&"${MONITOR[0]}"; do
   if grep -oE '"velocity_rad_s":-?[0-9.e+-]+' <<<"$line" | cut -d: -f2 |
@@ -24,5 +30,10 @@ while read -r line <&"${MONITOR[0]}"; do
     break
   fi
 done
-[[ -n $moved ]] || { echo "first-motion: the arm did not move within 120 s" >&2; cat "$log" >&2; exit 1; }
-echo "first-motion: the arm moved $((moved / 1000)).$(printf %03d $((moved % 1000))) s after deploy/run-demo.sh started"
+if [[ -z $moved ]]; then
+  echo "first-motion: the arm did not move within 120 s; the demo printed:" >&2
+  cat "$log" >&2
+  exit 1
+fi
+echo "first-motion: the arm moved $((moved / 1000)).$(printf %03d $((moved % 1000))) s" \
+     "after deploy/run-demo.sh started"

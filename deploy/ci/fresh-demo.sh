@@ -10,10 +10,14 @@ base=${FRESH_BASE:-/var/tmp/handpick-fresh-base}
 fruits=2
 [[ ${1:-} == --fruits ]] && fruits=$2
 [[ $(id -u) == 0 ]] || { echo "fresh-demo: needs root" >&2; exit 2; }
-[[ -f $base/.complete ]] || { echo "fresh-demo: no base root in $base; run ../shared/tools/fresh-debian-check once" >&2; exit 2; }
+if [[ ! -f $base/.complete ]]; then
+  echo "fresh-demo: no base root in $base; run ../shared/tools/fresh-debian-check once" >&2
+  exit 2
+fi
 root=$(mktemp -d /var/tmp/handpick-demo-root-XXXX)
 cleanup() {
-  findmnt -rn -o TARGET | grep "^$root/" | sort -r | while read -r m; do umount -l "$m" 2>/dev/null || true; done
+  findmnt -rn -o TARGET | grep "^$root/" | sort -r |
+    while read -r m; do umount -l "$m" 2>/dev/null || true; done
   rm -rf --one-file-system "$root"
 }
 trap cleanup EXIT
@@ -25,4 +29,5 @@ git clone -q "$repo" "$root/work/project"
 SECONDS=0
 chroot "$root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root LANG=C.UTF-8 \
   bash -c "cd /work/project && deploy/run-demo.sh --fruits $fruits"
-echo "fresh-demo: deploy/run-demo.sh --fruits $fruits finished in ${SECONDS} s on a fresh Debian 12 root"
+echo "fresh-demo: deploy/run-demo.sh --fruits $fruits finished in ${SECONDS} s" \
+     "on a fresh Debian 12 root"

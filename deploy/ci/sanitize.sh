@@ -45,7 +45,7 @@ export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stac
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export HANDPICK_FUZZ_SECONDS="${fuzz_seconds}"
 
-rm -rf "${build}/test-results"
+bash "${repo}/deploy/ci/test-summary.sh" --reset "${build}"
 status=0
 ctest --test-dir "${build}" -L sanitize --output-on-failure -j"${jobs}" || status=1
 tested=$(date +%s)

@@ -3,11 +3,18 @@
 # failed and skipped, then every skip with its reason. Reads the results the test programs
 # record in BUILD_DIR/test-results/ (tests/support/test_results.h).
 #
+#   deploy/ci/test-summary.sh --reset BUILD_DIR    before ctest: forget the last run's results
 #   deploy/ci/test-summary.sh BUILD_DIR [NAME]     NAME titles the lines (default: tests)
 #
 # Exit status: 1 if a test failed; with CI=true also 1 if anything skipped, since CI is meant to
 # run every test (each skip line says what is missing and how to get it); otherwise 0.
 set -euo pipefail
+# ctest keeps LastTestsFailed.log after a run that passed, so a caller clears it beforehand.
+if [[ ${1:-} == --reset ]]; then
+  rm -rf "${2:?usage: test-summary.sh --reset BUILD_DIR}/test-results" \
+         "$2/Testing/Temporary/LastTestsFailed.log"
+  exit 0
+fi
 build="${1:?usage: test-summary.sh BUILD_DIR [NAME]}"
 title="${2:-tests}"
 results="${build}/test-results"
@@ -45,8 +52,8 @@ fi
 if cut -f4 "${files[@]}" | grep -qx failed; then status=1; fi
 if [[ ${CI:-} == true ]] && cut -f4 "${files[@]}" | grep -qx skipped; then
   echo "${title}: FAILED: CI is meant to run every test, and the tests above skipped;" \
-       "install what each 'why' names (deploy/install-deps.sh, deploy/js-deps.sh, run as root," \
-       "the recordings in ../shared/data/leap)" >&2
+       "install what each SKIPPED line names (deploy/install-deps.sh, deploy/js-deps.sh, run" \
+       "as root, the recordings in ../shared/data/leap)" >&2
   status=1
 fi
 exit "${status}"

@@ -25,9 +25,10 @@ endif()
 # Unity builds of the libraries (HANDPICK_UNITY_BUILD, on by default): a library's .cc files
 # are compiled a few at a time as one translation unit, so the headers they share (protobuf,
 # Eigen, spdlog, Cyclone) are parsed once per group instead of once per file; this halves the
-# libraries' compile time where headers dominate. The generated files include the sources by their path from the
-# repository top, so they are the same in every clone and ccache hits across clones. A file
-# that cannot share a unit (a clashing system header) sets SKIP_UNITY_BUILD_INCLUSION.
+# compile time of the libraries where headers dominate. The generated files include the sources
+# by their path from the repository top (CMake's own unity build writes absolute paths), so
+# they are the same in every clone and ccache hits across clones. A file that cannot share a
+# unit (a clashing system header) sets SKIP_UNITY_BUILD_INCLUSION.
 option(HANDPICK_UNITY_BUILD "Compile each library's sources in groups (unity build)" ON)
 set(HANDPICK_UNITY_BATCH 6 CACHE STRING "Sources per unity translation unit")
 
@@ -173,11 +174,11 @@ endfunction()
 option(HANDPICK_BUILD_BENCHMARKS "Build the benchmarks with the default target" ON)
 function(handpick_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;SMOKE_ARGS" ${ARGN})
+  set(exclude)
   if(NOT HANDPICK_BUILD_BENCHMARKS)
-    add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
-  else()
-    add_executable(${name} ${ARG_SOURCES})
+    set(exclude EXCLUDE_FROM_ALL)
   endif()
+  add_executable(${name} ${exclude} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${HANDPICK_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
