@@ -17,9 +17,12 @@ trap 'rm -rf "${work}"' EXIT
 mkdir -p "${work}/corpus" "${artifacts}"
 cp -R "${corpus}/." "${work}/corpus/"
 
-# -timeout: one input taking 10 s is a hang; -rss_limit_mb: memory growth is a failure too.
 name="$(basename "${fuzzer}")"
-if ((replay)); then name="${name}_replay"; budget=(-runs=0); else budget=(-max_total_time="${seconds}"); fi
+budget=(-max_total_time="${seconds}")
+if ((replay)); then
+  name="${name}_replay"
+  budget=(-runs=0)
+fi
 record() {
   [[ -n ${HANDPICK_TEST_RESULTS:-} ]] || return 0
   mkdir -p "${HANDPICK_TEST_RESULTS}"
@@ -27,6 +30,7 @@ record() {
     "$( ((replay)) && echo "seed corpus" || echo "${seconds} s of fuzzing")" "$1" \
     >>"${HANDPICK_TEST_RESULTS}/${name}.tsv"
 }
+# -timeout: one input taking 10 s is a hang; -rss_limit_mb: memory growth is a failure too.
 set +e
 "${fuzzer}" "${budget[@]}" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
   -artifact_prefix="${artifacts}/" "${work}/corpus" > "${work}/log" 2>&1
