@@ -28,7 +28,8 @@ endif()
 # compile time of the libraries where headers dominate. The generated files include the sources
 # by their path from the repository top (CMake's own unity build writes absolute paths), so
 # they are the same in every clone and ccache hits across clones. A file that cannot share a
-# unit (a clashing system header) sets SKIP_UNITY_BUILD_INCLUSION.
+# unit (a clashing system header) sets SKIP_UNITY_BUILD_INCLUSION; a file with definitions of
+# its own (COMPILE_DEFINITIONS) is compiled alone too, as CMake's unity build does.
 option(HANDPICK_UNITY_BUILD "Compile each library's sources in groups (unity build)" ON)
 set(HANDPICK_UNITY_BATCH 6 CACHE STRING "Sources per unity translation unit")
 
@@ -40,6 +41,10 @@ function(handpick_unity_sources out_var name)
   foreach(source ${ARGN})
     get_filename_component(path ${source} ABSOLUTE)
     get_source_file_property(skip ${source} SKIP_UNITY_BUILD_INCLUSION)
+    get_source_file_property(own_definitions ${source} COMPILE_DEFINITIONS)
+    if(own_definitions)
+      set(skip ON)
+    endif()
     string(FIND "${path}" "${PROJECT_BINARY_DIR}/" in_build)
     if(HANDPICK_UNITY_BUILD AND NOT skip AND in_build EQUAL -1 AND path MATCHES "\\.cc$")
       file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${path})
@@ -126,6 +131,21 @@ function(handpick_program name)
   endif()
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ${ARG_COMPONENT})
   set_property(GLOBAL APPEND PROPERTY HANDPICK_PROGRAMS ${name})
+endfunction()
+
+# handpick_built_program_paths(TARGET SCOPE NAME PROGRAM [NAME PROGRAM ...]): compile
+# definitions NAME="PROGRAM's path relative to the build root", resolved at run time by
+# handpick::testing::BuiltProgram (tests/support/built_program.h). An absolute path would differ
+# between clones and make every file of TARGET miss the compile cache.
+function(handpick_built_program_paths target scope)
+  set(definitions "")
+  while(ARGN)
+    list(POP_FRONT ARGN name program)
+    list(APPEND definitions
+      "${name}=\"$<PATH:RELATIVE_PATH,$<TARGET_FILE:${program}>,${PROJECT_BINARY_DIR}>\"")
+  endwhile()
+  target_compile_definitions(${target} ${scope} ${definitions})
+  target_link_libraries(${target} ${scope} handpick_test_built_program)
 endfunction()
 
 # The environment of every test program: where the sources and the build are, a state

@@ -1,3 +1,8 @@
+# Where the shared real Leap recordings are when nothing else is said: a definition of this one
+# file, since a clone's absolute path makes whatever it reaches miss the compile cache.
+set_source_files_properties(hand_evaluation_report.cc PROPERTIES COMPILE_DEFINITIONS
+  HANDPICK_DEFAULT_LEAP_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/leap")
+
 # Offline hand tools: handpick-hand (the configured pipeline over recordings, JSON lines) and
 # handpick-hand-eval (filter, gesture and robustness evaluation as markdown tables). The
 # evaluation library is shared with tests/hand_eval, which asserts the shipped defaults.
@@ -15,9 +20,6 @@ handpick_library(handpick_hand_eval
     hand_evaluation_report.cc
   DEPS handpick_hand handpick_hand_sources handpick_config nlohmann_json::nlohmann_json fmt::fmt
     ZLIB::ZLIB)
-# Where the shared real Leap recordings are when nothing else is said.
-target_compile_definitions(handpick_hand_eval PUBLIC
-  HANDPICK_DEFAULT_LEAP_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/leap")
 
 handpick_program(handpick-hand SOURCES hand_main.cc
   DEPS handpick_hand_eval handpick_app CLI11::CLI11 nlohmann_json::nlohmann_json)

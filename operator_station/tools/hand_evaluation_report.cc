@@ -67,6 +67,8 @@ MarkdownTable FilterTable(const std::vector<FilterVariant>& variants,
 
 }  // namespace
 
+std::filesystem::path DefaultLeapDataDir() { return HANDPICK_DEFAULT_LEAP_DATA_DIR; }
+
 bool MeetsFilterTarget(const FilterScore& candidate, const FilterScore& baseline) {
   return candidate.lag_ms && baseline.lag_ms && *candidate.lag_ms < *baseline.lag_ms &&
          candidate.jitter_local_mm && baseline.jitter_local_mm &&

@@ -28,8 +28,11 @@ std::vector<CapturedStream> CaptureScriptedRuns(const config::HandPipelineConfig
                                                 const std::vector<std::uint64_t>& seeds,
                                                 double frame_rate_hz, std::uint32_t fruits);
 
+// The shared real Leap recordings beside this source tree (../shared/data/leap).
+std::filesystem::path DefaultLeapDataDir();
+
 struct EvaluationSettings {
-  std::filesystem::path data_dir = HANDPICK_DEFAULT_LEAP_DATA_DIR;
+  std::filesystem::path data_dir = DefaultLeapDataDir();
   std::vector<std::uint64_t> filter_seeds = {1, 2, 3, 4, 5, 6, 7, 8};
   std::vector<std::uint64_t> gesture_seeds = {1, 2, 3, 4, 5};
   std::vector<double> gesture_rates_hz = {37, 49, 57, 74, 110, 115};

@@ -3,8 +3,8 @@
 handpick_library(handpick_dds_test_support
   SOURCES child_process.cc dds_test_env.cc
   DEPS handpick_dds)
-target_compile_definitions(handpick_dds_test_support
-  PRIVATE HANDPICK_DDS_TEST_PEER="$<TARGET_FILE:handpick_dds_test_peer>")
+handpick_built_program_paths(handpick_dds_test_support PRIVATE
+  HANDPICK_DDS_TEST_PEER handpick_dds_test_peer)
 
 add_executable(handpick_dds_test_peer dds_test_peer.cc)
 target_include_directories(handpick_dds_test_peer PRIVATE ${PROJECT_SOURCE_DIR})

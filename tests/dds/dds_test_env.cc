@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "tests/support/built_program.h"
+
 namespace handpick::testing {
 namespace {
 
@@ -40,6 +42,6 @@ std::vector<std::string> LoopbackArgs(std::uint32_t domain) {
   return {"--domain", std::to_string(flags.domain_id), "--dds-profile", flags.profile};
 }
 
-std::string TestPeerPath() { return HANDPICK_DDS_TEST_PEER; }
+std::string TestPeerPath() { return handpick::testing::BuiltProgram(HANDPICK_DDS_TEST_PEER); }
 
 }  // namespace handpick::testing

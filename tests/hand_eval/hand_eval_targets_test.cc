@@ -22,7 +22,7 @@ namespace {
 std::filesystem::path DataDir() {
   const char* source_dir = std::getenv("HANDPICK_SOURCE_DIR");
   return source_dir ? std::filesystem::path(source_dir) / ".." / "shared" / "data" / "leap"
-                    : std::filesystem::path(HANDPICK_DEFAULT_LEAP_DATA_DIR);
+                    : DefaultLeapDataDir();
 }
 
 class HandEvalTargetsTest : public ::testing::Test {

@@ -22,7 +22,7 @@ target_link_libraries(monitor_test_publisher PRIVATE handpick_dds CLI11::CLI11)
 handpick_test(monitor_integration_test LABEL integration TIMEOUT 300
   SOURCES monitor_integration_test.cc
   DEPS handpick_dds_test_support handpick_test_process_run nlohmann_json::nlohmann_json)
-target_compile_definitions(monitor_integration_test PRIVATE
-  HANDPICK_MONITOR_PROGRAM="$<TARGET_FILE:handpick-monitor>"
-  HANDPICK_MONITOR_TEST_PUBLISHER="$<TARGET_FILE:monitor_test_publisher>")
+handpick_built_program_paths(monitor_integration_test PRIVATE
+  HANDPICK_MONITOR_PROGRAM handpick-monitor
+  HANDPICK_MONITOR_TEST_PUBLISHER monitor_test_publisher)
 add_dependencies(monitor_integration_test handpick-monitor monitor_test_publisher)

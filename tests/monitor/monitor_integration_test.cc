@@ -16,6 +16,7 @@
 #include "tests/dds/child_process.h"
 #include "tests/dds/dds_test_env.h"
 #include "tests/monitor/monitor_test_values.h"
+#include "tests/support/built_program.h"
 #include "tests/support/process_run.h"
 
 namespace handpick::monitor::testing {
@@ -29,6 +30,8 @@ using handpick::testing::ChildProcess;
 using nlohmann::json;
 
 constexpr auto kRunTimeout = 60s;
+
+std::string MonitorProgram() { return handpick::testing::BuiltProgram(HANDPICK_MONITOR_PROGRAM); }
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -45,7 +48,8 @@ class MonitorIntegrationTest : public ::testing::Test {
     std::vector<std::string> args = {"--robot-id", kRobotId};
     const auto dds_args = handpick::testing::LoopbackArgs(domain_);
     args.insert(args.end(), dds_args.begin(), dds_args.end());
-    publisher_ = std::make_unique<ChildProcess>(HANDPICK_MONITOR_TEST_PUBLISHER, args);
+    publisher_ = std::make_unique<ChildProcess>(
+        handpick::testing::BuiltProgram(HANDPICK_MONITOR_TEST_PUBLISHER), args);
     ASSERT_TRUE(publisher_->WaitForLine("ready", 30s)) << "publisher did not start";
   }
 
@@ -62,7 +66,7 @@ class MonitorIntegrationTest : public ::testing::Test {
   }
 
   ProcessResult Monitor(std::vector<std::string> args) {
-    return RunProcess(HANDPICK_MONITOR_PROGRAM, MonitorArgs(std::move(args), domain_), kRunTimeout);
+    return RunProcess(MonitorProgram(), MonitorArgs(std::move(args), domain_), kRunTimeout);
   }
 
   std::uint32_t domain_ = 0;
@@ -193,9 +197,8 @@ TEST_F(MonitorIntegrationTest, AMonitorOnAnotherDomainSeesNothing) {
   UseDomain(4);
   StartPublisher();
   const std::uint32_t other = handpick::testing::TestDomain(5);
-  const ProcessResult run =
-      RunProcess(HANDPICK_MONITOR_PROGRAM,
-                 MonitorArgs({"status", "--once", "--timeout", "2"}, other), kRunTimeout);
+  const ProcessResult run = RunProcess(
+      MonitorProgram(), MonitorArgs({"status", "--once", "--timeout", "2"}, other), kRunTimeout);
   EXPECT_EQ(run.exit_code, 1) << run.out;
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find("no robot on domain " + std::to_string(other) +
@@ -219,8 +222,8 @@ TEST_F(MonitorIntegrationTest, MonitorsNeverWriteOperatorTopicsAndStopOnSigint) 
   dds::Reader<handpick_OperatorCommand> commands(participant);
   dds::Writer<handpick_RobotStatus> status_writer(participant);
   dds::Writer<handpick_JointState> joint_writer(participant);
-  ChildProcess status_monitor(HANDPICK_MONITOR_PROGRAM, MonitorArgs({"status"}, domain_));
-  ChildProcess stats_monitor(HANDPICK_MONITOR_PROGRAM,
+  ChildProcess status_monitor(MonitorProgram(), MonitorArgs({"status"}, domain_));
+  ChildProcess stats_monitor(MonitorProgram(),
                              MonitorArgs({"stats", "--seconds", "120", "--json"}, domain_));
   ASSERT_TRUE(status_writer.WaitForMatched(1, 30s).ok()) << "status monitor never matched";
   ASSERT_TRUE(joint_writer.WaitForMatched(1, 30s).ok()) << "stats monitor never matched";

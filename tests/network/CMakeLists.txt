@@ -18,8 +18,8 @@ handpick_library(handpick_network_test_support
   SOURCES host_command.cc namespace_pair.cc link_impairment.cc namespace_launch.cc
           monitor_feed.cc joint_state_json.cc
   DEPS handpick_system_test_support handpick_held_packet_queue nlohmann_json::nlohmann_json)
-target_compile_definitions(handpick_network_test_support PRIVATE
-  HANDPICK_NETEM_DELAY_PROGRAM="$<TARGET_FILE:handpick-netem-delay>")
+handpick_built_program_paths(handpick_network_test_support PRIVATE
+  HANDPICK_NETEM_DELAY_PROGRAM handpick-netem-delay)
 
 handpick_test(held_packet_queue_test LABEL unit SANITIZE
   SOURCES held_packet_queue_test.cc

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tests/network/host_command.h"
+#include "tests/support/built_program.h"
 
 namespace handpick::network_testing {
 namespace {
@@ -29,7 +30,9 @@ std::vector<std::string> Split(const std::string& text) {
 
 }  // namespace
 
-std::string NetemDelayProgram() { return HANDPICK_NETEM_DELAY_PROGRAM; }
+std::string NetemDelayProgram() {
+  return handpick::testing::BuiltProgram(HANDPICK_NETEM_DELAY_PROGRAM);
+}
 
 LinkImpairment::LinkImpairment(std::string ns, std::string interface)
     : ns_(std::move(ns)), interface_(std::move(interface)) {}

@@ -13,21 +13,23 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/built_program.h"
 #include "tests/support/process_run.h"
 
 namespace {
 
 using handpick::testing::ProcessResult;
 
-// --help, --version and --print-config answer at once; a minute means the program hangs.
-ProcessResult RunToCompletion(const std::string& program, const std::vector<std::string>& args) {
-  return handpick::testing::RunProcess(program, args, std::chrono::minutes(1));
-}
-
 struct Program {
   std::string name;
-  std::string path;
+  std::string path_in_build_tree;
 };
+
+// --help, --version and --print-config answer at once; a minute means the program hangs.
+ProcessResult RunToCompletion(const Program& program, const std::vector<std::string>& args) {
+  return handpick::testing::RunProcess(handpick::testing::BuiltProgram(program.path_in_build_tree),
+                                       args, std::chrono::minutes(1));
+}
 
 const std::vector<Program> kPrograms = {
 #include "installed_programs.inc"
@@ -77,7 +79,7 @@ class ProgramConventionsTest : public ::testing::TestWithParam<Program> {};
 
 TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
   const Program& p = GetParam();
-  const ProcessResult help = RunToCompletion(p.path, {"--help"});
+  const ProcessResult help = RunToCompletion(p, {"--help"});
   ASSERT_EQ(help.exit_code, 0) << p.name << " --help\n" << help.err;
   EXPECT_EQ(help.err, "") << p.name << " --help writes to stderr";
   for (const char* flag : {"--config", "--print-config", "--log-level", "--version"}) {
@@ -89,7 +91,7 @@ TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
 
 TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
   const Program& p = GetParam();
-  const ProcessResult version = RunToCompletion(p.path, {"--version"});
+  const ProcessResult version = RunToCompletion(p, {"--version"});
   EXPECT_EQ(version.exit_code, 0) << version.err;
   EXPECT_EQ(version.out, p.name + " " + HANDPICK_VERSION + "\n");
   EXPECT_EQ(version.err, "");
@@ -97,7 +99,7 @@ TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
 
 TEST_P(ProgramConventionsTest, PrintConfigAlonePrintsTheConfigurationOnStdout) {
   const Program& p = GetParam();
-  const ProcessResult config = RunToCompletion(p.path, {"--print-config"});
+  const ProcessResult config = RunToCompletion(p, {"--print-config"});
   const bool holds = config.exit_code == 0 && Contains(config.out, "robot_id:") && config.err == "";
   ExpectConvention(p, Convention::kPrintConfigAlone, holds,
                    "print its configuration for `--print-config` alone (exit 0, stdout only)");
@@ -115,7 +117,7 @@ TEST_P(DdsProgramConventionsTest, TakesDomain) {
   if (dds->second.empty()) invocations.push_back({"--help"});
   for (const std::string& sub : dds->second) invocations.push_back({sub, "--help"});
   for (const auto& args : invocations) {
-    const ProcessResult help = RunToCompletion(p.path, args);
+    const ProcessResult help = RunToCompletion(p, args);
     EXPECT_EQ(help.exit_code, 0) << p.name << " " << args.front();
     EXPECT_TRUE(Contains(help.out, "--domain")) << p.name << " " << args.front() << " --help";
   }

@@ -4,8 +4,8 @@
 handpick_library(handpick_security_test_support
   SOURCES security_test_env.cc secure_robot_watch.cc
   DEPS handpick_system_test_support)
-target_compile_definitions(handpick_security_test_support PRIVATE
-  HANDPICK_SECURITY_INTRUDER_PROGRAM="$<TARGET_FILE:security_intruder>")
+handpick_built_program_paths(handpick_security_test_support PRIVATE
+  HANDPICK_SECURITY_INTRUDER_PROGRAM security_intruder)
 
 add_executable(security_intruder security_intruder.cc)
 target_include_directories(security_intruder PRIVATE ${PROJECT_SOURCE_DIR})

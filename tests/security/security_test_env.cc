@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/built_program.h"
 
 namespace handpick::security_testing {
 namespace {
@@ -140,6 +141,8 @@ std::size_t CountOccurrences(const std::string& haystack, const std::string& nee
   return count;
 }
 
-std::string IntruderProgram() { return HANDPICK_SECURITY_INTRUDER_PROGRAM; }
+std::string IntruderProgram() {
+  return handpick::testing::BuiltProgram(HANDPICK_SECURITY_INTRUDER_PROGRAM);
+}
 
 }  // namespace handpick::security_testing

@@ -8,6 +8,11 @@ add_library(handpick_test_process_run STATIC process_run.cc)
 target_include_directories(handpick_test_process_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick_test_process_run PRIVATE ${HANDPICK_WARNINGS})
 
+# Where a program of this build is (tests/support/built_program.h).
+add_library(handpick_test_built_program STATIC built_program.cc)
+target_include_directories(handpick_test_built_program PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(handpick_test_built_program PRIVATE ${HANDPICK_WARNINGS})
+
 # The main of every GoogleTest program (handpick_test): records each test's outcome and exits
 # with ctest's skip code when a test skipped, so a skip is never counted as a pass.
 add_library(handpick_test_results STATIC test_results.cc)

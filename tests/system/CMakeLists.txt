@@ -7,12 +7,12 @@ set(HANDPICK_SYSTEM_PROGRAMS robot_server operator_station handpick-monitor hand
 handpick_library(handpick_system_test_support
   SOURCES robot_observer.cc motion_checks.cc system_launch.cc target_injector.cc
   DEPS handpick_dds_test_support handpick_config nlohmann_json::nlohmann_json)
-target_compile_definitions(handpick_system_test_support PRIVATE
-  HANDPICK_ROBOT_SERVER_PROGRAM="$<TARGET_FILE:robot_server>"
-  HANDPICK_OPERATOR_STATION_PROGRAM="$<TARGET_FILE:operator_station>"
-  HANDPICK_MONITOR_PROGRAM="$<TARGET_FILE:handpick-monitor>"
-  HANDPICK_VIRTUAL_BUS_PROGRAM="$<TARGET_FILE:handpick-virtual-bus>"
-  HANDPICK_TARGET_INJECTOR_PROGRAM="$<TARGET_FILE:system_target_injector>")
+handpick_built_program_paths(handpick_system_test_support PRIVATE
+  HANDPICK_ROBOT_SERVER_PROGRAM robot_server
+  HANDPICK_OPERATOR_STATION_PROGRAM operator_station
+  HANDPICK_MONITOR_PROGRAM handpick-monitor
+  HANDPICK_VIRTUAL_BUS_PROGRAM handpick-virtual-bus
+  HANDPICK_TARGET_INJECTOR_PROGRAM system_target_injector)
 
 add_executable(system_target_injector target_injector_main.cc)
 target_include_directories(system_target_injector PRIVATE ${PROJECT_SOURCE_DIR})
@@ -34,7 +34,8 @@ handpick_benchmark(handpick_system_latency
   SOURCES system_latency_bench.cc
   DEPS handpick_system_test_support CLI11::CLI11 fmt::fmt
   SMOKE_ARGS --seconds 4 --floor-seconds 1)
+handpick_built_program_paths(handpick_system_latency PRIVATE
+  HANDPICK_LATENCY_FLOOR_PROGRAM handpick_dds_latency_floor)
 target_compile_definitions(handpick_system_latency PRIVATE
-  HANDPICK_LATENCY_FLOOR_PROGRAM="$<TARGET_FILE:handpick_dds_latency_floor>"
   HANDPICK_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 add_dependencies(handpick_system_latency ${HANDPICK_SYSTEM_PROGRAMS} handpick_dds_latency_floor)

@@ -13,6 +13,7 @@
 #include <cstdlib>
 
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/built_program.h"
 #include "tests/system/system_launch.h"
 
 namespace {
@@ -76,7 +77,7 @@ json RunPipeline(const BenchOptions& o, std::uint32_t domain) {
 }
 
 json RunFloor(const BenchOptions& o, std::uint32_t domain) {
-  ChildProcess floor(HANDPICK_LATENCY_FLOOR_PROGRAM,
+  ChildProcess floor(handpick::testing::BuiltProgram(HANDPICK_LATENCY_FLOOR_PROGRAM),
                      WithDds({"--rate", fmt::format("{}", o.rate_hz), "--seconds",
                               fmt::format("{}", o.floor_seconds), "--json"},
                              domain));

@@ -7,9 +7,12 @@
 #include <stdexcept>
 
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/built_program.h"
 
 namespace handpick::system_testing {
 namespace {
+
+using handpick::testing::BuiltProgram;
 
 using namespace std::chrono_literals;
 
@@ -20,11 +23,11 @@ std::unique_ptr<ChildProcess> Start(const std::string& program, std::vector<std:
 
 }  // namespace
 
-std::string RobotServerProgram() { return HANDPICK_ROBOT_SERVER_PROGRAM; }
-std::string OperatorStationProgram() { return HANDPICK_OPERATOR_STATION_PROGRAM; }
-std::string MonitorProgram() { return HANDPICK_MONITOR_PROGRAM; }
-std::string VirtualBusProgram() { return HANDPICK_VIRTUAL_BUS_PROGRAM; }
-std::string TargetInjectorProgram() { return HANDPICK_TARGET_INJECTOR_PROGRAM; }
+std::string RobotServerProgram() { return BuiltProgram(HANDPICK_ROBOT_SERVER_PROGRAM); }
+std::string OperatorStationProgram() { return BuiltProgram(HANDPICK_OPERATOR_STATION_PROGRAM); }
+std::string MonitorProgram() { return BuiltProgram(HANDPICK_MONITOR_PROGRAM); }
+std::string VirtualBusProgram() { return BuiltProgram(HANDPICK_VIRTUAL_BUS_PROGRAM); }
+std::string TargetInjectorProgram() { return BuiltProgram(HANDPICK_TARGET_INJECTOR_PROGRAM); }
 
 std::vector<std::string> WithDds(std::vector<std::string> args, std::uint32_t domain) {
   const std::vector<std::string> dds_args = handpick::testing::LoopbackArgs(domain);
