@@ -4,10 +4,13 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "handpick/config/operator.pb.h"
+#include "shared/web/access_policy.h"
+#include "shared/web/tls_identity.h"
 
 namespace handpick::console {
 
@@ -42,6 +45,8 @@ struct ConsoleOptions {
   double push_rate_hz = 20;  // snapshots per second to every page
   std::string title = "handpick console";
   ConsoleGeometry geometry;
+  web::AccessPolicy access;          // Origin, Host and token rules (shared/web/access_setup.h)
+  std::optional<web::TlsFiles> tls;  // HTTPS/WSS only when set
 };
 
 }  // namespace handpick::console

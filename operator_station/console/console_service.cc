@@ -21,6 +21,8 @@ web::WebServerOptions ServerOptions(const ConsoleOptions& options) {
   server.port = options.port;
   server.max_queued_bytes_per_client = 1u << 20;  // ~2 s of snapshots: a stalled page drops
   server.server_name = options.read_only ? "handpick-dashboard" : "handpick-console";
+  server.access = options.access;
+  server.tls = options.tls;
   return server;
 }
 
@@ -34,7 +36,9 @@ ConsoleService::ConsoleService(const dds::Participant& participant, ConsoleOptio
       server_(ServerOptions(options_)),
       feed_(participant, options_.robot_id) {
   server_.HandleHttp("/", [this](const web::HttpRequest&) { return ServePage(); });
-  server_.HandleHttp("/state", [this](const web::HttpRequest&) { return ServeState(); });
+  server_.HandleHttp(
+      "/state", [this](const web::HttpRequest&) { return ServeState(); },
+      web::RouteAccess::kTokenRequired);
   web::WebSocketHandlers handlers;
   handlers.on_open = [this](const web::ClientPtr& client) { OnOpen(client); };
   handlers.on_close = [this](const web::ClientPtr& client) { OnClose(client); };
@@ -52,9 +56,11 @@ ConsoleService::~ConsoleService() { Stop(); }
 void ConsoleService::Start() {
   server_.Start();
   push_thread_ = std::thread(&ConsoleService::PushLoop, this);
-  logging::Get("console")->info("{} for robot '{}' at http://{}:{}/{}", options_.title,
-                                options_.robot_id, options_.bind_address, server_.port(),
-                                options_.read_only ? " (read-only)" : "");
+  logging::Get("console")->info("{} for robot '{}' at {}://{}:{}/{}{}", options_.title,
+                                options_.robot_id, options_.tls ? "https" : "http",
+                                options_.bind_address, server_.port(),
+                                options_.read_only ? " (read-only)" : "",
+                                options_.access.token.empty() ? "" : " (with the session token)");
 }
 
 void ConsoleService::Stop() {

@@ -1,7 +1,8 @@
-// The console served over HTTP and a WebSocket: GET / is the page, GET /state one snapshot as
-// JSON, /ws streams "hello" (geometry, the last minute of plots) and then a "state" snapshot
-// push_rate_hz times a second, and takes "command" messages. Its own thread reads DDS and
-// builds one snapshot for every page; the web server's thread only queues and parses.
+// The console served over HTTP(S) and a WebSocket: GET / is the page (public: it holds no data),
+// GET /state one snapshot as JSON, /ws streams "hello" (geometry, the last minute of plots) and
+// then a "state" snapshot push_rate_hz times a second, and takes "command" messages. /state and
+// /ws follow options.access (Origin, Host, token). Its own thread reads DDS and builds one
+// snapshot for every page; the web server's thread only queues and parses.
 #pragma once
 
 #include <atomic>

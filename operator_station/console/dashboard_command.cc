@@ -5,7 +5,9 @@
 #include <ostream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
+#include "operator_station/console/console_access.h"
 #include "operator_station/console/console_service.h"
 #include "shared/app/program.h"
 
@@ -20,7 +22,8 @@ CLI::App* AddDashboardCommand(CLI::App& app, DashboardOptions& options) {
       ->capture_default_str();
   dashboard
       ->add_option("--bind", options.bind_address,
-                   "Address to listen on (0.0.0.0 for every interface on the LAN)")
+                   "Address to listen on (0.0.0.0 for every interface on the LAN: HTTPS with a "
+                   "token, printed as the URL to open)")
       ->capture_default_str();
   return dashboard;
 }
@@ -35,13 +38,35 @@ int RunDashboard(const dds::Participant& participant, const DashboardOptions& op
   console.robot_id = options.robot_id;
   console.title = "handpick dashboard";
   console.geometry = GeometryFrom(config);
+  web::PreparedAccess access;
+  try {
+    access = web::PrepareAccess(WebAccessSettings(config, options.bind_address, false));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("dashboard --bind ") + options.bind_address + ": " +
+                                e.what());
+  }
+  console.access = access.policy;
+  console.tls = access.tls;
   ConsoleService service(participant, console, nullptr);
   try {
     service.Start();
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(std::string("dashboard: ") + e.what());
   }
-  out << "dashboard: http://" << options.bind_address << ":" << service.port() << "/" << std::endl;
+  const std::vector<std::string> urls = web::OpenUrls(access, options.bind_address, service.port());
+  for (const std::string& url : urls) out << "dashboard: " << url << "\n";
+  if (!access.fingerprint.empty()) {
+    out << "dashboard: TLS certificate " << access.fingerprint
+        << " (accept it in the browser only if it shows the same)\n";
+  }
+  if (!urls.empty() && !access.policy.token.empty()) {
+    try {
+      WriteUrlFile(ConsoleUrlFile(true), urls.front());
+    } catch (const std::runtime_error& e) {
+      out << "dashboard: " << e.what() << "\n";
+    }
+  }
+  out << std::flush;
   while (!stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   service.Stop();
   return app::kExitOk;

@@ -14,9 +14,12 @@ CLI::App* AddFoxgloveCommand(CLI::App& app, FoxgloveOptions& options) {
       ->capture_default_str();
   command
       ->add_option("--bind", options.bind_address,
-                   "Address to listen on (0.0.0.0 = every interface: anyone on the network "
-                   "can watch)")
+                   "Address to listen on (0.0.0.0 = every interface: then WSS only, with a "
+                   "token in the printed URL)")
       ->capture_default_str();
+  command->add_option("--allow-origin", options.access.extra_origins,
+                      "A web page origin that may connect besides programs without one, e.g. "
+                      "https://app.foxglove.dev (repeatable); other pages are refused");
   command
       ->add_option("--robot-config", options.robot_config,
                    "robot_server config file whose arm gives the link transforms and URDF "
@@ -33,7 +36,7 @@ CLI::App* AddFoxgloveCommand(CLI::App& app, FoxgloveOptions& options) {
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
   command->footer(
-      "Prints the server's ws:// URL on stdout once listening. In Foxglove: Open connection -> "
+      "Prints the server's URL on stdout once listening. In Foxglove: Open connection -> "
       "Foxglove WebSocket -> that URL; 3D panel -> add a URDF layer from the parameter "
       "/<robot>/robot_description. A client that cannot keep up loses messages (up to 8 MiB "
       "queued per client); it never slows the others or DDS.");

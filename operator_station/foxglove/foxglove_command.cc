@@ -67,11 +67,16 @@ int RunFoxglove(const dds::Participant& participant, const FoxgloveOptions& opti
   const auto robot_config = config::LoadRobotConfig(options.robot_config);
   const kinematics::ArmModel arm = kinematics::ArmModel::FromConfig(robot_config.arm());
   FoxgloveBridge bridge(BridgeOptions{.server_name = "handpick", .arm = arm});
+  web::AccessSettings settings = options.access;
+  settings.bind_address = options.bind_address;
+  const web::PreparedAccess access = web::PrepareAccess(settings);
   web::WebServer server(
       web::WebServerOptions{.bind_address = options.bind_address,
                             .port = options.port,
                             .max_queued_bytes_per_client = options.max_queued_bytes_per_client,
-                            .server_name = "handpick-monitor foxglove"});
+                            .server_name = "handpick-monitor foxglove",
+                            .access = access.policy,
+                            .tls = access.tls});
   server.HandleWebSocket("/", bridge.Handlers());
   telemetry::TelemetryTap tap(
       participant, MakeTapOptions(options, arm), [&](const telemetry::TapMessage& message) {
@@ -79,12 +84,15 @@ int RunFoxglove(const dds::Participant& participant, const FoxgloveOptions& opti
                        message.log_time_ns, message.data);
       });
   server.Start();
-  out << "ws://" << options.bind_address << ":" << server.port() << std::endl;
+  const std::string url = (access.tls ? "wss://" : "ws://") + options.bind_address + ":" +
+                          std::to_string(server.port()) +
+                          (access.policy.token.empty() ? "" : "/?token=" + access.policy.token);
+  out << url << std::endl;
   logging::Get("foxglove")
       ->info(
-          "serving foxglove.websocket.v1 on ws://{}:{}/ (open it in "
-          "Foxglove: Open connection -> Foxglove WebSocket)",
-          options.bind_address, server.port());
+          "serving foxglove.websocket.v1 on {} (open it in Foxglove: Open connection -> "
+          "Foxglove WebSocket){}",
+          url, access.fingerprint.empty() ? "" : "; TLS certificate " + access.fingerprint);
   StatusLine status(options.status_interval_s);
   while (!options.stop_requested()) {
     const dds::Status polled = tap.Poll(kPollSlice);

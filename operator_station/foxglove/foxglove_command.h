@@ -11,6 +11,7 @@
 
 #include "shared/dds/participant.h"
 #include "shared/dds/qos.h"
+#include "shared/web/access_setup.h"
 
 namespace handpick::foxglove_bridge {
 
@@ -23,14 +24,18 @@ struct FoxgloveOptions {
   double robot_timeout_s = 10.0;   // silence before a robot's channels are unadvertised
   double status_interval_s = 5.0;  // period of the status line on stderr
   std::size_t max_queued_bytes_per_client = 8u << 20;
+  // Who may connect (its bind_address is set from bind_address): programs without an Origin
+  // and the origins of --allow-origin; beyond loopback HTTPS/WSS and a token.
+  web::AccessSettings access{.allow_missing_origin = true};
   // Polled between waits (≤ 100 ms apart); true ends the server.
   std::function<bool()> stop_requested = [] { return false; };
   // Reader QoS per role; empty = dds::QosFor(role). The monitor passes its passive QoS.
   std::function<dds::Qos(dds::Role)> reader_qos{};
 };
 
-// Prints "ws://ADDR:PORT" on `out` once listening, then serves until SIGINT/SIGTERM (0).
-// 1 on a DDS failure; throws std::runtime_error when the port cannot be bound.
+// Prints "ws://ADDR:PORT" (wss://ADDR:PORT/?token=... beyond loopback) on `out` once listening,
+// then serves until SIGINT/SIGTERM (0). 1 on a DDS failure; throws std::runtime_error when the
+// port cannot be bound, std::invalid_argument when TLS is needed and cannot be had.
 int RunFoxglove(const dds::Participant& participant, const FoxgloveOptions& options,
                 std::ostream& out);
 

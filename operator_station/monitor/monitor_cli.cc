@@ -1,12 +1,13 @@
 #include "operator_station/monitor/monitor_cli.h"
 
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 
+#include "operator_station/console/console_access.h"
 #include "operator_station/console/dashboard_command.h"
 #include "operator_station/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/echo_command.h"
@@ -109,7 +110,14 @@ std::string RobotFilter(const CLI::App& command, const dds::DdsFlags& flags) {
 }
 
 // `foxglove` on a new participant, with the monitor's passive reader QoS.
-int RunFoxgloveCommand(const CLI::App& command, MonitorFlags& flags) {
+int RunFoxgloveCommand(const CLI::App& command, const config::OperatorConfig& config,
+                       MonitorFlags& flags) {
+  // The configuration's certificate and host names; programs without an Origin may connect.
+  web::AccessSettings access =
+      console::WebAccessSettings(config, flags.foxglove.bind_address, false);
+  access.allow_missing_origin = true;
+  access.extra_origins = flags.foxglove.access.extra_origins;
+  flags.foxglove.access = access;
   const dds::Participant participant = dds::MakeParticipant(flags.dds);
   InstallStopSignals();
   flags.foxglove.robot_id = RobotFilter(command, flags.dds);
@@ -174,7 +182,7 @@ int RunMonitorProgram(int argc, char** argv) {
                    "replay, foxglove or dashboard\n";
       return static_cast<int>(app::kExitUsage);
     }
-    if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, flags);
+    if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, config, flags);
     if (dashboard->parsed()) return RunDashboardCommand(config, flags);
     if (recording_commands.parsed()) {
       InstallStopSignals();

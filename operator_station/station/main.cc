@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
                  "console is off with a warning")
       ->capture_default_str();
   app.add_option("--console-bind", options.console_bind,
-                 "Address the console listens on (0.0.0.0 for phones and laptops on the LAN)")
+                 "Address the console listens on (0.0.0.0 for phones and laptops on the LAN: "
+                 "HTTPS, with the certificate of web_access in the configuration or a "
+                 "self-signed one; the URL to open, with its token, is logged at start)")
       ->capture_default_str();
   app.add_flag("--json", json, "Print the session summary as one JSON line on stdout at the end");
   return app::RunProgram(app, argc, argv, common, [&]() {

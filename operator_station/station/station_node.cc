@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "operator_station/console/console_access.h"
 #include "operator_station/monitor/status_board.h"
 #include "operator_station/monitor/wire_enum_names.h"
 #include "operator_station/sources/hand_source_factory.h"
@@ -39,7 +40,9 @@ std::string SessionSummary::ToJson() const {
       {"mean_pick_s", mean_pick_s},
       {"time_per_fruit_s", time_per_fruit_s},
       {"latency_ms",
-       {{"p50", latency_ms.p50}, {"p99", latency_ms.p99}, {"max", latency_ms.max},
+       {{"p50", latency_ms.p50},
+        {"p99", latency_ms.p99},
+        {"max", latency_ms.max},
         {"samples", latency_ms.count}}},
       {"faults", faults},
       {"frames", frames},
@@ -53,17 +56,17 @@ std::string SessionSummary::ToJson() const {
 
 std::string SessionSummary::ToText() const {
   char text[512];
-  std::snprintf(text, sizeof text,
-                "session summary: %u of %u fruits picked (%u aborted) in %.1f s\n"
-                "  time per fruit %.2f s, automatic pick %.2f s on average\n"
-                "  latency hand frame -> servo goal: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
-                "(%zu samples)\n"
-                "  faults %llu, harvest gestures %llu, frames %llu (%llu with a hand)",
-                fruits_picked, fruits_total, picks_aborted, duration_s, time_per_fruit_s,
-                mean_pick_s, latency_ms.p50, latency_ms.p99, latency_ms.max, latency_ms.count,
-                static_cast<unsigned long long>(faults),
-                static_cast<unsigned long long>(harvest_gestures),
-                static_cast<unsigned long long>(frames), static_cast<unsigned long long>(hand_frames));
+  std::snprintf(
+      text, sizeof text,
+      "session summary: %u of %u fruits picked (%u aborted) in %.1f s\n"
+      "  time per fruit %.2f s, automatic pick %.2f s on average\n"
+      "  latency hand frame -> servo goal: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
+      "(%zu samples)\n"
+      "  faults %llu, harvest gestures %llu, frames %llu (%llu with a hand)",
+      fruits_picked, fruits_total, picks_aborted, duration_s, time_per_fruit_s, mean_pick_s,
+      latency_ms.p50, latency_ms.p99, latency_ms.max, latency_ms.count,
+      static_cast<unsigned long long>(faults), static_cast<unsigned long long>(harvest_gestures),
+      static_cast<unsigned long long>(frames), static_cast<unsigned long long>(hand_frames));
   return text;
 }
 
@@ -74,8 +77,10 @@ StationNode::StationNode(StationOptions options)
       gesture_writer_(participant_),
       command_writer_(participant_),
       hand_writer_(participant_),
-      status_reader_(participant_, {.robot_id = options_.config.robot_id(), .max_samples_per_take = 4}),
-      joint_reader_(participant_, {.robot_id = options_.config.robot_id(), .max_samples_per_take = 64}),
+      status_reader_(participant_,
+                     {.robot_id = options_.config.robot_id(), .max_samples_per_take = 4}),
+      joint_reader_(participant_,
+                    {.robot_id = options_.config.robot_id(), .max_samples_per_take = 64}),
       harvest_reader_(participant_, {.robot_id = options_.config.robot_id()}),
       fault_reader_(participant_, {.robot_id = options_.config.robot_id()}),
       source_(sources::MakeHandSource(options_.config.hand())),
@@ -156,13 +161,15 @@ void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t captur
   const std::int64_t now = SteadyNowUs();
   if (now < next_hand_sample_us_) return;
   next_hand_sample_us_ = now + static_cast<std::int64_t>(1e6 / options_.hand_sample_rate_hz);
-  handpick_HandFrameSample sample = dds::MakeSample<handpick_HandFrameSample>(options_.config.robot_id());
+  handpick_HandFrameSample sample =
+      dds::MakeSample<handpick_HandFrameSample>(options_.config.robot_id());
   sample.frame_id = frame.frame_id;
   sample.source_time_us = frame.timestamp_us;
   sample.hand_present = frame.hand.has_value();
   if (frame.hand) {
     const hand::HandState& h = *frame.hand;
-    sample.palm_position_mm = {h.palm_position_mm.x(), h.palm_position_mm.y(), h.palm_position_mm.z()};
+    sample.palm_position_mm = {h.palm_position_mm.x(), h.palm_position_mm.y(),
+                               h.palm_position_mm.z()};
     sample.palm_normal = {h.palm_normal.x(), h.palm_normal.y(), h.palm_normal.z()};
     for (std::size_t f = 0; f < hand::kFingerCount; ++f) {
       const Eigen::Vector3d& tip = h.fingers[f].tip_position_mm;
@@ -178,7 +185,8 @@ void StationNode::NoteWrite(const dds::Status& written) {
   if (written.ok()) return;
   const auto failures = ++write_failures_;
   if (failures == 1 || failures % 1000 == 0) {
-    logging::Get("station.dds")->warn("{} ({} write failures so far)", written.ToString(), failures);
+    logging::Get("station.dds")
+        ->warn("{} ({} write failures so far)", written.ToString(), failures);
   }
 }
 
@@ -213,7 +221,8 @@ std::uint64_t StationNode::SendCommand(handpick_CommandKind kind, double value) 
 }
 
 void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
-  handpick_GestureEvent gesture = dds::MakeSample<handpick_GestureEvent>(options_.config.robot_id());
+  handpick_GestureEvent gesture =
+      dds::MakeSample<handpick_GestureEvent>(options_.config.robot_id());
   dds::SetText(gesture.station_id, options_.station_id);
   gesture.session_id = session_id_;
   gesture.seq = ++command_seq_;
@@ -275,12 +284,22 @@ void StationNode::PollRobot() {
 
 void StationNode::StartConsole() {
   if (options_.console_port == 0) return;
+  const std::string bind_flag = "--console-bind " + options_.console_bind;
+  web::PreparedAccess access;
+  try {
+    access = web::PrepareAccess(
+        console::WebAccessSettings(options_.config, options_.console_bind, true));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(bind_flag + ": " + e.what());
+  }
   console::ConsoleOptions console_options;
   console_options.bind_address = options_.console_bind;
   console_options.port = options_.console_port;
   console_options.robot_id = options_.config.robot_id();
   console_options.title = "handpick console (" + options_.station_id + ")";
   console_options.geometry = console::GeometryFrom(options_.config);
+  console_options.access = access.policy;
+  console_options.tls = access.tls;
   console_ = std::make_unique<console::ConsoleService>(
       participant_, console_options,
       [this](const console::ConsoleCommand& command) { return OnConsoleCommand(command); });
@@ -288,19 +307,49 @@ void StationNode::StartConsole() {
     console_->Start();
   } catch (const std::runtime_error& e) {
     console_.reset();
-    if (options_.console_port_explicit) {
-      throw std::invalid_argument("--console-port " + std::to_string(options_.console_port) +
-                                  ": " + e.what());
-    }
-    const std::string why = e.what();
-    if (why.find("in use") != std::string::npos) {
-      logging::Get("console")->warn(
-          "console port {} is in use: console off; pass --console-port N to choose",
-          options_.console_port);
-    } else {
-      logging::Get("console")->warn("console off: {}; pass --console-port N or --console-bind ADDR",
-                                    why);
-    }
+    OnConsoleStartFailed(e.what());
+    return;
+  }
+  AnnounceConsole(access);
+}
+
+// Only a busy default port on loopback turns the console off with a warning: a port asked for,
+// a LAN address or a certificate that does not load is the operator's request and fails loudly.
+void StationNode::OnConsoleStartFailed(const std::string& why) {
+  if (options_.console_port_explicit) {
+    throw std::invalid_argument("--console-port " + std::to_string(options_.console_port) + ": " +
+                                why);
+  }
+  if (!web::IsLoopbackAddress(options_.console_bind) || why.find("TLS") != std::string::npos) {
+    throw std::invalid_argument("--console-bind " + options_.console_bind + ": " + why);
+  }
+  if (why.find("in use") != std::string::npos) {
+    logging::Get("console")->warn(
+        "console port {} is in use: console off; pass --console-port N to choose",
+        options_.console_port);
+  } else {
+    logging::Get("console")->warn("console off: {}; pass --console-port N or --console-bind ADDR",
+                                  why);
+  }
+}
+
+void StationNode::AnnounceConsole(const web::PreparedAccess& access) {
+  const auto log = logging::Get("console");
+  const std::vector<std::string> urls =
+      web::OpenUrls(access, options_.console_bind, console_->port());
+  for (const std::string& url : urls) log->info("open the console at {}", url);
+  if (!access.fingerprint.empty()) {
+    log->info(
+        "the console's TLS certificate is {}: accept it in the browser only if the browser "
+        "shows the same fingerprint",
+        access.fingerprint);
+  }
+  if (urls.empty()) return;
+  const auto url_file = console::ConsoleUrlFile(false);
+  try {
+    console::WriteUrlFile(url_file, urls.front());
+  } catch (const std::runtime_error& e) {
+    log->warn("{}; the console's URL is only in this log", e.what());
   }
 }
 
@@ -354,13 +403,16 @@ bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const
 
 bool StationNode::AutoStart(const std::atomic<bool>& stop) {
   auto log = logging::Get("station");
-  log->info("waiting for robot '{}' on domain {}", options_.config.robot_id(), options_.dds.domain_id);
-  if (!WaitFor(stop, 30, "the robot (is robot_server running with the same --domain and --robot-id?)",
+  log->info("waiting for robot '{}' on domain {}", options_.config.robot_id(),
+            options_.dds.domain_id);
+  if (!WaitFor(stop, 30,
+               "the robot (is robot_server running with the same --domain and --robot-id?)",
                &StationNode::RobotSeen)) {
     return false;
   }
   ready_command_seq_ = SendCommand(handpick_CMD_PICKING_READY_MODE, 0);
-  if (!WaitFor(stop, 30, "the arm to reach the picking-ready pose", &StationNode::RobotReadyAndSettled)) {
+  if (!WaitFor(stop, 30, "the arm to reach the picking-ready pose",
+               &StationNode::RobotReadyAndSettled)) {
     return false;
   }
   SendCommand(handpick_CMD_TRACKING_ON, 0);
@@ -373,7 +425,9 @@ bool StationNode::WorkDone() const {
 
 void StationNode::HandleKey(char key) {
   if (key == 's') {
-    const double next = robot_status_.speed_fraction < 0.45 ? 0.6 : robot_status_.speed_fraction < 0.9 ? 1.0 : 0.3;
+    const double next = robot_status_.speed_fraction < 0.45  ? 0.6
+                        : robot_status_.speed_fraction < 0.9 ? 1.0
+                                                             : 0.3;
     SendCommand(handpick_CMD_SET_SPEED, next);
     return;
   }
@@ -398,8 +452,10 @@ void StationNode::ShowStatus(bool final_line) {
   const stats::Summary latency = recent_latency_ms_.Summarize();
   const std::string mode =
       robot_seen_ ? monitor::DisplayName(monitor::RobotModeName(robot_status_.mode)) : "not seen";
-  const std::string phase = monitor::DisplayName(monitor::HarvestPhaseName(robot_status_.harvest_phase));
-  const std::string link = monitor::DisplayName(monitor::LinkStateName(robot_status_.operator_link));
+  const std::string phase =
+      monitor::DisplayName(monitor::HarvestPhaseName(robot_status_.harvest_phase));
+  const std::string link =
+      monitor::DisplayName(monitor::LinkStateName(robot_status_.operator_link));
   char line[320];
   std::snprintf(line, sizeof line,
                 "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s | "
@@ -500,7 +556,8 @@ SessionSummary StationNode::Summary() const {
     std::lock_guard lock(shared_mutex_);
     s.harvest_gestures = harvest_gestures_;
   }
-  s.fruits_total = fruits_total_ != 0 ? fruits_total_ : static_cast<std::uint32_t>(s.harvest_gestures);
+  s.fruits_total =
+      fruits_total_ != 0 ? fruits_total_ : static_cast<std::uint32_t>(s.harvest_gestures);
   s.fruits_picked = picks_completed_;
   s.picks_aborted = picks_aborted_;
   s.mean_pick_s = pick_s_.Summarize().mean;

@@ -26,6 +26,7 @@
 #include "shared/dds/writer.h"
 #include "shared/hand/hand_pipeline.h"
 #include "shared/stats/sample_stats.h"
+#include "shared/web/access_setup.h"
 
 namespace handpick::station {
 
@@ -34,11 +35,11 @@ struct StationOptions {
   dds::DdsFlags dds;
   std::string station_id;            // names this station in commands
   std::vector<TimedCommand> script;  // timed commands for unattended sessions
-  bool auto_start = false;     // picking-ready + tracking on before the hand starts
-  bool exit_when_done = false;  // stop when the source ended and the robot is idle again
-  double duration_s = 0;       // stop after this long; 0 = no limit
-  bool interactive = false;    // keys from the terminal, live status line
-  double hand_sample_rate_hz = 30;  // HandFrameSample publication for monitors
+  bool auto_start = false;           // picking-ready + tracking on before the hand starts
+  bool exit_when_done = false;       // stop when the source ended and the robot is idle again
+  double duration_s = 0;             // stop after this long; 0 = no limit
+  bool interactive = false;          // keys from the terminal, live status line
+  double hand_sample_rate_hz = 30;   // HandFrameSample publication for monitors
   // The browser console (0 = off). A busy default port only turns it off with a warning; a
   // port asked for explicitly (console_port_explicit) that cannot be bound is an error.
   std::uint16_t console_port = console::kDefaultConsolePort;
@@ -54,10 +55,10 @@ struct SessionSummary {
   std::uint32_t fruits_total = 0;      // fruits the scripted operator visits, else gestures
   std::uint32_t fruits_picked = 0;
   std::uint32_t picks_aborted = 0;
-  double mean_pick_s = 0;              // the automatic pick, gesture to return
-  double time_per_fruit_s = 0;         // session time from tracking on, per picked fruit
-  stats::Summary latency_ms;           // hand frame captured → goal written to the servo bus
-  std::uint64_t faults = 0;            // faults of severity error or worse
+  double mean_pick_s = 0;       // the automatic pick, gesture to return
+  double time_per_fruit_s = 0;  // session time from tracking on, per picked fruit
+  stats::Summary latency_ms;    // hand frame captured → goal written to the servo bus
+  std::uint64_t faults = 0;     // faults of severity error or worse
   double duration_s = 0;
   bool robot_seen = false;
 
@@ -95,6 +96,10 @@ class StationNode {
   // Starts the browser console when a port is set (start-up; throws on an explicit busy port).
   void StartConsole();
   // A page's command, on the web server's thread: checked by name and queued, never sent here.
+  void OnConsoleStartFailed(const std::string& why);
+  // Logs where to open the console (URLs with the token, the certificate's fingerprint) and
+  // writes the URL to the state folder's console-url.
+  void AnnounceConsole(const web::PreparedAccess& access);
   console::CommandReply OnConsoleCommand(const console::ConsoleCommand& command);
   // Sends the console's queued commands (main thread).
   void DrainConsoleCommands();

@@ -6,6 +6,7 @@
 
 #include "robot_server/server/robot_node.h"
 #include "shared/app/program.h"
+#include "shared/app/state_directory.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
 
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   dds::DdsFlags dds_flags;
   std::string hardware;
   double duration_s = 0;
-  std::string state_dir = robot::DefaultStateDirectory().string();
+  std::string state_dir = app::DefaultStateDirectory().string();
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
   app.add_option("--hardware", hardware,

@@ -16,12 +16,6 @@ namespace {
 constexpr const char* kMagic = "handpick-pick-journal-v1";
 constexpr int kLastPhase = static_cast<int>(HarvestPhase::kReturn);
 
-std::filesystem::path FromEnv(const char* name, const char* suffix) {
-  const char* value = std::getenv(name);
-  if (value == nullptr || *value == '\0') return {};
-  return std::filesystem::path(value) / suffix;
-}
-
 // Writes all of `text` to `fd`; false on any failure.
 bool WriteAll(int fd, const std::string& text) {
   std::size_t done = 0;
@@ -43,17 +37,6 @@ void SyncDirectory(const std::filesystem::path& dir) {
 }
 
 }  // namespace
-
-std::filesystem::path DefaultStateDirectory() {
-  // systemd's StateDirectory= may list several, separated by ':'; the first is ours.
-  if (const char* systemd = std::getenv("STATE_DIRECTORY"); systemd != nullptr && *systemd) {
-    const std::string dirs(systemd);
-    return dirs.substr(0, dirs.find(':'));
-  }
-  if (auto dir = FromEnv("XDG_STATE_HOME", "handpick"); !dir.empty()) return dir;
-  if (auto dir = FromEnv("HOME", ".local/state/handpick"); !dir.empty()) return dir;
-  return "/tmp/handpick-state";
-}
 
 std::string FormatPickRecord(const PickRecord& record) {
   std::ostringstream out;

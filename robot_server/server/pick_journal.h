@@ -47,10 +47,6 @@ class PickJournal {
   std::filesystem::path temp_path_;
 };
 
-// Where state lives by default: $STATE_DIRECTORY (systemd StateDirectory=), else
-// $XDG_STATE_HOME/handpick, else ~/.local/state/handpick, else /tmp/handpick-state.
-std::filesystem::path DefaultStateDirectory();
-
 // "pick 3 phase cut started_us 1700000000000000 phase_us 1700000000100000", one line.
 std::string FormatPickRecord(const PickRecord& record);
 // Parses FormatPickRecord's line; false when it is not one.

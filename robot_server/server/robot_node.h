@@ -19,6 +19,7 @@
 #include "robot_server/hardware/tool_drivers/tool_drivers_interface.h"
 #include "robot_server/server/journal_writer.h"
 #include "robot_server/server/pick_journal.h"
+#include "shared/app/state_directory.h"
 #include "shared/app/systemd_notify.h"
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/participant.h"
@@ -34,7 +35,7 @@ struct RobotNodeOptions {
   config::RobotConfig config;
   dds::DdsFlags dds;
   double run_seconds = 0;  // stop after this long; 0 = until asked to stop
-  std::filesystem::path state_dir = DefaultStateDirectory();  // where the pick journal lives
+  std::filesystem::path state_dir = app::DefaultStateDirectory();  // where the pick journal lives
 };
 
 class RobotNode {

@@ -3,6 +3,7 @@
 # the definitions that select them (mixing the two modes would break the one-definition rule).
 find_package(Boost 1.81 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)
 handpick_library(handpick_web NO_UNITY
   SOURCES
     beast_sources.cc
@@ -11,6 +12,9 @@ handpick_library(handpick_web NO_UNITY
     server_context.cc
     web_server.cc
     websocket_session.cc
-  DEPS Boost::headers Threads::Threads handpick_logging)
+    access_policy.cc
+    tls_identity.cc
+    access_setup.cc
+  DEPS Boost::headers Threads::Threads OpenSSL::SSL OpenSSL::Crypto handpick_logging)
 target_compile_definitions(handpick_web PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                                                 BOOST_BEAST_SEPARATE_COMPILATION)

@@ -4,7 +4,7 @@
 
 namespace handpick::web {
 
-ClientHandle::ClientHandle(std::weak_ptr<WebSocketSession> session, std::uint64_t id,
+ClientHandle::ClientHandle(std::weak_ptr<LiveSession> session, std::uint64_t id,
                            std::string remote_address)
     : session_(std::move(session)), id_(id), remote_address_(std::move(remote_address)) {}
 

@@ -10,12 +10,11 @@
 
 namespace handpick::web {
 
-class WebSocketSession;
+class LiveSession;
 
 class ClientHandle final : public WebSocketClient {
  public:
-  ClientHandle(std::weak_ptr<WebSocketSession> session, std::uint64_t id,
-               std::string remote_address);
+  ClientHandle(std::weak_ptr<LiveSession> session, std::uint64_t id, std::string remote_address);
 
   std::uint64_t id() const override { return id_; }
   std::string remote_address() const override { return remote_address_; }
@@ -25,7 +24,7 @@ class ClientHandle final : public WebSocketClient {
   void Close(std::string_view reason) override;
 
  private:
-  const std::weak_ptr<WebSocketSession> session_;
+  const std::weak_ptr<LiveSession> session_;
   const std::uint64_t id_;
   const std::string remote_address_;
 };

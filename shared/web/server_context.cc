@@ -4,7 +4,7 @@
 
 namespace handpick::web {
 
-void ServerContext::Register(std::uint64_t id, const std::shared_ptr<WebSocketSession>& session) {
+void ServerContext::Register(std::uint64_t id, const std::shared_ptr<LiveSession>& session) {
   const std::lock_guard lock(mutex_);
   sessions_[id] = session;
 }
@@ -19,9 +19,9 @@ std::size_t ServerContext::ClientCount() const {
   return sessions_.size();
 }
 
-std::vector<std::shared_ptr<WebSocketSession>> ServerContext::LiveSessions() const {
+std::vector<std::shared_ptr<LiveSession>> ServerContext::LiveSessions() const {
   const std::lock_guard lock(mutex_);
-  std::vector<std::shared_ptr<WebSocketSession>> live;
+  std::vector<std::shared_ptr<LiveSession>> live;
   for (const auto& [id, weak] : sessions_) {
     if (auto session = weak.lock()) live.push_back(std::move(session));
   }

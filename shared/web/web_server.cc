@@ -3,6 +3,9 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/ssl/context.hpp>
+#include <boost/asio/write.hpp>
+#include <boost/beast/core/detect_ssl.hpp>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -17,6 +20,7 @@ namespace handpick::web {
 namespace {
 
 namespace asio = boost::asio;
+namespace beast = boost::beast;
 using tcp = asio::ip::tcp;
 using namespace std::chrono_literals;
 
@@ -39,6 +43,71 @@ bool WaitForNoClients(const ServerContext& context, std::chrono::milliseconds ti
   return true;
 }
 
+asio::ssl::context LoadTls(const TlsFiles& files) {
+  asio::ssl::context tls(asio::ssl::context::tls_server);
+  tls.set_options(asio::ssl::context::default_workarounds | asio::ssl::context::no_sslv2 |
+                  asio::ssl::context::no_sslv3 | asio::ssl::context::no_tlsv1 |
+                  asio::ssl::context::no_tlsv1_1);
+  boost::system::error_code error;
+  if (tls.use_certificate_chain_file(files.certificate_file, error)) {
+    throw std::runtime_error("cannot load the TLS certificate " + files.certificate_file + ": " +
+                             error.message() + " (give a PEM certificate chain)");
+  }
+  if (tls.use_private_key_file(files.private_key_file, asio::ssl::context::pem, error)) {
+    throw std::runtime_error("cannot load the TLS key " + files.private_key_file + ": " +
+                             error.message() + " (give the certificate's PEM private key)");
+  }
+  return tls;
+}
+
+// The first bytes of a connection to a TLS-only server: a TLS handshake goes on to an
+// HttpSession over TLS; anything else (plain HTTP) gets a plain-text answer saying to use
+// https:// and is closed, so a user who typed http:// learns why nothing else works.
+class TlsDetector : public std::enable_shared_from_this<TlsDetector> {
+ public:
+  TlsDetector(tcp::socket socket, std::shared_ptr<ServerContext> context, asio::ssl::context& tls)
+      : stream_(std::move(socket)), context_(std::move(context)), tls_(tls) {}
+
+  void Start() {
+    stream_.expires_after(10s);
+    beast::async_detect_ssl(stream_, buffer_,
+                            [self = shared_from_this()](beast::error_code error, bool is_tls) {
+                              self->OnDetected(error, is_tls);
+                            });
+  }
+
+ private:
+  void OnDetected(beast::error_code error, bool is_tls) {
+    if (error) return;
+    if (is_tls) {
+      std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(stream_), tls_), context_,
+                                               std::move(buffer_))
+          ->Start();
+      return;
+    }
+    beast::error_code ignored;
+    const auto local = stream_.socket().local_endpoint(ignored);
+    const std::string body = "this server speaks HTTPS only: open https://" +
+                             local.address().to_string() + ":" + std::to_string(local.port()) +
+                             "/ (wss:// for WebSockets)\n";
+    answer_ =
+        "HTTP/1.1 400 Bad Request\r\nContent-Type: text/plain; charset=utf-8\r\n"
+        "Connection: close\r\nContent-Length: " +
+        std::to_string(body.size()) + "\r\n\r\n" + body;
+    asio::async_write(stream_, asio::buffer(answer_),
+                      [self = shared_from_this()](beast::error_code, std::size_t) {
+                        beast::error_code ignored_too;
+                        self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored_too);
+                      });
+  }
+
+  beast::tcp_stream stream_;
+  std::shared_ptr<ServerContext> context_;
+  asio::ssl::context& tls_;
+  beast::flat_buffer buffer_;
+  std::string answer_;
+};
+
 }  // namespace
 
 struct WebServer::Impl {
@@ -51,6 +120,7 @@ struct WebServer::Impl {
 
   asio::io_context io{1};
   std::shared_ptr<ServerContext> context;
+  std::optional<asio::ssl::context> tls;  // set when the server is HTTPS only
   std::optional<tcp::acceptor> acceptor;
   std::thread thread;
   std::uint16_t port = 0;
@@ -84,7 +154,13 @@ void WebServer::Impl::AcceptNext() {
       logging::Get("web")->warn("accept failed on port {}: {}", port, error.message());
     } else {
       socket.set_option(tcp::no_delay(true), error);
-      std::make_shared<HttpSession>(std::move(socket), context)->Start();
+      if (tls) {
+        std::make_shared<TlsDetector>(std::move(socket), context, *tls)->Start();
+      } else {
+        std::make_shared<HttpSession<PlainStream>>(PlainStream(std::move(socket)), context,
+                                                   beast::flat_buffer())
+            ->Start();
+      }
     }
     AcceptNext();
   });
@@ -110,9 +186,10 @@ WebServer::WebServer(WebServerOptions options)
 WebServer::~WebServer() { Stop(); }
 
 void WebServer::HandleHttp(std::string path,
-                           std::function<HttpResponse(const HttpRequest&)> handler) {
+                           std::function<HttpResponse(const HttpRequest&)> handler,
+                           RouteAccess access) {
   if (impl_->running) throw std::logic_error("WebServer::HandleHttp after Start()");
-  impl_->context->http_routes()[std::move(path)] = std::move(handler);
+  impl_->context->http_routes()[std::move(path)] = HttpRoute{std::move(handler), access};
 }
 
 void WebServer::HandleWebSocket(std::string path, WebSocketHandlers handlers) {
@@ -122,6 +199,7 @@ void WebServer::HandleWebSocket(std::string path, WebSocketHandlers handlers) {
 
 void WebServer::Start() {
   if (impl_->running) return;
+  if (impl_->context->options().tls) impl_->tls.emplace(LoadTls(*impl_->context->options().tls));
   impl_->Listen();
   impl_->running = true;
   impl_->AcceptNext();

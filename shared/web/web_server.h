@@ -1,16 +1,24 @@
-// HTTP/1.1 and WebSocket (RFC 6455) server on one I/O thread, for browser and tool front ends.
-// Handlers run on the server's I/O thread and must not block. Sends never block the caller:
-// each client has a bounded queue, and a client over its limit loses messages (the send
-// returns false) or is closed by the idle timeout; it never stalls other clients or the caller.
+// HTTP/1.1 and WebSocket (RFC 6455) server on one I/O thread, for browser and tool front ends,
+// over plain TCP or TLS. Handlers run on the server's I/O thread and must not block. Sends never
+// block the caller: each client has a bounded queue, and a client over its limit loses messages
+// (the send returns false) or is closed by the idle timeout; it never stalls other clients or
+// the caller. Access (shared/web/access_policy.h): every WebSocket upgrade is checked for its
+// Host and Origin and needs the token; HTTP routes registered as kTokenRequired need the token.
+// Refusals are answered with the reason, logged at most once a minute per address, and come
+// later and later for an address that keeps failing.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "shared/web/access_policy.h"
+#include "shared/web/tls_identity.h"
 
 namespace handpick::web {
 
@@ -65,7 +73,12 @@ struct WebServerOptions {
   std::uint16_t port = 0;  // 0 = any free port (see port())
   std::size_t max_queued_bytes_per_client = 8u << 20;
   std::string server_name = "handpick";
+  AccessPolicy access;
+  // HTTPS and WSS only: a plain-text request is answered with a short text saying so.
+  std::optional<TlsFiles> tls;
 };
+
+enum class RouteAccess { kPublic, kTokenRequired };
 
 class WebServer {
  public:
@@ -75,10 +88,12 @@ class WebServer {
   WebServer& operator=(const WebServer&) = delete;
 
   // Register before Start(). Exact path match. Unknown paths → 404 with a short text.
-  void HandleHttp(std::string path, std::function<HttpResponse(const HttpRequest&)> handler);
+  void HandleHttp(std::string path, std::function<HttpResponse(const HttpRequest&)> handler,
+                  RouteAccess access = RouteAccess::kPublic);
   void HandleWebSocket(std::string path, WebSocketHandlers handlers);
   // Binds and starts; throws std::runtime_error with a clear message, e.g.
-  // "cannot listen on 127.0.0.1:8470: address already in use (choose another port)".
+  // "cannot listen on 127.0.0.1:8470: address already in use (choose another port)", or
+  // when the TLS certificate or key cannot be loaded.
   void Start();
   // Closes every client (close frame, then the socket after a grace period) and joins the
   // I/O thread. Idempotent.

@@ -1,6 +1,7 @@
 #include "shared/web/websocket_session.h"
 
 #include <boost/asio/post.hpp>
+#include <boost/beast/websocket/ssl.hpp>
 #include <chrono>
 
 #include "shared/logging/logging.h"
@@ -27,15 +28,19 @@ websocket::stream_base::timeout ServerTimeouts() {
 
 }  // namespace
 
-WebSocketSession::WebSocketSession(beast::tcp_stream stream, std::shared_ptr<ServerContext> context,
-                                   const WebSocketHandlers& handlers, std::string remote_address)
+template <class NextLayer>
+WebSocketSession<NextLayer>::WebSocketSession(NextLayer stream,
+                                              std::shared_ptr<ServerContext> context,
+                                              const WebSocketHandlers& handlers,
+                                              std::string remote_address)
     : ws_(std::move(stream)),
       context_(std::move(context)),
       handlers_(handlers),
       remote_address_(std::move(remote_address)),
       id_(context_->NextClientId()) {}
 
-void WebSocketSession::Accept(http::request<http::string_body> request) {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::Accept(http::request<http::string_body> request) {
   beast::get_lowest_layer(ws_).expires_never();
   ws_.set_option(ServerTimeouts());
   ws_.read_message_max(kMaxIncomingMessageBytes);
@@ -45,30 +50,33 @@ void WebSocketSession::Accept(http::request<http::string_body> request) {
         response.set(http::field::server, name);
         if (!protocol.empty()) response.set(http::field::sec_websocket_protocol, protocol);
       }));
-  ws_.async_accept(request,
-                   [self = shared_from_this()](beast::error_code error) { self->OnAccept(error); });
+  ws_.async_accept(request, [self = this->shared_from_this()](beast::error_code error) {
+    self->OnAccept(error);
+  });
 }
 
-void WebSocketSession::OnAccept(beast::error_code error) {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::OnAccept(beast::error_code error) {
   if (error) {
     logging::Get("web")->debug("websocket handshake with {} failed: {}", remote_address_,
                                error.message());
     return;
   }
-  context_->Register(id_, shared_from_this());
-  client_ = std::make_shared<ClientHandle>(weak_from_this(), id_, remote_address_);
+  context_->Register(id_, this->shared_from_this());
+  client_ = std::make_shared<ClientHandle>(this->weak_from_this(), id_, remote_address_);
   accepting_sends_ = true;
   if (handlers_.on_open) handlers_.on_open(client_);
   ReadNext();
 }
 
-void WebSocketSession::ReadNext() {
-  ws_.async_read(read_buffer_, [self = shared_from_this()](beast::error_code error, std::size_t) {
-    self->OnRead(error);
-  });
+template <class NextLayer>
+void WebSocketSession<NextLayer>::ReadNext() {
+  ws_.async_read(read_buffer_, [self = this->shared_from_this()](
+                                   beast::error_code error, std::size_t) { self->OnRead(error); });
 }
 
-void WebSocketSession::OnRead(beast::error_code error) {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::OnRead(beast::error_code error) {
   if (error) {
     if (error != websocket::error::closed && error != boost::asio::error::operation_aborted) {
       logging::Get("web")->debug("client {} ({}) disconnected: {}", id_, remote_address_,
@@ -88,7 +96,8 @@ void WebSocketSession::OnRead(beast::error_code error) {
   if (!finished_) ReadNext();
 }
 
-bool WebSocketSession::ReserveQueueSpace(std::size_t size) {
+template <class NextLayer>
+bool WebSocketSession<NextLayer>::ReserveQueueSpace(std::size_t size) {
   const std::size_t limit = context_->options().max_queued_bytes_per_client;
   std::size_t queued = queued_bytes_.load();
   do {
@@ -97,16 +106,18 @@ bool WebSocketSession::ReserveQueueSpace(std::size_t size) {
   return true;
 }
 
-bool WebSocketSession::Enqueue(std::string bytes, bool binary) {
+template <class NextLayer>
+bool WebSocketSession<NextLayer>::Enqueue(std::string bytes, bool binary) {
   if (!accepting_sends_.load() || !ReserveQueueSpace(bytes.size())) return false;
-  boost::asio::post(ws_.get_executor(),
-                    [self = shared_from_this(), message = Outgoing{std::move(bytes), binary}]() {
-                      self->PushOutgoing(std::move(message));
-                    });
+  boost::asio::post(ws_.get_executor(), [self = this->shared_from_this(),
+                                         message = Outgoing{std::move(bytes), binary}]() {
+    self->PushOutgoing(std::move(message));
+  });
   return true;
 }
 
-void WebSocketSession::PushOutgoing(Outgoing message) {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::PushOutgoing(Outgoing message) {
   if (finished_ || closing_) {
     queued_bytes_ -= message.bytes.size();
     return;
@@ -115,23 +126,26 @@ void WebSocketSession::PushOutgoing(Outgoing message) {
   if (!writing_) WriteNext();
 }
 
-void WebSocketSession::WriteNext() {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::WriteNext() {
   if (queue_.empty()) {
     if (close_requested_ && !closing_ && !finished_) {
       closing_ = true;
       ws_.async_close(websocket::close_reason(websocket::close_code::normal, close_reason_),
-                      [self = shared_from_this()](beast::error_code) {});
+                      [self = this->shared_from_this()](beast::error_code) {});
     }
     return;
   }
   writing_ = true;
   ws_.binary(queue_.front().binary);
-  ws_.async_write(
-      boost::asio::buffer(queue_.front().bytes),
-      [self = shared_from_this()](beast::error_code error, std::size_t) { self->OnWrite(error); });
+  ws_.async_write(boost::asio::buffer(queue_.front().bytes),
+                  [self = this->shared_from_this()](beast::error_code error, std::size_t) {
+                    self->OnWrite(error);
+                  });
 }
 
-void WebSocketSession::OnWrite(beast::error_code error) {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::OnWrite(beast::error_code error) {
   writing_ = false;
   queued_bytes_ -= queue_.front().bytes.size();
   queue_.pop_front();
@@ -142,10 +156,11 @@ void WebSocketSession::OnWrite(beast::error_code error) {
   WriteNext();
 }
 
-void WebSocketSession::Close(std::string_view reason) {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::Close(std::string_view reason) {
   accepting_sends_ = false;
   boost::asio::post(ws_.get_executor(),
-                    [self = shared_from_this(), reason = std::string(reason)]() {
+                    [self = this->shared_from_this(), reason = std::string(reason)]() {
                       if (self->close_requested_ || self->finished_) return;
                       self->close_requested_ = true;
                       self->close_reason_ = reason;
@@ -153,14 +168,16 @@ void WebSocketSession::Close(std::string_view reason) {
                     });
 }
 
-void WebSocketSession::ForceClose() {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::ForceClose() {
   beast::error_code ignored;
   beast::get_lowest_layer(ws_).socket().shutdown(boost::asio::ip::tcp::socket::shutdown_both,
                                                  ignored);
   beast::get_lowest_layer(ws_).close();
 }
 
-void WebSocketSession::Finish() {
+template <class NextLayer>
+void WebSocketSession<NextLayer>::Finish() {
   if (finished_) return;
   finished_ = true;
   accepting_sends_ = false;
@@ -170,5 +187,8 @@ void WebSocketSession::Finish() {
   context_->Unregister(id_);
   if (handlers_.on_close && client_) handlers_.on_close(client_);
 }
+
+template class WebSocketSession<PlainStream>;
+template class WebSocketSession<TlsStream>;
 
 }  // namespace handpick::web

@@ -1,11 +1,12 @@
 // One accepted WebSocket connection: reads messages into the handlers and writes a bounded
 // queue of outgoing messages, one async write at a time, all on the server's I/O thread.
-// Handlers see it through a ClientHandle (see client_handle.h).
+// Handlers see it through a ClientHandle (see client_handle.h). Over plain TCP or over TLS.
 #pragma once
 
 #include <atomic>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket.hpp>
 #include <deque>
 #include <memory>
@@ -16,23 +17,39 @@
 
 namespace handpick::web {
 
-class WebSocketSession final : public std::enable_shared_from_this<WebSocketSession> {
- public:
-  using Stream = boost::beast::websocket::stream<boost::beast::tcp_stream>;
+using PlainStream = boost::beast::tcp_stream;
+using TlsStream = boost::beast::ssl_stream<boost::beast::tcp_stream>;
 
-  WebSocketSession(boost::beast::tcp_stream stream, std::shared_ptr<ServerContext> context,
+// A live WebSocket as the server and the clients' handles reach it, whatever it runs over.
+class LiveSession {
+ public:
+  virtual ~LiveSession() = default;
+  // Queue a message from any thread; false when over the queue limit or closing.
+  virtual bool Enqueue(std::string bytes, bool binary) = 0;
+  virtual std::size_t queued_bytes() const = 0;
+  // Flushes the queue, then starts the close handshake with `reason` (any thread).
+  virtual void Close(std::string_view reason) = 0;
+  // Drops the TCP connection at once (I/O thread), for a server stop after the grace period.
+  virtual void ForceClose() = 0;
+};
+
+// NextLayer: PlainStream or TlsStream (instantiated for both in websocket_session.cc).
+template <class NextLayer>
+class WebSocketSession final : public LiveSession,
+                               public std::enable_shared_from_this<WebSocketSession<NextLayer>> {
+ public:
+  using Stream = boost::beast::websocket::stream<NextLayer>;
+
+  WebSocketSession(NextLayer stream, std::shared_ptr<ServerContext> context,
                    const WebSocketHandlers& handlers, std::string remote_address);
 
   // Completes the upgrade of `request` (I/O thread); on success registers and calls on_open.
   void Accept(boost::beast::http::request<boost::beast::http::string_body> request);
-  // Drops the TCP connection at once (I/O thread), for a server stop after the grace period.
-  void ForceClose();
 
-  // Queue a message from any thread; false when over the queue limit or closing.
-  bool Enqueue(std::string bytes, bool binary);
-  std::size_t queued_bytes() const { return queued_bytes_.load(); }
-  // Flushes the queue, then starts the close handshake with `reason` (any thread).
-  void Close(std::string_view reason);
+  bool Enqueue(std::string bytes, bool binary) override;
+  std::size_t queued_bytes() const override { return queued_bytes_.load(); }
+  void Close(std::string_view reason) override;
+  void ForceClose() override;
 
  private:
   struct Outgoing {
@@ -66,5 +83,8 @@ class WebSocketSession final : public std::enable_shared_from_this<WebSocketSess
   bool finished_ = false;
   std::string close_reason_;
 };
+
+extern template class WebSocketSession<PlainStream>;
+extern template class WebSocketSession<TlsStream>;
 
 }  // namespace handpick::web

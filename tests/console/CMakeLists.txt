@@ -5,18 +5,21 @@ handpick_test(console_unit_test LABEL unit
   SOURCES console_state_test.cc console_command_test.cc
   DEPS handpick_console handpick_station)
 
-handpick_library(handpick_console_test_support
-  SOURCES ws_test_client.cc
-  DEPS handpick_web)
-
 handpick_test(console_service_test LABEL integration
   SOURCES console_service_test.cc
-  DEPS handpick_console handpick_console_test_support handpick_dds_test_support)
+  DEPS handpick_console handpick_web_test_client handpick_dds_test_support)
 
 handpick_test(console_browser_test LABEL browser TIMEOUT 300
   SOURCES console_browser_test.cc
   DEPS handpick_system_test_support)
 add_dependencies(console_browser_test robot_server operator_station handpick-monitor)
+
+# The console's lock against real processes: foreign origins, missing, wrong and old tokens, a
+# flood, and the HTTPS-only bind beyond loopback; the robot's side checked over DDS.
+handpick_test(console_access_test LABEL security TIMEOUT 300
+  SOURCES console_access_test.cc
+  DEPS handpick_system_test_support handpick_web_test_client handpick_test_process_run)
+add_dependencies(console_access_test robot_server operator_station)
 
 # The console's cost on the station (latency, CPU) with N browser pages against none.
 handpick_benchmark(console_load_bench

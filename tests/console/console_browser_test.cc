@@ -99,6 +99,7 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
       domain, "arm1",
       {"--config", QuickRobotConfigFile().string(), "--state-dir", TestDirectory().string()});
   const int console_port = FreePort();
+  ForgetConsoleUrl();
   auto station =
       StartStation(domain, "arm1",
                    {"--config", NoPickStationConfigFile().string(), "--auto-start", "--duration",
@@ -110,9 +111,13 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
       "arm1", [](const auto& s) { return s.tracking_on; }, 60s))
       << "the station never switched tracking on";
 
+  const std::string console_url = WaitForConsoleUrl(30s);
+  ASSERT_EQ(console_url.rfind("http://127.0.0.1:" + std::to_string(console_port) + "/#token=", 0),
+            0u)
+      << "the station wrote no console URL with a token: '" << console_url << "'";
   ChildProcess browser(
       kNode,
-      {BrowserScript(), "--console", "http://127.0.0.1:" + std::to_string(console_port) + "/",
+      {BrowserScript(), "--console", console_url,
        "--dashboard", dashboard_url, "--artifacts", ArtifactsDir().string()});
   const auto console = Step(browser, "console");
   ASSERT_TRUE(console);
@@ -128,6 +133,7 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
   std::cout << "dashboard: " << refused->dump() << std::endl;
   EXPECT_EQ((*refused)["controls"], 0);
   EXPECT_TRUE((*refused)["refused"]);
+  EXPECT_EQ((*refused)["foreign_page"], "refused") << "a page of another origin with the token";
   std::this_thread::sleep_for(500ms);  // a command that got through would have landed by now
   const auto after_dashboard = observer.LatestStatus("arm1");
   ASSERT_TRUE(after_dashboard);

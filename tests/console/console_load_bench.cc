@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "tests/dds/dds_test_env.h"
@@ -60,15 +61,18 @@ SessionResult RunSession(int test_case, double seconds, int pages, const std::st
       domain, "arm1",
       {"--config", QuickRobotConfigFile().string(), "--state-dir", TestDirectory().string()});
   const int port = pages > 0 ? FreePort() : 0;
+  ForgetConsoleUrl();
   auto station = StartStation(
       domain, "arm1",
       {"--config", NoPickStationConfigFile().string(), "--auto-start", "--json", "--duration",
        fmt::format("{}", seconds), "--console-port", std::to_string(port)});
   std::unique_ptr<ChildProcess> browser;
   if (pages > 0) {
+    const std::string console_url = WaitForConsoleUrl(std::chrono::seconds(30));
+    if (console_url.empty()) throw std::runtime_error("the station wrote no console URL");
     browser = std::make_unique<ChildProcess>(
         "/usr/bin/node",
-        std::vector<std::string>{script, "--console", fmt::format("http://127.0.0.1:{}/", port),
+        std::vector<std::string>{script, "--console", console_url,
                                  "--load", std::to_string(pages), "--seconds",
                                  fmt::format("{}", seconds - 12), "--artifacts", "/tmp"});
   }

@@ -101,19 +101,5 @@ TEST_F(PickJournalTest, TheWriterCountsAFailedWrite) {
   EXPECT_EQ(writer.failures(), 1u);
 }
 
-TEST(DefaultStateDirectory, PrefersSystemdsFirstStateDirectory) {
-  const char* home = std::getenv("HOME");
-  const std::string saved_home = home != nullptr ? home : "";
-  ::setenv("STATE_DIRECTORY", "/var/lib/handpick:/var/lib/other", 1);
-  EXPECT_EQ(DefaultStateDirectory(), "/var/lib/handpick");
-  ::unsetenv("STATE_DIRECTORY");
-  ::setenv("XDG_STATE_HOME", "/home/u/.state", 1);
-  EXPECT_EQ(DefaultStateDirectory(), "/home/u/.state/handpick");
-  ::unsetenv("XDG_STATE_HOME");
-  ::setenv("HOME", "/home/u", 1);
-  EXPECT_EQ(DefaultStateDirectory(), "/home/u/.local/state/handpick");
-  ::setenv("HOME", saved_home.c_str(), 1);
-}
-
 }  // namespace
 }  // namespace handpick::robot

@@ -2,7 +2,8 @@
 // console and a read-only dashboard. Prints one JSON object per line on stdout for the C++ test
 // driver (tests/console/console_browser_test.cc), which checks the robot's side over DDS:
 //   {"step":"console", ...}            page loaded, updates, arm and plots changed
-//   {"step":"dashboard", ...}          dashboard has no controls and refused commands
+//   {"step":"dashboard", ...}          dashboard has no controls and refused commands, and a
+//                                      page of another origin could not reach the console
 //   {"step":"estop_clicked","time_ms"} the emergency stop button was clicked (after the driver
 //                                      closed stdin, having checked the dashboard over DDS)
 //   {"step":"done","ok":bool,"problems":[...]}
@@ -113,10 +114,12 @@ async function checkConsole(context) {
   return page;
 }
 
-// A raw WebSocket to the dashboard: sends an e-stop and returns the server's reply.
+// A raw WebSocket to the dashboard, as its own page would open it (same Origin): sends an e-stop
+// and returns the server's reply.
 function rawCommand(url) {
   return new Promise((resolve) => {
-    const ws = new WebSocket(url.replace(/^http/, "ws").replace(/\/$/, "") + "/ws");
+    const ws = new WebSocket(url.replace(/^http/, "ws").replace(/\/$/, "") + "/ws",
+                             { origin: new URL(url).origin });
     const timer = setTimeout(() => { ws.terminate(); resolve(null); }, 10000);
     ws.on("open", () => ws.send(JSON.stringify({ type: "command", id: 77, command: "e-stop" })));
     ws.on("message", (data) => {
@@ -125,6 +128,25 @@ function rawCommand(url) {
     });
     ws.on("error", () => { clearTimeout(timer); resolve(null); });
   });
+}
+
+// A page of another origin (the dashboard's port) that knows the console's token opens a
+// WebSocket to the console and sends an e-stop, as any site the operator visits could try:
+// the console must refuse it at the upgrade. "refused", "opened" or "timeout".
+async function foreignPageAttempt(context) {
+  const consoleUrl = new URL(args.console);
+  const token = new URLSearchParams(consoleUrl.hash.slice(1)).get("token");
+  const page = await context.newPage();
+  await page.goto(args.dashboard, { waitUntil: "load" });
+  const outcome = await page.evaluate((target) => new Promise((resolve) => {
+    const ws = new WebSocket(target);
+    ws.onopen = () => { ws.send(JSON.stringify({ type: "command", id: 99, command: "e-stop" })); resolve("opened"); };
+    ws.onerror = () => resolve("refused");
+    setTimeout(() => resolve("timeout"), 5000);
+  }), `ws://${consoleUrl.host}/ws?token=${token}`);
+  await page.close();
+  if (outcome !== "refused") problems.push(`a page of another origin reached the console: ${outcome}`);
+  return outcome;
 }
 
 async function checkDashboard(context) {
@@ -139,8 +161,10 @@ async function checkDashboard(context) {
   const refused = pageReply.accepted === false && raw !== null && raw.accepted === false;
   if (!refused) problems.push(`the dashboard did not refuse: ${JSON.stringify([pageReply, raw])}`);
   await page.screenshot({ path: path.join(args.artifacts, "dashboard.png"), fullPage: true });
+  const foreign = await foreignPageAttempt(context);
   print({ step: "dashboard", controls, refused, page_reply: pageReply.text || "",
-          raw_reply: raw ? raw.text : "", states: afterPage.states - first.states + 5 });
+          raw_reply: raw ? raw.text : "", states: afterPage.states - first.states + 5,
+          foreign_page: foreign });
   await page.close();
 }
 

@@ -1,18 +1,22 @@
 // Data file search of shared/app/data_paths.h: the order of the directories, the source tree
 // only for programs inside the build directory, and the installed layout found from the
-// executable's own place.
+// executable's own place; and the state folder of shared/app/state_directory.h.
 #include "shared/app/data_paths.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <fstream>
+
+#include "shared/app/state_directory.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using handpick::app::DataDirectories;
 using handpick::app::DataSearchInputs;
+using handpick::app::DefaultStateDirectory;
 using handpick::app::FindDataFile;
 
 DataSearchInputs InBuildTree() {
@@ -97,6 +101,20 @@ TEST(RequireDataFileTest, MissingFileNamesTheDirectoriesAndTheVariable) {
     EXPECT_NE(message.find("HANDPICK_DATA_DIR"), std::string::npos) << message;
     EXPECT_NE(message.find("deploy"), std::string::npos) << message;
   }
+}
+
+TEST(DefaultStateDirectory, PrefersSystemdsFirstStateDirectory) {
+  const char* home = std::getenv("HOME");
+  const std::string saved_home = home != nullptr ? home : "";
+  ::setenv("STATE_DIRECTORY", "/var/lib/handpick:/var/lib/other", 1);
+  EXPECT_EQ(DefaultStateDirectory(), "/var/lib/handpick");
+  ::unsetenv("STATE_DIRECTORY");
+  ::setenv("XDG_STATE_HOME", "/home/u/.state", 1);
+  EXPECT_EQ(DefaultStateDirectory(), "/home/u/.state/handpick");
+  ::unsetenv("XDG_STATE_HOME");
+  ::setenv("HOME", "/home/u", 1);
+  EXPECT_EQ(DefaultStateDirectory(), "/home/u/.local/state/handpick");
+  ::setenv("HOME", saved_home.c_str(), 1);
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
+#include "shared/app/state_directory.h"
 #include "tests/dds/dds_test_env.h"
 #include "tests/support/built_program.h"
 
@@ -40,6 +42,33 @@ std::filesystem::path TestDirectory() {
       std::filesystem::temp_directory_path() / ("handpick-system-test-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+namespace {
+
+std::filesystem::path ConsoleUrlPath() { return app::DefaultStateDirectory() / "console-url"; }
+
+}  // namespace
+
+void ForgetConsoleUrl() {
+  std::error_code ignored;
+  std::filesystem::remove(ConsoleUrlPath(), ignored);
+}
+
+std::string WaitForConsoleUrl(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::ifstream in(ConsoleUrlPath());
+    std::string url;
+    if (std::getline(in, url) && !url.empty()) return url;
+    std::this_thread::sleep_for(50ms);
+  }
+  return {};
+}
+
+std::string TokenOf(const std::string& console_url) {
+  const std::size_t at = console_url.find("#token=");
+  return at == std::string::npos ? std::string() : console_url.substr(at + 7);
 }
 
 std::filesystem::path WriteTestFile(const std::string& name, const std::string& text) {

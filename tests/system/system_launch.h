@@ -60,6 +60,14 @@ std::unique_ptr<ChildProcess> StartMonitor(std::uint32_t domain, std::vector<std
 // up. Throws std::runtime_error when it does not come up.
 std::unique_ptr<ChildProcess> StartVirtualBus(const std::filesystem::path& link);
 
+// The console URL with its token (https://...#token=...) that operator_station writes to the
+// state folder's console-url at start: ForgetConsoleUrl() before starting the station, then
+// WaitForConsoleUrl(); "" when none came within `timeout`.
+void ForgetConsoleUrl();
+std::string WaitForConsoleUrl(std::chrono::milliseconds timeout);
+// The token in a console URL ("" if it has none).
+std::string TokenOf(const std::string& console_url);
+
 // The next stdout line of `child` that parses as a JSON object, or nullopt on timeout or EOF.
 std::optional<nlohmann::json> ReadJsonLine(ChildProcess& child, std::chrono::milliseconds timeout);
 

@@ -6,3 +6,7 @@ handpick_library(handpick_web_test_client SOURCES web_test_client.cc DEPS handpi
 handpick_test(web_server_test LABEL unit TIMEOUT 120
   SOURCES web_server_test.cc
   DEPS handpick_web_test_client)
+
+handpick_test(web_access_test LABEL unit SANITIZE
+  SOURCES access_policy_test.cc
+  DEPS handpick_web)

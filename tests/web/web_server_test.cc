@@ -1,14 +1,17 @@
 // The web server over real loopback sockets: HTTP routes, WebSocket echo, subprotocol
-// negotiation, ping/pong, close handshakes, many clients and a slow client next to a fast one.
+// negotiation, ping/pong, close handshakes, many clients and a slow client next to a fast one;
+// HTTPS/WSS with a self-signed certificate, plain text refused there, and refusals slowed down.
 #include "shared/web/web_server.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
 #include <chrono>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 #include "tests/web/web_test_client.h"
@@ -242,6 +245,100 @@ TEST(WebServerStartTest, BusyPortGivesAClearError) {
 TEST(WebServerStartTest, BadBindAddressGivesAClearError) {
   WebServer server(WebServerOptions{.bind_address = "not-an-address"});
   EXPECT_THROW(server.Start(), std::runtime_error);
+}
+
+
+// A TLS-only server with a certificate made for the test, and the token guarding /ws and /state.
+class TlsWebServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() /
+              ("handpick-tls-test-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder_);
+    files_ = EnsureSelfSignedCertificate(folder_, {"localhost", "127.0.0.1"});
+    server_ = std::make_unique<WebServer>(
+        WebServerOptions{.access = AccessPolicy{.token = "secret"}, .tls = files_});
+    server_->HandleHttp("/", [](const HttpRequest&) { return HttpResponse{.body = "page"}; });
+    server_->HandleHttp(
+        "/state", [](const HttpRequest&) { return HttpResponse{.body = "state"}; },
+        RouteAccess::kTokenRequired);
+    WebSocketHandlers echo;
+    echo.on_text = [](const ClientPtr& client, std::string_view text) {
+      client->SendText(std::string(text));
+    };
+    server_->HandleWebSocket("/ws", echo);
+    server_->Start();
+  }
+  void TearDown() override {
+    server_.reset();
+    std::filesystem::remove_all(folder_);
+  }
+
+  std::filesystem::path folder_;
+  TlsFiles files_;
+  std::unique_ptr<WebServer> server_;
+};
+
+TEST_F(TlsWebServerTest, ServesHttpsAndAnswersPlainTextWithWhatToDo) {
+  const auto page = testing::HttpsCall(server_->port(), http::verb::get, "/");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_EQ(page.body, "page");
+  EXPECT_EQ(testing::HttpsCall(server_->port(), http::verb::get, "/state").status, 401);
+  EXPECT_EQ(testing::HttpsCall(server_->port(), http::verb::get, "/state?token=secret").status,
+            200);
+  const auto plain = HttpCall(server_->port(), http::verb::get, "/");
+  EXPECT_EQ(plain.status, 400);
+  EXPECT_NE(plain.body.find("HTTPS only"), std::string::npos) << plain.body;
+  // The key is the owner's only; the fingerprint names the certificate.
+  const auto key_mode = std::filesystem::status(files_.private_key_file).permissions();
+  EXPECT_EQ(key_mode & std::filesystem::perms::group_read, std::filesystem::perms::none);
+  EXPECT_EQ(key_mode & std::filesystem::perms::others_read, std::filesystem::perms::none);
+  const std::string fingerprint = CertificateFingerprint(files_.certificate_file);
+  EXPECT_EQ(fingerprint.size(), std::string("SHA-256 ").size() + 32 * 3 - 1) << fingerprint;
+  // Made once: a second call keeps the same certificate.
+  EnsureSelfSignedCertificate(folder_, {"localhost"});
+  EXPECT_EQ(CertificateFingerprint(files_.certificate_file), fingerprint);
+}
+
+TEST_F(TlsWebServerTest, WssNeedsTheHttpsOriginAndTheToken) {
+  const testing::WsHandshake own{.tls = true};
+  EXPECT_EQ(testing::TryUpgrade(server_->port(), "/ws?token=secret", own).status, 101);
+  EXPECT_EQ(testing::TryUpgrade(server_->port(), "/ws", own).status, 401);
+  const testing::WsHandshake plain_origin{.origin = "http://127.0.0.1", .tls = true};
+  EXPECT_EQ(testing::TryUpgrade(server_->port(), "/ws?token=secret", plain_origin).status, 403);
+}
+
+TEST(WebServerLoadTest, BadCertificateIsAClearError) {
+  WebServer server(WebServerOptions{
+      .tls = TlsFiles{.certificate_file = "/nonexistent/cert.pem", .private_key_file = "/x"}});
+  try {
+    server.Start();
+    FAIL() << "started without a certificate";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/cert.pem"), std::string::npos)
+        << error.what();
+  }
+}
+
+// Refusals from one address come later and later; a correct request right after is answered at
+// once, so someone else's flood never slows the operator's page. The lower bound is the
+// throttle's own timer, the upper bound only a generous safety margin.
+TEST(WebServerThrottleTest, RepeatedRefusalsAreSlowedAndACorrectRequestIsNot) {
+  WebServer server(WebServerOptions{.access = AccessPolicy{.token = "secret"}});
+  WebSocketHandlers handlers;
+  server.HandleWebSocket("/ws", handlers);
+  server.Start();
+  const testing::WsHandshake own;
+  std::chrono::steady_clock::duration slowest{};
+  for (std::uint32_t i = 0; i < FailureThrottle::kFreeFailures + 3; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(testing::TryUpgrade(server.port(), "/ws?token=guess", own).status, 401);
+    slowest = std::max(slowest, std::chrono::steady_clock::now() - start);
+  }
+  EXPECT_GE(slowest, 1000ms) << "the 6th refusal was not delayed by the throttle";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(testing::TryUpgrade(server.port(), "/ws?token=secret", own).status, 101);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "tests/web/web_test_client.h"
 
 #include <boost/asio/connect.hpp>
+#include <boost/asio/ssl.hpp>
+#include <boost/beast/ssl.hpp>
 
 namespace handpick::web::testing {
 namespace {
@@ -14,6 +16,36 @@ using tcp = asio::ip::tcp;
 tcp::endpoint Loopback(std::uint16_t port) {
   return tcp::endpoint(asio::ip::make_address("127.0.0.1"), port);
 }
+
+std::string OriginOf(const WsHandshake& handshake) {
+  if (handshake.origin) return *handshake.origin;
+  return (handshake.tls ? "https://" : "http://") + handshake.host;
+}
+
+template <class Stream>
+HttpReply Exchange(Stream& stream, http::request<http::string_body>& request) {
+  request.prepare_payload();
+  http::write(stream, request);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> response;
+  http::read(stream, buffer, response);
+  HttpReply reply;
+  reply.status = static_cast<int>(response.result_int());
+  reply.content_type = std::string(response[http::field::content_type]);
+  reply.body = response.body();
+  reply.fields = response.base();
+  return reply;
+}
+
+struct TlsClient {
+  asio::ssl::context tls{asio::ssl::context::tls_client};
+  beast::ssl_stream<beast::tcp_stream> stream;
+  TlsClient(asio::io_context& io, std::uint16_t port) : stream(io, tls) {
+    tls.set_verify_mode(asio::ssl::verify_none);
+    beast::get_lowest_layer(stream).connect(Loopback(port));
+    stream.handshake(asio::ssl::stream_base::client);
+  }
+};
 
 }  // namespace
 
@@ -30,27 +62,55 @@ HttpReply HttpCall(std::uint16_t port, http::verb method, const std::string& tar
   http::request<http::string_body> request(method, target, 11);
   request.set(http::field::host, "127.0.0.1");
   request.body() = body;
-  request.prepare_payload();
-  http::write(stream, request);
-  beast::flat_buffer buffer;
-  http::response<http::string_body> response;
-  http::read(stream, buffer, response);
+  return Exchange(stream, request);
+}
+
+HttpReply HttpsCall(std::uint16_t port, http::verb method, const std::string& target) {
+  asio::io_context io;
+  TlsClient client(io, port);
+  http::request<http::string_body> request(method, target, 11);
+  request.set(http::field::host, "127.0.0.1");
+  return Exchange(client.stream, request);
+}
+
+UpgradeReply TryUpgrade(std::uint16_t port, const std::string& path,
+                        const WsHandshake& handshake) {
+  http::request<http::string_body> request(http::verb::get, path, 11);
+  request.set(http::field::host, handshake.host);
+  request.set(http::field::connection, "Upgrade");
+  request.set(http::field::upgrade, "websocket");
+  request.set(http::field::sec_websocket_version, "13");
+  request.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+  if (const std::string origin = OriginOf(handshake); !origin.empty()) {
+    request.set(http::field::origin, origin);
+  }
+  if (!handshake.subprotocol.empty()) {
+    request.set(http::field::sec_websocket_protocol, handshake.subprotocol);
+  }
+  asio::io_context io;
   HttpReply reply;
-  reply.status = static_cast<int>(response.result_int());
-  reply.content_type = std::string(response[http::field::content_type]);
-  reply.body = response.body();
-  reply.fields = response.base();
-  return reply;
+  if (handshake.tls) {
+    TlsClient client(io, port);
+    reply = Exchange(client.stream, request);
+  } else {
+    beast::tcp_stream stream(io);
+    stream.connect(Loopback(port));
+    reply = Exchange(stream, request);
+  }
+  return {.status = reply.status, .body = reply.body};
 }
 
 WsTestClient::WsTestClient(std::uint16_t port, const std::string& path,
-                           const std::string& subprotocol) {
+                           const WsHandshake& handshake) {
   beast::get_lowest_layer(ws_).connect(Loopback(port));
-  ws_.set_option(websocket::stream_base::decorator([subprotocol](websocket::request_type& req) {
-    if (!subprotocol.empty()) req.set(http::field::sec_websocket_protocol, subprotocol);
-  }));
+  ws_.set_option(websocket::stream_base::decorator(
+      [subprotocol = handshake.subprotocol, origin = OriginOf(handshake)](
+          websocket::request_type& req) {
+        if (!subprotocol.empty()) req.set(http::field::sec_websocket_protocol, subprotocol);
+        if (!origin.empty()) req.set(http::field::origin, origin);
+      }));
   websocket::response_type response;
-  ws_.handshake(response, "127.0.0.1", path);
+  ws_.handshake(response, handshake.host, path);
   selected_subprotocol_ = std::string(response[http::field::sec_websocket_protocol]);
 }
 
@@ -71,6 +131,25 @@ std::optional<std::string> WsTestClient::Read() {
   if (error) return std::nullopt;
   last_was_binary_ = ws_.got_binary();
   return beast::buffers_to_string(buffer_.data());
+}
+
+std::optional<std::string> WsTestClient::Read(std::chrono::milliseconds timeout) {
+  buffer_.clear();
+  std::optional<std::string> message;
+  bool done = false;
+  ws_.async_read(buffer_, [&](beast::error_code error, std::size_t) {
+    done = true;
+    if (!error) message = beast::buffers_to_string(buffer_.data());
+  });
+  io_.restart();
+  io_.run_for(timeout);
+  if (!done) {
+    beast::get_lowest_layer(ws_).cancel();
+    io_.restart();
+    io_.run();
+  }
+  last_was_binary_ = ws_.got_binary();
+  return message;
 }
 
 bool WsTestClient::PingPong(const std::string& payload) {
