@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # How long `deploy/run-demo.sh` takes to move the arm: seconds from its start to the first
-# joint state with a joint moving faster than 0.01 rad/s, watched by handpick-monitor. For an
+# joint state stamped after that start with a joint moving faster than 0.01 rad/s, watched by
+# handpick-monitor (an earlier figure of 0.19 s came from a robot already running on the domain). For an
 # already built tree (the demo's rebuild check included); the figure is in the README's CI table.
 #
 #   deploy/ci/first-motion.sh
@@ -23,9 +24,17 @@ stop_all() {
 }
 trap stop_all EXIT
 moved=""
+started_us=$((started / 1000))
+# A joint state stamped after the start (not one of a robot left running on this domain) with a
+# joint moving.
+moving_since_start() {
+  grep -oE '"(time_us|velocity_rad_s)":-?[0-9.e+-]+' <<<"$1" | tr ':' ' ' |
+    awk -v since="$started_us" '$1 == "\"time_us\"" { fresh = ($2 >= since) }
+      $1 == "\"velocity_rad_s\"" && ($2 > 0.01 || $2 < -0.01) { moving = 1 }
+      END { exit !(fresh && moving) }'
+}
 while read -r line <&"${MONITOR[0]}"; do
-  if grep -oE '"velocity_rad_s":-?[0-9.e+-]+' <<<"$line" | cut -d: -f2 |
-       awk '{ if ($1 > 0.01 || $1 < -0.01) found = 1 } END { exit !found }'; then
+  if moving_since_start "$line"; then
     moved=$(( ($(date +%s%N) - started) / 1000000 ))
     break
   fi

@@ -333,23 +333,23 @@ void StationNode::OnConsoleStartFailed(const std::string& why) {
   }
 }
 
+// On stderr whatever the log level (the demo runs at warn): without this line nobody can open
+// the console.
 void StationNode::AnnounceConsole(const web::PreparedAccess& access) {
-  const auto log = logging::Get("console");
   const std::vector<std::string> urls =
       web::OpenUrls(access, options_.console_bind, console_->port());
-  for (const std::string& url : urls) log->info("open the console at {}", url);
+  for (const std::string& url : urls) std::fprintf(stderr, "console: open %s\n", url.c_str());
   if (!access.fingerprint.empty()) {
-    log->info(
-        "the console's TLS certificate is {}: accept it in the browser only if the browser "
-        "shows the same fingerprint",
-        access.fingerprint);
+    std::fprintf(stderr,
+                 "console: its TLS certificate is %s; accept it in the browser only if the "
+                 "browser shows the same fingerprint\n",
+                 access.fingerprint.c_str());
   }
   if (urls.empty()) return;
-  const auto url_file = console::ConsoleUrlFile(false);
   try {
-    console::WriteUrlFile(url_file, urls.front());
+    console::WriteUrlFile(console::ConsoleUrlFile(false), urls.front());
   } catch (const std::runtime_error& e) {
-    log->warn("{}; the console's URL is only in this log", e.what());
+    logging::Get("console")->warn("{}; the console's URL is only on stderr", e.what());
   }
 }
 
