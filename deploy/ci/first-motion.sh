@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # How long `deploy/run-demo.sh` takes to move the arm: seconds from its start to the first
-# joint state stamped after that start with a joint moving faster than 0.01 rad/s, watched by
-# handpick-monitor (an earlier figure of 0.19 s came from a robot already running on the domain). For an
+# joint state stamped after that start with a joint moving faster than 0.01 rad/s (the move to
+# picking-ready), and to the first one that applied a target of the station's (the arm follows
+# the hand), watched by handpick-monitor. For an
 # already built tree (the demo's rebuild check included); the figure is in the README's CI table.
 #
 #   deploy/ci/first-motion.sh
@@ -33,16 +34,22 @@ moving_since_start() {
       $1 == "\"velocity_rad_s\"" && ($2 > 0.01 || $2 < -0.01) { moving = 1 }
       END { exit !(fresh && moving) }'
 }
+# The first motion is the move to picking-ready; then the arm follows the hand (a joint state
+# that applied a target of the station's).
+following=""
 while read -r line <&"${MONITOR[0]}"; do
-  if moving_since_start "$line"; then
-    moved=$(( ($(date +%s%N) - started) / 1000000 ))
+  now_ms=$(( ($(date +%s%N) - started) / 1000000 ))
+  if [[ -z $moved ]] && moving_since_start "$line"; then moved=$now_ms; fi
+  if [[ -n $moved ]] && grep -qE '"applied_target_seq":[1-9]' <<<"$line"; then
+    following=$now_ms
     break
   fi
 done
-if [[ -z $moved ]]; then
-  echo "first-motion: the arm did not move within 120 s; the demo printed:" >&2
+seconds() { echo "$(($1 / 1000)).$(printf %03d $(($1 % 1000)))"; }
+if [[ -z $following ]]; then
+  echo "first-motion: the arm did not move and follow the hand within 120 s; the demo printed:" >&2
   cat "$log" >&2
   exit 1
 fi
-echo "first-motion: the arm moved $((moved / 1000)).$(printf %03d $((moved % 1000))) s" \
-     "after deploy/run-demo.sh started"
+echo "first-motion: the arm moved $(seconds "$moved") s and followed the hand" \
+     "$(seconds "$following") s after deploy/run-demo.sh started"
