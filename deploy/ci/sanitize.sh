@@ -21,7 +21,8 @@ start=$(date +%s)
 
 launcher=()
 if command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  source "${repo}/deploy/ccache-env.sh"
+  launcher=("${handpick_ccache_flags[@]}")
 fi
 
 # -O1 with line tables keeps stack traces readable and the build quick; asserts stay on (no NDEBUG).
