@@ -1,9 +1,11 @@
 # Build conventions shared by every target of handpick.
 
 set(HANDPICK_WARNINGS -Wall -Wextra -Wpedantic)
-# GCC 12 reports false -Wrestrict overlaps inside std::string concatenation at -O3 (GCC bug 105329).
+# GCC 12 reports false -Wrestrict overlaps inside std::string concatenation at -O3 (GCC bug 105329),
+# and -Wmissing-field-initializers for every member a C++20 designated initializer leaves to its
+# default, which is what designated initializers are for.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  list(APPEND HANDPICK_WARNINGS -Wno-restrict)
+  list(APPEND HANDPICK_WARNINGS -Wno-restrict -Wno-missing-field-initializers)
 endif()
 # Sanitizer build (deploy/ci/sanitize.sh): every target with ASan + UBSan, any UB report fatal.
 if(HANDPICK_SANITIZE)

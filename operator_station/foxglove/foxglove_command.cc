@@ -69,6 +69,7 @@ int RunFoxglove(const dds::Participant& participant, const FoxgloveOptions& opti
   FoxgloveBridge bridge(BridgeOptions{.server_name = "handpick", .arm = arm});
   web::AccessSettings settings = options.access;
   settings.bind_address = options.bind_address;
+  settings.allow_missing_origin = true;  // Foxglove's desktop app and Node.js clients
   const web::PreparedAccess access = web::PrepareAccess(settings);
   web::WebServer server(
       web::WebServerOptions{.bind_address = options.bind_address,

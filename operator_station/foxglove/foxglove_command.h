@@ -24,9 +24,9 @@ struct FoxgloveOptions {
   double robot_timeout_s = 10.0;   // silence before a robot's channels are unadvertised
   double status_interval_s = 5.0;  // period of the status line on stderr
   std::size_t max_queued_bytes_per_client = 8u << 20;
-  // Who may connect (its bind_address is set from bind_address): programs without an Origin
-  // and the origins of --allow-origin; beyond loopback HTTPS/WSS and a token.
-  web::AccessSettings access{.allow_missing_origin = true};
+  // Who may connect besides programs without an Origin (always admitted; its bind_address is
+  // set from bind_address): the origins of --allow-origin; beyond loopback WSS and a token.
+  web::AccessSettings access;
   // Polled between waits (≤ 100 ms apart); true ends the server.
   std::function<bool()> stop_requested = [] { return false; };
   // Reader QoS per role; empty = dds::QosFor(role). The monitor passes its passive QoS.

@@ -112,10 +112,9 @@ std::string RobotFilter(const CLI::App& command, const dds::DdsFlags& flags) {
 // `foxglove` on a new participant, with the monitor's passive reader QoS.
 int RunFoxgloveCommand(const CLI::App& command, const config::OperatorConfig& config,
                        MonitorFlags& flags) {
-  // The configuration's certificate and host names; programs without an Origin may connect.
+  // The configuration's certificate and host names.
   web::AccessSettings access =
       console::WebAccessSettings(config, flags.foxglove.bind_address, false);
-  access.allow_missing_origin = true;
   access.extra_origins = flags.foxglove.access.extra_origins;
   flags.foxglove.access = access;
   const dds::Participant participant = dds::MakeParticipant(flags.dds);

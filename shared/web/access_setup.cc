@@ -92,8 +92,10 @@ PreparedAccess PrepareAccess(const AccessSettings& settings) {
 std::vector<std::string> OpenUrls(const PreparedAccess& access, const std::string& bind_address,
                                   std::uint16_t port) {
   std::vector<std::string> hosts;
-  if (bind_address == "0.0.0.0") {
+  if (bind_address == "0.0.0.0" || bind_address == "::") {
     hosts = Ipv4Addresses();
+  } else if (bind_address.find(':') != std::string::npos) {
+    hosts.push_back("[" + bind_address + "]");  // an IPv6 address in a URL
   } else {
     hosts.push_back(bind_address);
   }

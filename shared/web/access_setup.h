@@ -36,7 +36,7 @@ struct PreparedAccess {
 PreparedAccess PrepareAccess(const AccessSettings& settings);
 
 // The URLs to open, one per address of this machine the bind reaches (all of its IPv4 addresses
-// for 0.0.0.0), the token in the fragment: "https://192.168.1.20:8470/#token=...".
+// for 0.0.0.0 and ::), the token in the fragment: "https://192.168.1.20:8470/#token=...".
 std::vector<std::string> OpenUrls(const PreparedAccess& access, const std::string& bind_address,
                                   std::uint16_t port);
 

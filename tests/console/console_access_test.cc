@@ -4,9 +4,6 @@
 // operator's own client then stops the robot, proving the check could fail. Also the TLS-only
 // bind beyond loopback, and a station that cannot have TLS refusing to start.
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <iostream>
@@ -32,21 +29,8 @@ namespace http = boost::beast::http;
 
 constexpr const char* kEstop = R"({"type":"command","id":1,"command":"e-stop"})";
 
-int FreePort() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof address;
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  close(fd);
-  return ntohs(address.sin_port);
-}
-
 // A station with its console on `port` (and `extra` flags); waits for its console URL.
-std::unique_ptr<ChildProcess> StartConsoleStation(std::uint32_t domain, int port,
-                                                  std::string& url,
+std::unique_ptr<ChildProcess> StartConsoleStation(std::uint32_t domain, int port, std::string& url,
                                                   std::vector<std::string> extra = {}) {
   ForgetConsoleUrl();
   std::vector<std::string> args = {"--config",       NoPickStationConfigFile().string(),
@@ -85,9 +69,9 @@ class ConsoleAccessTest : public ::testing::Test {
     if (robot_) Stop(*robot_, 10s);
   }
   void StartRobotOn(std::uint32_t domain) {
-    robot_ = StartRobot(domain, "arm1",
-                        {"--config", QuickRobotConfigFile().string(), "--state-dir",
-                         TestDirectory().string()});
+    robot_ = StartRobot(
+        domain, "arm1",
+        {"--config", QuickRobotConfigFile().string(), "--state-dir", TestDirectory().string()});
   }
   std::unique_ptr<ChildProcess> robot_;
   std::unique_ptr<ChildProcess> station_;
@@ -97,7 +81,8 @@ TEST_F(ConsoleAccessTest, OnlyTheOperatorsOwnPageWithThisStartsTokenReachesTheRo
   const std::uint32_t domain = TestDomain(0);
   RobotObserver observer(domain);
   StartRobotOn(domain);
-  ASSERT_TRUE(observer.WaitForStatus("arm1", [](const auto&) { return true; }, 60s));
+  ASSERT_TRUE(observer.WaitForStatus(
+      "arm1", [](const auto&) { return true; }, 60s));
   const int port = FreePort();
 
   // An earlier start of the station on the same port: its token must not work afterwards.
@@ -136,8 +121,8 @@ TEST_F(ConsoleAccessTest, OnlyTheOperatorsOwnPageWithThisStartsTokenReachesTheRo
   }
   EXPECT_EQ(web::testing::HttpCall(port, http::verb::get, "/state").status, 401);
 
-  // A flood of bad attempts from four connections at a time while the operator's page sends its e-stop: the
-  // flood is slowed down, the operator's command is not.
+  // A flood of bad attempts from four connections at a time while the operator's page sends its
+  // e-stop: the flood is slowed down, the operator's command is not.
   std::atomic<bool> flooding{true};
   std::atomic<int> flood_refused{0};
   std::atomic<int> flood_admitted{0};

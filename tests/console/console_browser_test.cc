@@ -4,8 +4,6 @@
 // driver checks the robot's side over DDS. Screenshots go to $HANDPICK_ARTIFACTS_DIR
 // (default <build>/artifacts/console/).
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -29,19 +27,6 @@ using nlohmann::json;
 
 constexpr const char* kChromium = "/usr/bin/chromium";
 constexpr const char* kNode = "/usr/bin/node";
-
-// A TCP port the OS reports free on 127.0.0.1 right now.
-int FreePort() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof address;
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  close(fd);
-  return ntohs(address.sin_port);
-}
 
 std::filesystem::path ArtifactsDir() {
   if (const char* dir = std::getenv("HANDPICK_ARTIFACTS_DIR")) return dir;
@@ -115,10 +100,8 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
   ASSERT_EQ(console_url.rfind("http://127.0.0.1:" + std::to_string(console_port) + "/#token=", 0),
             0u)
       << "the station wrote no console URL with a token: '" << console_url << "'";
-  ChildProcess browser(
-      kNode,
-      {BrowserScript(), "--console", console_url,
-       "--dashboard", dashboard_url, "--artifacts", ArtifactsDir().string()});
+  ChildProcess browser(kNode, {BrowserScript(), "--console", console_url, "--dashboard",
+                               dashboard_url, "--artifacts", ArtifactsDir().string()});
   const auto console = Step(browser, "console");
   ASSERT_TRUE(console);
   std::cout << "console page: " << console->dump() << std::endl;

@@ -60,6 +60,9 @@ std::unique_ptr<ChildProcess> StartMonitor(std::uint32_t domain, std::vector<std
 // up. Throws std::runtime_error when it does not come up.
 std::unique_ptr<ChildProcess> StartVirtualBus(const std::filesystem::path& link);
 
+// A TCP port the OS reports free on 127.0.0.1 right now (for a console or dashboard).
+int FreePort();
+
 // The console URL with its token (https://...#token=...) that operator_station writes to the
 // state folder's console-url at start: ForgetConsoleUrl() before starting the station, then
 // WaitForConsoleUrl(); "" when none came within `timeout`.
