@@ -4,6 +4,9 @@
 find_package(Boost 1.81 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+# The access rules alone (no sockets, no Boost): the sanitizer job tests them without compiling
+# Beast.
+handpick_library(handpick_web_access SOURCES access_policy.cc)
 handpick_library(handpick_web NO_UNITY
   SOURCES
     beast_sources.cc
@@ -12,9 +15,9 @@ handpick_library(handpick_web NO_UNITY
     server_context.cc
     web_server.cc
     websocket_session.cc
-    access_policy.cc
     tls_identity.cc
     access_setup.cc
-  DEPS Boost::headers Threads::Threads OpenSSL::SSL OpenSSL::Crypto handpick_logging)
+  DEPS handpick_web_access Boost::headers Threads::Threads OpenSSL::SSL OpenSSL::Crypto
+       handpick_logging)
 target_compile_definitions(handpick_web PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                                                 BOOST_BEAST_SEPARATE_COMPILATION)

@@ -2,7 +2,8 @@
 // operator_station on a test DDS domain, the console on a free port. Each refused request sends
 // an e-stop, so anything that got through would show on the robot's status over DDS; the
 // operator's own client then stops the robot, proving the check could fail. Also the TLS-only
-// bind beyond loopback, and a station that cannot have TLS refusing to start.
+// bind beyond loopback, the read-only dashboard's checks, and a station that cannot have TLS
+// refusing to start.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -187,6 +188,35 @@ TEST_F(ConsoleAccessTest, BeyondLoopbackItIsHttpsOnlyWithAToken) {
   ASSERT_TRUE(std::filesystem::exists(key));
   EXPECT_EQ(std::filesystem::status(key).permissions() & std::filesystem::perms::others_read,
             std::filesystem::perms::none);
+}
+
+// The read-only dashboard: the Origin checked like the console's; on loopback no token; beyond
+// loopback HTTPS with the token of the URL it prints.
+TEST_F(ConsoleAccessTest, TheDashboardChecksOriginsAndBeyondLoopbackIsHttpsWithAToken) {
+  const std::uint32_t domain = TestDomain(3);
+  auto loopback = StartMonitor(domain, {"dashboard", "--port", "0"});
+  const auto local_line = loopback->ReadLine(30s);
+  ASSERT_TRUE(local_line && local_line->rfind("dashboard: http://127.0.0.1:", 0) == 0)
+      << loopback->output();
+  const auto local_port = static_cast<std::uint16_t>(
+      std::stoi(local_line->substr(local_line->rfind(':') + 1)));
+  EXPECT_EQ(TryUpgrade(local_port, "/ws", {}).status, 101);
+  EXPECT_EQ(TryUpgrade(local_port, "/ws", {.origin = "http://evil.example"}).status, 403);
+  EXPECT_EQ(Stop(*loopback, 10s), 0);
+
+  auto lan = StartMonitor(domain, {"dashboard", "--port", "0", "--bind", "0.0.0.0"});
+  const auto lan_line = lan->ReadLine(30s);
+  ASSERT_TRUE(lan_line && lan_line->rfind("dashboard: https://", 0) == 0) << lan->output();
+  const std::string token = TokenOf(*lan_line);
+  ASSERT_EQ(token.size(), 32u) << *lan_line;
+  const std::string before_fragment = lan_line->substr(0, lan_line->find("/#token="));
+  const auto lan_port =
+      static_cast<std::uint16_t>(std::stoi(before_fragment.substr(before_fragment.rfind(':') + 1)));
+  const std::string host = "127.0.0.1:" + std::to_string(lan_port);
+  EXPECT_EQ(web::testing::HttpCall(lan_port, http::verb::get, "/").status, 400);
+  EXPECT_EQ(TryUpgrade(lan_port, "/ws", {.host = host, .tls = true}).status, 401);
+  EXPECT_EQ(TryUpgrade(lan_port, "/ws?token=" + token, {.host = host, .tls = true}).status, 101);
+  EXPECT_EQ(Stop(*lan, 10s), 0);
 }
 
 TEST_F(ConsoleAccessTest, AStationThatCannotHaveTlsRefusesToStartAndSaysWhy) {

@@ -116,5 +116,28 @@ TEST(FoxgloveSessionTest, RefusesClientsWithoutTheFoxgloveSubprotocol) {
   EXPECT_EQ(Stop(*monitor, 10s), 0);
 }
 
+// Programs (no Origin) and the origins of --allow-origin are admitted; other web pages are
+// refused at the upgrade, as any site the viewer visits could try.
+TEST(FoxgloveSessionTest, AdmitsProgramsAndListedOriginsAndRefusesOtherPages) {
+  const std::uint32_t domain = TestDomain(3);
+  std::unique_ptr<ChildProcess> monitor;
+  const auto url =
+      StartFoxglove(domain, &monitor, {"--allow-origin", "https://app.foxglove.dev"});
+  ASSERT_TRUE(url);
+  const auto port = static_cast<std::uint16_t>(std::stoi(url->substr(url->rfind(':') + 1)));
+  auto attempt = [&](const std::string& origin) {
+    web::testing::WsHandshake handshake;
+    handshake.subprotocol = "foxglove.websocket.v1";
+    handshake.origin = origin;
+    return web::testing::TryUpgrade(port, "/", handshake);
+  };
+  EXPECT_EQ(attempt("").status, 101);
+  EXPECT_EQ(attempt("https://app.foxglove.dev").status, 101);
+  const auto foreign = attempt("http://evil.example");
+  EXPECT_EQ(foreign.status, 403);
+  EXPECT_NE(foreign.body.find("evil.example"), std::string::npos) << foreign.body;
+  EXPECT_EQ(Stop(*monitor, 10s), 0);
+}
+
 }  // namespace
 }  // namespace handpick::system_testing

@@ -9,4 +9,4 @@ handpick_test(web_server_test LABEL unit TIMEOUT 120
 
 handpick_test(web_access_test LABEL unit SANITIZE
   SOURCES access_policy_test.cc
-  DEPS handpick_web)
+  DEPS handpick_web_access)
