@@ -2,8 +2,8 @@
 # How long `deploy/run-demo.sh` takes to move the arm: seconds from its start to the first
 # joint state stamped after that start with a joint moving faster than 0.01 rad/s (the move to
 # picking-ready), and to the first one that applied a target of the station's (the arm follows
-# the hand), watched by handpick-monitor. For an
-# already built tree (the demo's rebuild check included); the figure is in the README's CI table.
+# the hand), watched by handpick-monitor. For an already built tree (the demo's rebuild check
+# included); the figures are in the README's CI table.
 #
 #   deploy/ci/first-motion.sh
 set -euo pipefail
