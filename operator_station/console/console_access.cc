@@ -37,7 +37,11 @@ void WriteUrlFile(const std::filesystem::path& url_file, const std::string& url)
   std::ofstream out(url_file, std::ios::trunc);
   umask(old_mask);
   out << url << "\n";
-  if (!out) {
+  out.close();
+  // A file left by an earlier start keeps its mode through the truncation: set it again.
+  std::filesystem::permissions(
+      url_file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write, error);
+  if (!out || error) {
     throw std::runtime_error("cannot write " + url_file.string() +
                              " (check the state folder's permissions)");
   }
