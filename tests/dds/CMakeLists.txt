@@ -26,6 +26,6 @@ add_dependencies(dds_two_process_test handpick_dds_test_peer)
 
 # Latency floor: the default suite skips it (label bench); the smoke run is one short second.
 handpick_benchmark(handpick_dds_latency_floor
-  SOURCES latency_floor.cc child_process.cc
-  DEPS handpick_dds nlohmann_json::nlohmann_json
+  SOURCES latency_floor.cc
+  DEPS handpick_dds_test_support nlohmann_json::nlohmann_json
   SMOKE_ARGS --seconds 1 --domain 231 --dds-profile ${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml)
