@@ -29,13 +29,6 @@ std::string_view HostName(std::string_view host) {
   return colon == std::string_view::npos ? host : host.substr(0, colon);
 }
 
-bool IsIpLiteral(std::string_view name) {
-  const std::string text(name);
-  std::array<unsigned char, 16> bytes{};
-  return inet_pton(AF_INET, text.c_str(), bytes.data()) == 1 ||
-         inet_pton(AF_INET6, text.c_str(), bytes.data()) == 1;
-}
-
 // A DNS name can be pointed at this machine by anyone (DNS rebinding); an IP literal cannot be
 // given a foreign origin, and the names in the policy are the operator's own.
 bool IsOwnHost(const AccessPolicy& policy, std::string_view host) {
@@ -129,6 +122,13 @@ std::string NewAccessToken() {
     token += kHex[byte & 0xf];
   }
   return token;
+}
+
+bool IsIpLiteral(std::string_view name) {
+  const std::string text(name);
+  std::array<unsigned char, 16> bytes{};
+  return inet_pton(AF_INET, text.c_str(), bytes.data()) == 1 ||
+         inet_pton(AF_INET6, text.c_str(), bytes.data()) == 1;
 }
 
 bool IsLoopbackAddress(std::string_view address) {

@@ -57,6 +57,9 @@ std::string_view QueryValue(std::string_view query, std::string_view key);
 // std::runtime_error if it cannot be read.
 std::string NewAccessToken();
 
+// True for an IPv4 or IPv6 address written as such ("10.0.0.2", "::1"), not a name.
+bool IsIpLiteral(std::string_view name);
+
 // True for 127.0.0.0/8, ::1 and "localhost": an address only this machine can reach.
 bool IsLoopbackAddress(std::string_view address);
 

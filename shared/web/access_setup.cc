@@ -40,13 +40,18 @@ void AddUnique(std::vector<std::string>& list, const std::string& item) {
   }
 }
 
+// This machine's host name, with and without .local (mDNS), as a browser on the LAN may use it.
+void AddThisHost(std::vector<std::string>& names) {
+  const std::string host = ThisHostName();
+  AddUnique(names, host);
+  if (!host.empty()) AddUnique(names, host + ".local");
+}
+
 // The names a self-signed certificate is made for: this machine by every name a browser on the
 // LAN may use.
 std::vector<std::string> CertificateNames(const AccessSettings& settings) {
   std::vector<std::string> names{"localhost", "127.0.0.1"};
-  const std::string host = ThisHostName();
-  AddUnique(names, host);
-  if (!host.empty()) AddUnique(names, host + ".local");
+  AddThisHost(names);
   for (const std::string& name : settings.host_names) AddUnique(names, name);
   for (const std::string& address : Ipv4Addresses()) AddUnique(names, address);
   if (settings.bind_address != "0.0.0.0") AddUnique(names, settings.bind_address);
@@ -73,9 +78,7 @@ PreparedAccess PrepareAccess(const AccessSettings& settings) {
   access.policy.allow_missing_origin = settings.allow_missing_origin;
   access.policy.extra_origins = settings.extra_origins;
   access.policy.host_names = settings.host_names;
-  const std::string host = ThisHostName();
-  AddUnique(access.policy.host_names, host);
-  if (!host.empty()) AddUnique(access.policy.host_names, host + ".local");
+  AddThisHost(access.policy.host_names);
   if (beyond_loopback || settings.token_on_loopback) access.policy.token = NewAccessToken();
   access.tls = TlsFor(settings, beyond_loopback);
   if (access.tls) {

@@ -1,6 +1,5 @@
 #include "shared/web/tls_identity.h"
 
-#include <arpa/inet.h>
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/rand.h>
@@ -13,6 +12,8 @@
 #include <memory>
 #include <stdexcept>
 #include <system_error>
+
+#include "shared/web/access_policy.h"
 
 namespace handpick::web {
 namespace {
@@ -30,12 +31,6 @@ using Certificate = std::unique_ptr<X509, decltype(&X509_free)>;
   throw std::runtime_error(what +
                            " (check the folder's permissions, or name a certificate and "
                            "key of your own in the configuration)");
-}
-
-bool IsIpLiteral(const std::string& name) {
-  std::array<unsigned char, 16> bytes{};
-  return inet_pton(AF_INET, name.c_str(), bytes.data()) == 1 ||
-         inet_pton(AF_INET6, name.c_str(), bytes.data()) == 1;
 }
 
 std::string SubjectAltNames(const std::vector<std::string>& names) {
