@@ -10,6 +10,9 @@
 # HANDPICK_SANITIZE_JOB=0 skip those two jobs; HANDPICK_BENCHMARKS=1 also builds the benchmarks
 # (CI does not run them, so it does not build them).
 # Both builds go through ccache (deploy/ccache-env.sh); CCACHE_DISABLE=1 measures a cold run.
+# The sanitizer build starts right after the install at idle priority (SCHED_IDLE): it runs on
+# what the GCC build, the tests and the packaging leave of the CPU (most of it while the tests
+# wait on processes and timers) and yields at once to them, so it adds no load to timed tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -29,11 +32,21 @@ part_done install
 
 source deploy/ccache-env.sh
 ccache --zero-stats >/dev/null
+sanitize_job=${HANDPICK_SANITIZE_JOB:-1}
+if [[ ${sanitize_job} == 1 ]]; then
+  mkdir -p build-asan
+  idle=(chrt --idle 0)
+  "${idle[@]}" true 2>/dev/null || idle=(nice -n 19)
+  # Its own process group, so that an early exit (a failed GCC build) stops all of it.
+  setsid --wait "${idle[@]}" bash deploy/ci/sanitize.sh build >build-asan/sanitize-build.log 2>&1 &
+  sanitize_build=$!
+  trap 'kill -- "-${sanitize_build}" 2>/dev/null || true' EXIT
+fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDPICK_BUILD_TESTS=ON \
   -DHANDPICK_BUILD_BENCHMARKS="$([[ ${HANDPICK_BENCHMARKS:-0} == 1 ]] && echo ON || echo OFF)" \
   "${handpick_ccache_flags[@]}" >/dev/null
 cmake --build build -j"$jobs"
-part_done "GCC build" "$(cache_summary)"
+part_done "GCC build" "$(cache_summary) so far, both builds"
 
 status=0
 bash deploy/ci/test-summary.sh --reset build
@@ -45,9 +58,18 @@ if [[ ${HANDPICK_PACKAGE_JOB:-1} == 1 ]]; then
   bash deploy/ci/package.sh build || status=1
   part_done packages
 fi
-if [[ ${HANDPICK_SANITIZE_JOB:-1} == 1 ]]; then
-  HANDPICK_FUZZ_SECONDS=${HANDPICK_FUZZ_SECONDS:-15} bash deploy/ci/sanitize.sh || status=1
-  part_done "sanitizer job" "$(cache_summary), both builds"
+if [[ ${sanitize_job} == 1 ]]; then
+  # The build has been running beside the parts above; this part is only the wait for its rest.
+  if wait "${sanitize_build}"; then
+    grep '^sanitize.sh: build [0-9]' build-asan/sanitize-build.log
+    part_done "sanitizer build (rest)" "$(cache_summary), both builds"
+    HANDPICK_FUZZ_SECONDS=${HANDPICK_FUZZ_SECONDS:-15} bash deploy/ci/sanitize.sh test || status=1
+    part_done "sanitizer tests"
+  else
+    echo "test.sh: the sanitizer build failed; the end of build-asan/sanitize-build.log:" >&2
+    tail -n 80 build-asan/sanitize-build.log >&2
+    status=1
+  fi
 fi
 echo "test.sh: $( ((status == 0)) && echo passed || echo FAILED) in ${SECONDS} s:" \
      "$(IFS=,; echo "${parts[*]}" | sed 's/,/, /g') (load $(cut -d' ' -f1-3 /proc/loadavg))"

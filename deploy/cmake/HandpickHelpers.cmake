@@ -31,9 +31,26 @@ endif()
 # by their path from the repository top (CMake's own unity build writes absolute paths), so
 # they are the same in every clone and ccache hits across clones. A file that cannot share a
 # unit (a clashing system header) sets SKIP_UNITY_BUILD_INCLUSION; a file with definitions of
-# its own (COMPILE_DEFINITIONS) is compiled alone too, as CMake's unity build does.
+# its own (COMPILE_DEFINITIONS or COMPILE_OPTIONS) is compiled alone too, as CMake's unity
+# build does.
 option(HANDPICK_UNITY_BUILD "Compile each library's sources in groups (unity build)" ON)
 set(HANDPICK_UNITY_BATCH 6 CACHE STRING "Sources per unity translation unit")
+
+# handpick_light_command_line_files(SOURCES...): files that include CLI11 compile at -O1 in
+# Release builds. CLI11 2.1 (Debian 12) is header-only and its templates cost ~13 s per file at
+# -O3 against ~8 s at -O1 (measured on robot_server/tools/virtual_bus/main.cc); parsing a
+# command line once needs no optimiser. Benchmarks do not call this: their loops stay -O3.
+function(handpick_light_command_line_files)
+  foreach(source ${ARGN})
+    get_filename_component(path ${source} ABSOLUTE)
+    if(path MATCHES "\\.cc$" AND EXISTS ${path})
+      file(STRINGS ${path} cli_include LIMIT_COUNT 1 REGEX "^#include <CLI/")
+      if(cli_include)
+        set_property(SOURCE ${source} APPEND PROPERTY COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+      endif()
+    endif()
+  endforeach()
+endfunction()
 
 # handpick_unity_sources(OUT_VAR NAME SOURCES...): SOURCES with the project's own .cc files
 # replaced by generated unity files (the originals stay in the target as header-only files).
@@ -44,7 +61,8 @@ function(handpick_unity_sources out_var name)
     get_filename_component(path ${source} ABSOLUTE)
     get_source_file_property(skip ${source} SKIP_UNITY_BUILD_INCLUSION)
     get_source_file_property(own_definitions ${source} COMPILE_DEFINITIONS)
-    if(own_definitions)
+    get_source_file_property(own_options ${source} COMPILE_OPTIONS)
+    if(own_definitions OR own_options)
       set(skip ON)
     endif()
     string(FIND "${path}" "${PROJECT_BINARY_DIR}/" in_build)
@@ -89,6 +107,7 @@ endfunction()
 # unit optimises slower than its parts (measured: shared/web 78 s apart, 105 s as one unit).
 function(handpick_library name)
   cmake_parse_arguments(ARG "NO_UNITY" "" "SOURCES;DEPS" ${ARGN})
+  handpick_light_command_line_files(${ARG_SOURCES})
   if(ARG_NO_UNITY)
     set(sources ${ARG_SOURCES})
   else()
@@ -124,6 +143,7 @@ endfunction()
 # executable installed to bin/ in the package of its folder (handpick_install_component).
 function(handpick_program name)
   cmake_parse_arguments(ARG "" "COMPONENT" "SOURCES;DEPS" ${ARGN})
+  handpick_light_command_line_files(${ARG_SOURCES})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${HANDPICK_WARNINGS})
@@ -171,6 +191,7 @@ function(handpick_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  handpick_light_command_line_files(${ARG_SOURCES})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${HANDPICK_WARNINGS})

@@ -6,6 +6,7 @@ handpick_library(handpick_dds_test_support
 handpick_built_program_paths(handpick_dds_test_support PRIVATE
   HANDPICK_DDS_TEST_PEER handpick_dds_test_peer)
 
+handpick_light_command_line_files(dds_test_peer.cc)
 add_executable(handpick_dds_test_peer dds_test_peer.cc)
 target_include_directories(handpick_dds_test_peer PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick_dds_test_peer PRIVATE ${HANDPICK_WARNINGS})

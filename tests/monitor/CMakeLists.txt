@@ -13,6 +13,7 @@ handpick_test(monitor_unit_test LABEL unit
     wire_enum_names_test.cc
   DEPS handpick_monitor)
 
+handpick_light_command_line_files(monitor_test_publisher.cc)
 add_executable(monitor_test_publisher monitor_test_publisher.cc)
 target_include_directories(monitor_test_publisher PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(monitor_test_publisher PRIVATE ${HANDPICK_WARNINGS})

@@ -8,6 +8,7 @@ pkg_check_modules(NETFILTER_QUEUE REQUIRED IMPORTED_TARGET libnetfilter_queue)
 handpick_library(handpick_held_packet_queue SOURCES held_packet_queue.cc)
 
 # The project's own netem delay stand-in; a test tool, not installed.
+handpick_light_command_line_files(nfqueue_delay.cc)
 add_executable(handpick-netem-delay nfqueue_delay.cc)
 target_include_directories(handpick-netem-delay PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick-netem-delay PRIVATE ${HANDPICK_WARNINGS})

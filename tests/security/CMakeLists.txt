@@ -7,6 +7,7 @@ handpick_library(handpick_security_test_support
 handpick_built_program_paths(handpick_security_test_support PRIVATE
   HANDPICK_SECURITY_INTRUDER_PROGRAM security_intruder)
 
+handpick_light_command_line_files(security_intruder.cc)
 add_executable(security_intruder security_intruder.cc)
 target_include_directories(security_intruder PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(security_intruder PRIVATE ${HANDPICK_WARNINGS})

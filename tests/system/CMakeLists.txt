@@ -14,6 +14,7 @@ handpick_built_program_paths(handpick_system_test_support PRIVATE
   HANDPICK_VIRTUAL_BUS_PROGRAM handpick-virtual-bus
   HANDPICK_TARGET_INJECTOR_PROGRAM system_target_injector)
 
+handpick_light_command_line_files(target_injector_main.cc)
 add_executable(system_target_injector target_injector_main.cc)
 target_include_directories(system_target_injector PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(system_target_injector PRIVATE ${HANDPICK_WARNINGS})
