@@ -25,6 +25,7 @@ test_packages=(
   iproute2 openssl procps
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump
+  faketime  # libfaketime: each program its own wall clock (tests/network/two_clocks_test.cc)
   chromium dpkg-dev file systemd
 )
 case "${1:-}" in

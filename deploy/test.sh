@@ -37,10 +37,17 @@ if [[ ${sanitize_job} == 1 ]]; then
   mkdir -p build-asan
   idle=(chrt --idle 0)
   "${idle[@]}" true 2>/dev/null || idle=(nice -n 19)
-  # Its own process group, so that an early exit (a failed GCC build) stops all of it.
-  setsid --wait "${idle[@]}" bash deploy/ci/sanitize.sh build >build-asan/sanitize-build.log 2>&1 &
+  # Same session on purpose: a new one (setsid) is a new scheduler autogroup, which gets an
+  # equal share of the CPU whatever its priority (measured: the GCC build took 19 instead of
+  # 13 minutes). An early exit (a failed GCC build) stops the whole tree.
+  "${idle[@]}" bash deploy/ci/sanitize.sh build >build-asan/sanitize-build.log 2>&1 &
   sanitize_build=$!
-  trap 'kill -- "-${sanitize_build}" 2>/dev/null || true' EXIT
+  stop_tree() {
+    local child
+    for child in $(pgrep -P "$1"); do stop_tree "${child}"; done
+    kill "$1" 2>/dev/null || true
+  }
+  trap 'stop_tree "${sanitize_build}"' EXIT
 fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDPICK_BUILD_TESTS=ON \
   -DHANDPICK_BUILD_BENCHMARKS="$([[ ${HANDPICK_BENCHMARKS:-0} == 1 ]] && echo ON || echo OFF)" \

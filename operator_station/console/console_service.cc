@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 
 #include "operator_station/console/console_page.h"
 #include "operator_station/monitor/sample_json.h"
@@ -191,7 +192,8 @@ web::HttpResponse ConsoleService::ServeState() {
   web::HttpResponse response;
   response.content_type = "application/json";
   std::lock_guard lock(state_mutex_);
-  response.body = monitor::ToJsonLine(state_.Snapshot(now_us, now_us));
+  // No plot points: their times are the robot's clock, which may be hours off this one's.
+  response.body = monitor::ToJsonLine(state_.Snapshot(now_us, INT64_MAX));
   return response;
 }
 

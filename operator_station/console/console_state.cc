@@ -57,12 +57,12 @@ void ConsoleState::OnJointState(const handpick_JointState& sample, std::int64_t 
   joints_received_us_ = now_us;
   if (history_.Add(sample)) newest_plot_us_ = sample.time_us;
   // One latency sample per target that reached the bus (as the station's own summary counts).
+  // The robot measures it across the two machines' clocks (-1: not yet measurable).
   if (sample.applied_target_seq != 0 && sample.applied_target_seq != last_latency_seq_ &&
-      sample.applied_target_capture_time_us > 0) {
+      sample.applied_target_latency_us >= 0) {
     last_latency_seq_ = sample.applied_target_seq;
-    last_latency_ms_ =
-        static_cast<double>(sample.goal_write_time_us - sample.applied_target_capture_time_us) /
-        1000.0;
+    last_latency_ms_ = static_cast<double>(sample.applied_target_latency_us) / 1000.0;
+    last_latency_uncertainty_ms_ = static_cast<double>(sample.latency_uncertainty_us) / 1000.0;
     recent_latency_ms_.Add(last_latency_ms_);
   }
 }
@@ -243,6 +243,8 @@ json ConsoleState::Snapshot(std::int64_t now_us, std::int64_t plot_since_us) con
           {"joints", JointsJson()},
           {"latency_ms",
            {{"last", last_latency_ms_},
+            {"uncertainty", last_latency_uncertainty_ms_},
+            {"method", "one-way, offset-corrected"},
             {"p50", latency.p50},
             {"p99", latency.p99},
             {"count", latency.count}}},

@@ -65,6 +65,7 @@ class ConsoleState {
   std::int64_t newest_plot_us_ = 0;
   std::uint64_t last_latency_seq_ = 0;
   double last_latency_ms_ = 0;
+  double last_latency_uncertainty_ms_ = 0;  // ± of last_latency_ms_
   stats::RecentSamples recent_latency_ms_{256};
 
   std::deque<handpick_OperatorCommand> commands_;

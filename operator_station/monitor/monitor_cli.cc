@@ -99,8 +99,10 @@ CLI::App* AddStatsCommand(CLI::App& app, MonitorFlags& flags) {
       ->capture_default_str();
   stats->add_flag("--json", flags.stats.json, "Print the report as one JSON object");
   AddMonitorDdsFlags(*stats, flags.dds);
-  stats->footer(std::string("Latency = goal_write_time_us - applied_target_capture_time_us of "
-                            "each newly applied target (wall clocks: synchronise them). ") +
+  stats->footer(std::string("Latency = applied_target_latency_us of each newly applied target: "
+                            "hand frame on the station -> goals on the servo bus, measured by "
+                            "the robot across the two clocks (one-way, offset-corrected; the "
+                            "wall clocks need not agree). ") +
                 kCommonFooter);
   return stats;
 }

@@ -56,7 +56,11 @@ json ToJson(const handpick_TargetPose& s) {
           {"wrist_twist_rad", s.wrist_twist_rad},
           {"hand_present", s.hand_present},
           {"clamped", s.clamped},
-          {"hand_frame_id", s.hand_frame_id}};
+          {"hand_frame_id", s.hand_frame_id},
+          {"capture_mono_us", s.capture_mono_us},
+          {"send_mono_us", s.send_mono_us},
+          {"echo_robot_mono_us", s.echo_robot_mono_us},
+          {"echo_receive_mono_us", s.echo_receive_mono_us}};
 }
 
 json ToJson(const handpick_GestureEvent& s) {
@@ -106,7 +110,14 @@ json ToJson(const handpick_JointState& s) {
           {"cutter_on", s.cutter_on},
           {"applied_target_seq", s.applied_target_seq},
           {"applied_target_capture_time_us", s.applied_target_capture_time_us},
-          {"goal_write_time_us", s.goal_write_time_us}};
+          {"goal_write_time_us", s.goal_write_time_us},
+          {"mono_us", s.mono_us},
+          {"echo_station_mono_us", s.echo_station_mono_us},
+          {"echo_receive_mono_us", s.echo_receive_mono_us},
+          {"applied_target_capture_mono_us", s.applied_target_capture_mono_us},
+          {"goal_write_mono_us", s.goal_write_mono_us},
+          {"applied_target_latency_us", s.applied_target_latency_us},
+          {"latency_uncertainty_us", s.latency_uncertainty_us}};
 }
 
 json ToJson(const handpick_RobotStatus& s) {
@@ -122,6 +133,7 @@ json ToJson(const handpick_RobotStatus& s) {
           {"fruit_count", s.fruit_count},
           {"picks_aborted", s.picks_aborted},
           {"targets_rejected", s.targets_rejected},
+          {"targets_late", s.targets_late},
           {"last_pick_duration_us", s.last_pick_duration_us},
           {"last_pick_time_us", s.last_pick_time_us},
           {"operator_link", Name(LinkStateName(s.operator_link))},
@@ -143,7 +155,8 @@ json ToJson(const handpick_HarvestEvent& s) {
           {"outcome", Name(HarvestOutcomeName(s.outcome))},
           {"duration_us", s.duration_us},
           {"time_us", s.time_us},
-          {"reason", Text(s.reason)}};
+          {"reason", Text(s.reason)},
+          {"session_id", s.session_id}};
 }
 
 json ToJson(const handpick_Fault& s) {
@@ -155,7 +168,8 @@ json ToJson(const handpick_Fault& s) {
           {"active", s.active},
           {"joint_index", s.joint_index},
           {"text", Text(s.text)},
-          {"time_us", s.time_us}};
+          {"time_us", s.time_us},
+          {"session_id", s.session_id}};
 }
 
 std::string ToJsonLine(const json& value) {

@@ -17,12 +17,14 @@ StatsCollector::RobotSeries& StatsCollector::SeriesOf(std::string_view robot_id)
 }
 
 void StatsCollector::Add(const handpick_TargetPose& target) {
-  SeriesOf(dds::TextOf(target.robot_id)).targets.Add(target.send_time_us);
+  // The sender's monotonic clock: a wall-clock step on the station must not fake a rate.
+  SeriesOf(dds::TextOf(target.robot_id))
+      .targets.Add(target.send_mono_us != 0 ? target.send_mono_us : target.send_time_us);
 }
 
 void StatsCollector::Add(const handpick_JointState& state) {
   RobotSeries& series = SeriesOf(dds::TextOf(state.robot_id));
-  series.joint_states.Add(state.time_us);
+  series.joint_states.Add(state.mono_us != 0 ? state.mono_us : state.time_us);
   if (const auto latency_ms = series.latency_tracker.Observe(state)) {
     series.latency_ms.Add(*latency_ms);
   }

@@ -13,13 +13,14 @@ namespace handpick::monitor {
 
 struct RobotStatsReport {
   std::string robot_id;
-  // Per newly applied target: JointState.goal_write_time_us - applied_target_capture_time_us.
+  // Per newly applied target: JointState.applied_target_latency_us, measured by the robot
+  // across the two clocks (one-way, offset-corrected).
   stats::Summary latency_ms;
   std::uint64_t latency_dropped = 0;  // samples beyond the series capacity (counted only)
   std::uint64_t targets = 0;          // TargetPose samples
-  double target_rate_hz = 0;          // from the senders' send_time_us (RateMeter)
+  double target_rate_hz = 0;          // from the senders' send_mono_us (RateMeter)
   std::uint64_t joint_states = 0;
-  double joint_state_rate_hz = 0;     // from JointState.time_us
+  double joint_state_rate_hz = 0;     // from JointState.mono_us (the robot's own clock)
   std::uint64_t picks_completed = 0;  // HarvestEvent COMPLETED of a whole pick (PHASE_IDLE)
   std::uint64_t picks_aborted = 0;    // OUTCOME_ABORTED
   std::uint64_t picks_timed_out = 0;  // OUTCOME_TIMEOUT

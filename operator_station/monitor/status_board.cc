@@ -61,17 +61,17 @@ std::string StatusFields(const handpick_RobotStatus& status) {
       fmt::format("{:.0f}%", status.speed_fraction * 100.0), LastFaultText(status.last_fault));
 }
 
-std::string StatusLine(const handpick_RobotStatus& status, std::int64_t now_wall_us) {
-  const std::int64_t age_us = std::max<std::int64_t>(0, now_wall_us - status.time_us);
-  return fmt::format("{} {:.1f}s", StatusFields(status), static_cast<double>(age_us) / 1e6);
+std::string StatusLine(const handpick_RobotStatus& status, std::int64_t age_us) {
+  return fmt::format("{} {:.1f}s", StatusFields(status),
+                     static_cast<double>(std::max<std::int64_t>(0, age_us)) / 1e6);
 }
 
-bool RobotStatusBoard::Update(const handpick_RobotStatus& status) {
+bool RobotStatusBoard::Update(const handpick_RobotStatus& status, std::int64_t received_us) {
   const std::string id(dds::TextOf(status.robot_id));
   const auto found = robots_.find(id);
   const bool changed =
-      found == robots_.end() || StatusFields(found->second) != StatusFields(status);
-  robots_.insert_or_assign(id, status);
+      found == robots_.end() || StatusFields(found->second.status) != StatusFields(status);
+  robots_.insert_or_assign(id, Entry{status, received_us});
   return changed;
 }
 
@@ -85,14 +85,17 @@ std::vector<std::string> RobotStatusBoard::RobotIds() const {
   return ids;
 }
 
-std::string RobotStatusBoard::LineOf(std::string_view robot_id, std::int64_t now_wall_us) const {
+std::string RobotStatusBoard::LineOf(std::string_view robot_id, std::int64_t now_us) const {
   const auto found = robots_.find(robot_id);
-  return found == robots_.end() ? std::string() : StatusLine(found->second, now_wall_us);
+  if (found == robots_.end()) return std::string();
+  return StatusLine(found->second.status, now_us - found->second.received_us);
 }
 
-std::string RobotStatusBoard::Render(std::int64_t now_wall_us) const {
+std::string RobotStatusBoard::Render(std::int64_t now_us) const {
   std::string text = StatusHeader() + "\n";
-  for (const auto& [id, status] : robots_) text += StatusLine(status, now_wall_us) + "\n";
+  for (const auto& [id, entry] : robots_) {
+    text += StatusLine(entry.status, now_us - entry.received_us) + "\n";
+  }
   return text;
 }
 

@@ -18,18 +18,19 @@ std::string StatusHeader();
 // One robot's line without the age column; equal lines mean nothing shown has changed.
 std::string StatusFields(const handpick_RobotStatus& status);
 
-// StatusFields() plus the age of the status: `now_wall_us` minus its time_us (sender's wall
-// clock, so it assumes synchronised clocks; a status from the future shows age 0).
-std::string StatusLine(const handpick_RobotStatus& status, std::int64_t now_wall_us);
+// StatusFields() plus the age of the status (`age_us`, shown in seconds; a negative age as 0).
+std::string StatusLine(const handpick_RobotStatus& status, std::int64_t age_us);
 
 // An IDL enum name for a narrow column: "MODE_PICKING_READY" -> "picking_ready".
 std::string DisplayName(std::string_view enum_name);
 
 class RobotStatusBoard {
  public:
-  // Keeps `status` as its robot's newest; true when that robot's StatusFields() changed
-  // (a new robot counts as a change; seq and time_us alone do not).
-  bool Update(const handpick_RobotStatus& status);
+  // Keeps `status`, taken at `received_us` on this machine's monotonic clock, as its robot's
+  // newest; true when that robot's StatusFields() changed (a new robot counts as a change; seq
+  // and time_us alone do not). Ages count from `received_us`: the robot's wall clock may be
+  // hours off this machine's.
+  bool Update(const handpick_RobotStatus& status, std::int64_t received_us);
 
   bool empty() const { return robots_.empty(); }
   std::size_t size() const { return robots_.size(); }
@@ -37,12 +38,16 @@ class RobotStatusBoard {
   // Robot ids in sorted order.
   std::vector<std::string> RobotIds() const;
   // StatusLine() of `robot_id`; "" when unknown.
-  std::string LineOf(std::string_view robot_id, std::int64_t now_wall_us) const;
+  std::string LineOf(std::string_view robot_id, std::int64_t now_us) const;
   // StatusHeader() and one line per robot (sorted by id), each ending in a newline.
-  std::string Render(std::int64_t now_wall_us) const;
+  std::string Render(std::int64_t now_us) const;
 
  private:
-  std::map<std::string, handpick_RobotStatus, std::less<>> robots_;
+  struct Entry {
+    handpick_RobotStatus status;
+    std::int64_t received_us = 0;
+  };
+  std::map<std::string, Entry, std::less<>> robots_;
 };
 
 }  // namespace handpick::monitor

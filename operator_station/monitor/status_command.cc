@@ -9,10 +9,10 @@
 #include "operator_station/monitor/status_board.h"
 #include "operator_station/monitor/stop_signal.h"
 #include "shared/app/program.h"
+#include "shared/dds/link_clock.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wait_set.h"
-#include "shared/dds/wall_clock.h"
 #include "shared/logging/logging.h"
 
 namespace handpick::monitor {
@@ -50,8 +50,9 @@ class StatusFeed {
           "{}", woke.ok() ? taken.status().ToString() : woke.status().ToString());
       return false;
     }
+    const std::int64_t received_us = dds::MonotonicMicros();
     for (const handpick_RobotStatus& status : taken->samples) {
-      if (board_.Update(status)) on_change(std::string(dds::TextOf(status.robot_id)));
+      if (board_.Update(status, received_us)) on_change(std::string(dds::TextOf(status.robot_id)));
     }
     return true;
   }
@@ -109,7 +110,7 @@ int RunOnce(StatusFeed& feed, const StatusOptions& options, std::uint32_t domain
   const bool seen =
       options.robot_id.empty() ? !feed.board().empty() : feed.board().Has(options.robot_id);
   if (!seen) return ReportNothingSeen(feed, options, domain);
-  out << feed.board().Render(dds::WallClockMicros()) << std::flush;
+  out << feed.board().Render(dds::MonotonicMicros()) << std::flush;
   return app::kExitOk;
 }
 
@@ -124,7 +125,7 @@ int RunRedraw(StatusFeed& feed, std::uint32_t domain, std::ostream& out) {
     if (feed.board().empty())
       out << fmt::format("waiting for robots on domain {} ...\n", domain);
     else
-      out << feed.board().Render(dds::WallClockMicros());
+      out << feed.board().Render(dds::MonotonicMicros());
     out << "\nCtrl-C to quit\n" << std::flush;
   }
   return app::kExitOk;
@@ -137,7 +138,7 @@ int RunLines(StatusFeed& feed, std::ostream& out) {
     const bool ok = feed.Poll(kStatusWaitSlice, [&](const std::string& robot_id) {
       if (!header_printed) out << StatusHeader() << "\n";
       header_printed = true;
-      out << feed.board().LineOf(robot_id, dds::WallClockMicros()) << "\n" << std::flush;
+      out << feed.board().LineOf(robot_id, dds::MonotonicMicros()) << "\n" << std::flush;
     });
     if (!ok) return app::kExitFailure;
   }

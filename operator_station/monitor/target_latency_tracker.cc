@@ -8,11 +8,8 @@ std::optional<double> TargetLatencyTracker::Observe(const handpick_JointState& s
   const bool same_target = last_seq_ == seq;
   last_seq_ = seq;
   if (first_observed || same_target || seq == 0) return std::nullopt;
-  if (state.applied_target_capture_time_us <= 0 || state.goal_write_time_us <= 0) {
-    return std::nullopt;
-  }
-  return static_cast<double>(state.goal_write_time_us - state.applied_target_capture_time_us) /
-         1000.0;
+  if (state.applied_target_latency_us < 0) return std::nullopt;
+  return static_cast<double>(state.applied_target_latency_us) / 1000.0;
 }
 
 }  // namespace handpick::monitor

@@ -4,6 +4,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "operator_station/sources/hand_source_factory.h"
 #include "operator_station/sources/scripted_operator.h"
 #include "shared/app/program.h"
+#include "shared/dds/session_history.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
@@ -27,6 +29,8 @@ namespace {
 using sources::SteadyNowUs;
 
 constexpr std::int64_t kSecondUs = 1'000'000;
+enum RobotWake : dds::WaitToken { kWakeStatus = 1, kWakeJoints, kWakeHarvest, kWakeFault };
+
 // How long the robot must be idle after the source ended before the session counts as done.
 constexpr std::int64_t kDoneQuietUs = 2 * kSecondUs;
 
@@ -43,13 +47,16 @@ std::string SessionSummary::ToJson() const {
        {{"p50", latency_ms.p50},
         {"p99", latency_ms.p99},
         {"max", latency_ms.max},
-        {"samples", latency_ms.count}}},
+        {"samples", latency_ms.count},
+        {"method", latency_method}}},
+      {"link_round_trip_ms", link_round_trip_ms},
       {"faults", faults},
       {"frames", frames},
       {"hand_frames", hand_frames},
       {"harvest_gestures", harvest_gestures},
       {"duration_s", duration_s},
       {"robot_seen", robot_seen},
+      {"session_id", session_id},
   };
   return j.dump();
 }
@@ -61,10 +68,10 @@ std::string SessionSummary::ToText() const {
       "session summary: %u of %u fruits picked (%u aborted) in %.1f s\n"
       "  time per fruit %.2f s, automatic pick %.2f s on average\n"
       "  latency hand frame -> servo goal: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
-      "(%zu samples)\n"
+      "(%zu samples, %s)\n"
       "  faults %llu, harvest gestures %llu, frames %llu (%llu with a hand)",
       fruits_picked, fruits_total, picks_aborted, duration_s, time_per_fruit_s, mean_pick_s,
-      latency_ms.p50, latency_ms.p99, latency_ms.max, latency_ms.count,
+      latency_ms.p50, latency_ms.p99, latency_ms.max, latency_ms.count, latency_method.c_str(),
       static_cast<unsigned long long>(faults), static_cast<unsigned long long>(harvest_gestures),
       static_cast<unsigned long long>(frames), static_cast<unsigned long long>(hand_frames));
   return text;
@@ -83,9 +90,14 @@ StationNode::StationNode(StationOptions options)
                     {.robot_id = options_.config.robot_id(), .max_samples_per_take = 64}),
       harvest_reader_(participant_, {.robot_id = options_.config.robot_id()}),
       fault_reader_(participant_, {.robot_id = options_.config.robot_id()}),
+      robot_waitset_(participant_),
       source_(sources::MakeHandSource(options_.config.hand())),
       pipeline_(options_.config.hand()) {
-  session_id_ = static_cast<std::uint64_t>(dds::WallClockMicros());
+  session_id_ = dds::NewSessionId();
+  robot_waitset_.AttachData(status_reader_.handle(), kWakeStatus);
+  robot_waitset_.AttachData(joint_reader_.handle(), kWakeJoints);
+  robot_waitset_.AttachData(harvest_reader_.handle(), kWakeHarvest);
+  robot_waitset_.AttachData(fault_reader_.handle(), kWakeFault);
   if (const auto* scripted = dynamic_cast<const sources::ScriptedOperator*>(source_.get())) {
     fruits_total_ = static_cast<std::uint32_t>(scripted->fruits_mm().size());
   }
@@ -121,7 +133,7 @@ void StationNode::HandLoop() {
     }
     if (status == sources::SourceStatus::kFrame) {
       last_source_time_us_ = frame.timestamp_us;
-      PublishFrame(frame, dds::WallClockMicros());
+      PublishFrame(frame, SteadyNowUs());
     } else if (status == sources::SourceStatus::kEnd || status == sources::SourceStatus::kError) {
       if (status == sources::SourceStatus::kError) log->error("hand source: {}", health.last_error);
       source_ended_ = true;
@@ -130,7 +142,19 @@ void StationNode::HandLoop() {
   PublishHeartbeat();  // the hand is gone: tell the robot rather than leave it to the deadline
 }
 
-void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t capture_wall_us) {
+void StationNode::StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose) {
+  pose->capture_mono_us = capture_mono_us;
+  {
+    std::lock_guard lock(shared_mutex_);
+    pose->echo_robot_mono_us = echo_robot_mono_us_;
+    pose->echo_receive_mono_us = echo_receive_mono_us_;
+  }
+  pose->send_time_us = dds::WallClockMicros();
+  pose->send_mono_us = SteadyNowUs();
+}
+
+void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t capture_mono_us) {
+  const std::int64_t capture_wall_us = dds::WallClockMicros();
   pipeline_.Process(frame, &output_);
   handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
   pose.session_id = session_id_;
@@ -144,7 +168,7 @@ void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t captur
     pose.position_m = {p.x(), p.y(), p.z()};
     pose.clamped = output_.target->clamped.any();
   }
-  pose.send_time_us = dds::WallClockMicros();
+  StampTarget(capture_mono_us, &pose);
   NoteWrite(target_writer_.Write(pose));
   for (const hand::GestureEvent& event : output_.events) {
     if (event.type == hand::GestureType::kHarvestTrigger) {
@@ -195,8 +219,9 @@ void StationNode::PublishHeartbeat() {
   pose.session_id = session_id_;
   pose.seq = ++target_seq_;
   pose.source_time_us = last_source_time_us_;  // the source's clock, so it is never "stale"
-  pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
+  pose.capture_time_us = dds::WallClockMicros();
   pose.hand_present = false;
+  StampTarget(SteadyNowUs(), &pose);
   NoteWrite(target_writer_.Write(pose));
 }
 
@@ -237,31 +262,56 @@ void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
   }
 }
 
+void StationNode::WaitForRobot(std::chrono::milliseconds timeout) {
+  (void)robot_waitset_.Wait(timeout);  // an error or a timeout: take what is there anyway
+  PollRobot();
+}
+
+void StationNode::TakeJointStates() {
+  const auto taken = joint_reader_.Take();
+  if (!taken.ok()) return;
+  const std::int64_t now = SteadyNowUs();
+  for (const handpick_JointState& state : taken->samples) {
+    joint_state_ = state;
+    joint_state_seen_ = true;
+    robot_clock_.AddExchange(state.echo_station_mono_us, state.echo_receive_mono_us, state.mono_us,
+                             now);
+    // One latency sample per target that reached the bus, measured by the robot across the
+    // two clocks (a difference of one machine's wall clock and the other's would be off by
+    // their offset).
+    if (state.applied_target_seq != 0 && state.applied_target_seq != last_latency_seq_ &&
+        state.applied_target_latency_us >= 0) {
+      last_latency_seq_ = state.applied_target_seq;
+      const double latency_ms = static_cast<double>(state.applied_target_latency_us) / 1000.0;
+      latency_ms_.Add(latency_ms);
+      recent_latency_ms_.Add(latency_ms);
+      latency_uncertainty_us_ = state.latency_uncertainty_us;
+    }
+  }
+  if (!taken->samples.empty() && joint_state_.mono_us != 0) {
+    std::lock_guard lock(shared_mutex_);
+    echo_robot_mono_us_ = joint_state_.mono_us;
+    echo_receive_mono_us_ = now;
+  }
+}
+
+std::string StationNode::LatencyMethod() const {
+  if (latency_uncertainty_us_ < 0) return "not measured: no clock exchange with the robot yet";
+  char text[96];
+  std::snprintf(text, sizeof text, "one-way, offset-corrected ±%.2f ms",
+                static_cast<double>(latency_uncertainty_us_) / 1000.0);
+  return text;
+}
+
 void StationNode::PollRobot() {
   if (const auto taken = status_reader_.Take(); taken.ok() && taken->latest()) {
     robot_status_ = *taken->latest();
     robot_seen_ = true;
   }
-  if (const auto taken = joint_reader_.Take(); taken.ok()) {
-    for (const handpick_JointState& state : taken->samples) {
-      joint_state_ = state;
-      joint_state_seen_ = true;
-      // One latency sample per target that reached the bus, measured on this machine's clock.
-      if (state.applied_target_seq != 0 && state.applied_target_seq != last_latency_seq_ &&
-          state.applied_target_capture_time_us > 0) {
-        last_latency_seq_ = state.applied_target_seq;
-        // In double: a hostile or garbled sample must not overflow a 64-bit subtraction.
-        const double latency_ms = (static_cast<double>(state.goal_write_time_us) -
-                                   static_cast<double>(state.applied_target_capture_time_us)) /
-                                  1000.0;
-        latency_ms_.Add(latency_ms);
-        recent_latency_ms_.Add(latency_ms);
-      }
-    }
-  }
+  TakeJointStates();
   if (const auto taken = harvest_reader_.Take(); taken.ok()) {
     for (const handpick_HarvestEvent& event : taken->samples) {
-      if (event.time_us < static_cast<std::int64_t>(session_id_)) continue;  // before this session
+      if (event.session_id != session_id_) continue;  // history of other sessions
       if (event.outcome == handpick_OUTCOME_COMPLETED) {
         ++picks_completed_;
         pick_s_.Add(static_cast<double>(event.duration_us) / 1e6);
@@ -273,7 +323,7 @@ void StationNode::PollRobot() {
   }
   if (const auto taken = fault_reader_.Take(); taken.ok()) {
     for (const handpick_Fault& fault : taken->samples) {
-      if (fault.time_us < static_cast<std::int64_t>(session_id_)) continue;
+      if (fault.session_id != session_id_) continue;
       if (fault.severity >= handpick_SEVERITY_ERROR) ++faults_;
       auto log = logging::Get("station.robot");
       log->log(fault.severity >= handpick_SEVERITY_ERROR ? spdlog::level::err : spdlog::level::warn,
@@ -393,9 +443,8 @@ bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const
   const std::int64_t deadline = SteadyNowUs() + static_cast<std::int64_t>(timeout_s * 1e6);
   while (!stop && SteadyNowUs() < deadline) {
     DrainConsoleCommands();  // an e-stop from the console must not wait for the start-up
-    PollRobot();
+    WaitForRobot(std::chrono::milliseconds(20));
     if ((this->*ready)()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!stop) logging::Get("station")->error("gave up waiting {:.0f} s for {}", timeout_s, what);
   return false;
@@ -456,14 +505,16 @@ void StationNode::ShowStatus(bool final_line) {
       monitor::DisplayName(monitor::HarvestPhaseName(robot_status_.harvest_phase));
   const std::string link =
       monitor::DisplayName(monitor::LinkStateName(robot_status_.operator_link));
-  char line[320];
+  const std::int64_t round_trip_us = std::max<std::int64_t>(robot_clock_.latest_round_trip_us(), 0);
+  char line[360];
   std::snprintf(line, sizeof line,
-                "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s | "
-                "picked %u | latency (last 512) p50 %.2f ms p99 %.2f ms",
+                "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s rtt "
+                "%.1f ms | picked %u | latency (last 512) p50 %.2f ms p99 %.2f ms ±%.2f",
                 source_state.c_str(), hand ? "yes" : "no", target.x(), target.y(), target.z(),
                 mode.c_str(), robot_status_.estop_latched ? " E-STOP" : "", phase.c_str(),
                 robot_status_.tracking_on ? "tracking" : "-", link.c_str(),
-                robot_status_.fruit_count, latency.p50, latency.p99);
+                static_cast<double>(round_trip_us) / 1000.0, robot_status_.fruit_count, latency.p50,
+                latency.p99, static_cast<double>(latency_uncertainty_us_) / 1000.0);
   if (options_.interactive && !final_line) {
     std::fprintf(stderr, "\r%s\033[K", line);
   } else {
@@ -519,7 +570,7 @@ int StationNode::Run(const std::atomic<bool>& stop) {
   const std::int64_t script_start = SteadyNowUs();
   while (!stop) {
     DrainConsoleCommands();
-    PollRobot();
+    WaitForRobot(std::chrono::milliseconds(20));  // a key waits at most this long too
     const std::int64_t now = SteadyNowUs();
     while (next_script_item_ < options_.script.size() &&
            now - script_start >= options_.script[next_script_item_].at_s * 1e6) {
@@ -535,7 +586,7 @@ int StationNode::Run(const std::atomic<bool>& stop) {
       ShowStatus(false);
       next_status = now + status_period;
     }
-    const char key = terminal.ReadKey(20);
+    const char key = terminal.ReadKey(0);
     if (key == 'q') break;
     if (key != 0) HandleKey(key);
   }
@@ -565,8 +616,12 @@ SessionSummary StationNode::Summary() const {
   const double tracked_s = static_cast<double>(SteadyNowUs() - tracking_since_us_) / 1e6;
   s.time_per_fruit_s = picks_completed_ > 0 ? tracked_s / picks_completed_ : 0;
   s.latency_ms = latency_ms_.Summarize();
+  s.latency_method = LatencyMethod();
+  const dds::LinkEstimate link = robot_clock_.Estimate(SteadyNowUs());
+  s.link_round_trip_ms = link.valid ? static_cast<double>(link.round_trip_us) / 1000.0 : -1;
   s.faults = faults_;
   s.robot_seen = robot_seen_;
+  s.session_id = session_id_;
   return s;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -21,8 +22,10 @@
 #include "operator_station/station/console_command_inbox.h"
 #include "operator_station/station/operator_commands.h"
 #include "shared/dds/dds_flags.h"
+#include "shared/dds/link_clock.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/reader.h"
+#include "shared/dds/wait_set.h"
 #include "shared/dds/writer.h"
 #include "shared/hand/hand_pipeline.h"
 #include "shared/stats/sample_stats.h"
@@ -58,9 +61,13 @@ struct SessionSummary {
   double mean_pick_s = 0;       // the automatic pick, gesture to return
   double time_per_fruit_s = 0;  // session time from tracking on, per picked fruit
   stats::Summary latency_ms;    // hand frame captured → goal written to the servo bus
+  // How the robot measured it across the two clocks, e.g. "one-way, offset-corrected ±0.2 ms".
+  std::string latency_method;
+  double link_round_trip_ms = -1;  // the best round trip of the last window; -1 not measured
   std::uint64_t faults = 0;     // faults of severity error or worse
   double duration_s = 0;
   bool robot_seen = false;
+  std::uint64_t session_id = 0;  // this station run's (random) session
 
   std::string ToJson() const;
   std::string ToText() const;
@@ -105,6 +112,13 @@ class StationNode {
   void DrainConsoleCommands();
   void LogConsoleCounters() const;
   void ShowStatus(bool final_line);
+  // Waits up to `timeout` for the robot's samples, then takes them (PollRobot): taking them on
+  // arrival keeps the echo stamps exact.
+  void WaitForRobot(std::chrono::milliseconds timeout);
+  void TakeJointStates();
+  // Fills the monotonic stamps and the echo of a target about to be written.
+  void StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose);
+  std::string LatencyMethod() const;
 
   StationOptions options_;
   dds::Participant participant_;
@@ -116,6 +130,7 @@ class StationNode {
   dds::Reader<handpick_JointState> joint_reader_;
   dds::Reader<handpick_HarvestEvent> harvest_reader_;
   dds::Reader<handpick_Fault> fault_reader_;
+  dds::WaitSet robot_waitset_;  // wakes the main thread when the robot published
 
   std::unique_ptr<sources::HandSourceInterface> source_;
   hand::HandPipeline pipeline_;
@@ -135,6 +150,10 @@ class StationNode {
   // Shared between the hand thread and the main thread.
   mutable std::mutex shared_mutex_;
   std::string source_state_ = "starting";
+  // The newest joint state's robot stamp and when it was taken here: echoed in every target so
+  // the robot can relate this machine's clock to its own (dds::LinkClock).
+  std::int64_t echo_robot_mono_us_ = 0;
+  std::int64_t echo_receive_mono_us_ = 0;
   bool hand_present_ = false;
   Eigen::Vector3d last_target_m_ = Eigen::Vector3d::Zero();
   std::uint64_t harvest_gestures_ = 0;
@@ -146,6 +165,8 @@ class StationNode {
   bool joint_state_seen_ = false;
   std::uint64_t ready_command_seq_ = 0;
   std::uint64_t last_latency_seq_ = 0;
+  std::int64_t latency_uncertainty_us_ = -1;  // of the newest latency sample
+  dds::LinkClock robot_clock_;  // this machine's view of the robot's clock, for the round trip
   stats::SampleStats latency_ms_{1 << 18};       // the whole session, for the summary
   stats::RecentSamples recent_latency_ms_{512};  // the status line
   stats::SampleStats pick_s_{4096};

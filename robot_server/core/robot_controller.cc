@@ -126,13 +126,20 @@ TargetVerdict RobotController::OnTarget(const TargetSample& sample, std::int64_t
   if (verdict == TargetVerdict::kWrongRobot) return verdict;
   if (IsFaultVerdict(verdict)) {
     ++status_.targets_rejected;
+    if (verdict == TargetVerdict::kLate) ++status_.targets_late;
+    // Rate-limited: the first, then one report per 256 refusals.
     if (status_.targets_rejected == 1 || (status_.targets_rejected & 0xFF) == 0) {
+      char age[48] = "";
+      if (verdict == TargetVerdict::kLate) {
+        std::snprintf(age, sizeof age, ", %.0f ms old", static_cast<double>(sample.age_us) / 1e3);
+      }
       events_.Push({EventKind::kFault, FaultCode::kBadTarget, FaultSeverity::kWarning},
-                   "target %llu refused: %.*s (%llu refused so far)",
+                   "target %llu refused: %.*s%s (%llu refused so far, %llu late)",
                    static_cast<unsigned long long>(sample.sequence),
                    static_cast<int>(TargetVerdictName(verdict).size()),
-                   TargetVerdictName(verdict).data(),
-                   static_cast<unsigned long long>(status_.targets_rejected));
+                   TargetVerdictName(verdict).data(), age,
+                   static_cast<unsigned long long>(status_.targets_rejected),
+                   static_cast<unsigned long long>(status_.targets_late));
     }
     status_.last_fault = FaultCode::kBadTarget;
     return verdict;

@@ -80,6 +80,7 @@ struct ControllerStatus {
   std::int64_t last_target_source_time_us = 0;
   FaultCode last_fault = FaultCode::kNone;
   std::uint64_t targets_rejected = 0;
+  std::uint64_t targets_late = 0;  // of those, older than safety.max_target_age_ms
   SelfCheck self_check;
 };
 

@@ -14,10 +14,11 @@ std::string_view TargetVerdictName(TargetVerdict verdict) {
     case TargetVerdict::kWrongRobot: return "addressed to another robot";
     case TargetVerdict::kWireVersion: return "incompatible wire version";
     case TargetVerdict::kNotFinite: return "non-finite value";
-    case TargetVerdict::kOldSession: return "from an older station session";
+    case TargetVerdict::kOldSession: return "from a replaced station session";
     case TargetVerdict::kDuplicate: return "duplicate sequence number";
     case TargetVerdict::kOutOfOrder: return "sequence number older than the last accepted";
     case TargetVerdict::kStale: return "stale source timestamp";
+    case TargetVerdict::kLate: return "older than max_target_age";
     case TargetVerdict::kOutsideWorkspace: return "outside the workspace";
     case TargetVerdict::kImplausible: return "implausible time, session, sequence or angle";
   }
@@ -32,12 +33,17 @@ bool InRange(std::uint64_t value) { return value <= static_cast<std::uint64_t>(k
 }  // namespace
 
 bool IsPlausibleStamp(std::uint64_t session_id, std::uint64_t sequence, std::int64_t time_us) {
-  return InRange(session_id) && InRange(sequence) && InRange(time_us);
+  // Session 0 is no station's (ids are drawn from 1): it could never be replaced.
+  return session_id != 0 && InRange(session_id) && InRange(sequence) && InRange(time_us);
 }
 
 bool IsPlausible(const TargetSample& s) {
   return IsPlausibleStamp(s.session_id, s.sequence, s.source_time_us) &&
-         InRange(s.capture_time_us) && InRange(s.send_time_us) && InRange(s.hand_frame_id);
+         InRange(s.capture_time_us) && InRange(s.send_time_us) && InRange(s.hand_frame_id) &&
+         // A station stamps every target (wire version 3): without a stamp its age is unknown.
+         s.capture_mono_us > 0 && s.send_mono_us > 0 && InRange(s.capture_mono_us) &&
+         InRange(s.send_mono_us) && InRange(s.echo_robot_mono_us) &&
+         InRange(s.echo_receive_mono_us) && s.age_us >= -1 && s.age_us <= kLatestUs;
 }
 
 bool AnglesInRange(const TargetSample& s) {
@@ -73,11 +79,16 @@ TargetVerdict TargetValidator::Check(const TargetSample& s) {
   if (s.wire_version != wire_version_) return TargetVerdict::kWireVersion;
   // Before the session and sequence checks: an implausible value must not become history.
   if (!IsPlausible(s)) return TargetVerdict::kImplausible;
-  if (has_session_ && s.session_id < session_id_) return TargetVerdict::kOldSession;
-  if (!has_session_ || s.session_id > session_id_) StartSession(s.session_id);
+  switch (sessions_.Classify(s.session_id)) {
+    case dds::SessionHistory::Kind::kReplaced: return TargetVerdict::kOldSession;
+    case dds::SessionHistory::Kind::kNew: StartSession(s.session_id); break;
+    case dds::SessionHistory::Kind::kCurrent: break;
+  }
   if (has_last_ && s.sequence == last_sequence_) return TargetVerdict::kDuplicate;
   if (has_last_ && s.sequence < last_sequence_) return TargetVerdict::kOutOfOrder;
   if (has_last_ && s.source_time_us < newest_time_us_ - max_age_us_) return TargetVerdict::kStale;
+  // Also a hand-less sample: a late one must not count as hearing from the station.
+  if (s.age_us > max_age_us_) return TargetVerdict::kLate;
   if (!s.hand_present) {
     // The sequence still advances so a hand-less sample cannot be replayed later.
     Remember(s);
@@ -100,8 +111,7 @@ void TargetValidator::Remember(const TargetSample& s) {
 }
 
 void TargetValidator::StartSession(std::uint64_t session_id) {
-  has_session_ = true;
-  session_id_ = session_id;
+  sessions_.Start(session_id);
   has_last_ = false;
   last_sequence_ = 0;
   newest_time_us_ = 0;

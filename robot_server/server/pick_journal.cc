@@ -41,8 +41,8 @@ void SyncDirectory(const std::filesystem::path& dir) {
 std::string FormatPickRecord(const PickRecord& record) {
   std::ostringstream out;
   out << kMagic << " pick " << record.pick_number << " phase " << static_cast<int>(record.phase)
-      << " started_us " << record.started_time_us << " phase_us " << record.phase_time_us << " ("
-      << HarvestPhaseName(record.phase) << ")\n";
+      << " started_us " << record.started_time_us << " phase_us " << record.phase_time_us
+      << " session " << record.session_id << " (" << HarvestPhaseName(record.phase) << ")\n";
   return out.str();
 }
 
@@ -58,6 +58,9 @@ bool ParsePickRecord(const std::string& line, PickRecord* record) {
     return false;
   }
   parsed.phase = static_cast<HarvestPhase>(phase_value);
+  // The session was added later: a record without it still reads, with no session.
+  std::string session;
+  if (in >> session && session == "session" && !(in >> parsed.session_id)) parsed.session_id = 0;
   *record = parsed;
   return true;
 }

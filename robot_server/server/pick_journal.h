@@ -18,6 +18,7 @@ struct PickRecord {
   HarvestPhase phase = HarvestPhase::kIdle;
   std::int64_t started_time_us = 0;  // wall clock, when the pick started
   std::int64_t phase_time_us = 0;    // wall clock, when `phase` began
+  std::uint64_t session_id = 0;      // the station session the pick served (0: none known)
 
   bool in_progress() const { return phase != HarvestPhase::kIdle; }
   friend bool operator==(const PickRecord&, const PickRecord&) = default;

@@ -158,6 +158,7 @@ void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead rea
   harvest_.outcome = handpick_OUTCOME_INTERRUPTED;
   harvest_.duration_us = 0;
   harvest_.time_us = dds::WallClockMicros();
+  harvest_.session_id = record.session_id;  // the interrupted session's, for its station
   dds::SetText(harvest_.reason, what);
   NoteWrite(harvest_writer_.Write(harvest_));
   fault_.seq = ++fault_seq_;
@@ -166,6 +167,7 @@ void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead rea
   fault_.active = true;
   fault_.joint_index = -1;
   fault_.time_us = harvest_.time_us;
+  fault_.session_id = record.session_id;
   dds::SetText(fault_.text, what);
   NoteWrite(fault_writer_.Write(fault_));
   logging::Get("robot.journal")->warn("{} (journal {})", what, journal_.path().string());
@@ -177,7 +179,7 @@ void RobotNode::JournalPick() {
     const std::int64_t wall = dds::WallClockMicros();
     const bool starting = !journaled_.in_progress() && status.phase != HarvestPhase::kIdle;
     journaled_ = {status.pick_number, status.phase, starting ? wall : journaled_.started_time_us,
-                  wall};
+                  wall, starting ? served_session_id_ : journaled_.session_id};
     journal_post_pending_ = true;
   }
   if (journal_post_pending_ && journal_writer_.TryPost(journaled_)) journal_post_pending_ = false;
@@ -233,10 +235,18 @@ void RobotNode::TakeTargets(std::int64_t now_us) {
   const auto taken = targets_.Take();
   if (!taken.ok()) return;
   for (const handpick_TargetPose& pose : taken->samples) {
-    const TargetVerdict verdict = controller_.OnTarget(ToTargetSample(pose), now_us);
+    TargetSample sample = ToTargetSample(pose);
+    sample.age_us = link_timing_.AgeOf(pose, now_us);
+    const TargetVerdict verdict = controller_.OnTarget(sample, now_us);
+    if (verdict == TargetVerdict::kAccept || verdict == TargetVerdict::kNoHand) {
+      served_session_id_ = pose.session_id;
+      // A new station's clock: the applied target's stamps no longer convert.
+      if (link_timing_.Learn(pose, now_us)) applied_capture_mono_us_ = 0;
+    }
     if (verdict == TargetVerdict::kAccept && controller_.status().has_target) {
       pending_target_seq_ = pose.seq;
       pending_capture_time_us_ = pose.capture_time_us;
+      pending_capture_mono_us_ = pose.capture_mono_us;
     }
   }
 }
@@ -254,8 +264,12 @@ void RobotNode::TakeCommands(std::int64_t now_us) {
       RefuseImplausible("command", command.session_id, command.seq, command.time_us);
       continue;
     }
-    if (!command_gate_.Admit(command).accepted()) continue;
+    if (const dds::GateDecision gate = command_gate_.Admit(command); !gate.accepted()) {
+      LogGateRefusal("command", command.seq, dds::TextOf(command.station_id), gate);
+      continue;
+    }
     last_command_seq_ = command.seq;
+    served_session_id_ = command.session_id;
     if (command.kind == handpick_CMD_SET_HARVEST_GESTURE) {
       harvest_gesture_ = command.harvest_gesture;
       continue;
@@ -280,6 +294,19 @@ void RobotNode::RefuseImplausible(const char* what, std::uint64_t session_id, st
   }
 }
 
+// A duplicate is DDS redelivering what was applied (debug); a replaced session or a stale
+// sequence number is worth a line, throttled, since the operator's input is being ignored.
+void RobotNode::LogGateRefusal(const char* what, std::uint64_t seq, std::string_view station_id,
+                               const dds::GateDecision& gate) {
+  auto log = logging::Get("robot.commands");
+  if (gate.verdict == dds::GateVerdict::kDuplicate) {
+    log->debug("{} #{} from {} ignored: duplicate", what, seq, station_id);
+  } else if (refusal_log_.Allow(std::chrono::steady_clock::now())) {
+    log->warn("{} #{} from {} ignored: {} (a station restarted since, or the link reordered)", what,
+              seq, station_id, dds::GateVerdictName(gate.verdict));
+  }
+}
+
 void RobotNode::TakeGestures(std::int64_t now_us) {
   const auto taken = gestures_.Take();
   if (!taken.ok()) return;
@@ -289,8 +316,12 @@ void RobotNode::TakeGestures(std::int64_t now_us) {
       RefuseImplausible("gesture", gesture.session_id, gesture.seq, gesture.time_us);
       continue;
     }
-    if (!gesture_gate_.Admit(gesture).accepted()) continue;
+    if (const dds::GateDecision gate = gesture_gate_.Admit(gesture); !gate.accepted()) {
+      LogGateRefusal("gesture", gesture.seq, dds::TextOf(gesture.station_id), gate);
+      continue;
+    }
     last_command_seq_ = gesture.seq;
+    served_session_id_ = gesture.session_id;
     if (gesture.kind != handpick_GESTURE_HARVEST) continue;
     const CommandResult result = controller_.OnHarvestGesture(now_us);
     logging::Get("robot.commands")
@@ -311,7 +342,9 @@ void RobotNode::WriteActuators(const ControlOutput& output, std::int64_t now_us)
       bus_->WriteGoals(goals) == hardware::BusStatus::kOk && pending_target_seq_ != 0) {
     applied_target_seq_ = pending_target_seq_;
     applied_capture_time_us_ = pending_capture_time_us_;
+    applied_capture_mono_us_ = pending_capture_mono_us_;
     goal_write_time_us_ = dds::WallClockMicros();
+    goal_write_mono_us_ = SteadyMicros();  // after the bus exchange, not the cycle's start
     pending_target_seq_ = 0;
   }
   const auto when = ToolTime(now_us);
@@ -331,9 +364,19 @@ void RobotNode::Publish(std::int64_t now_us, bool periodic) {
     next_joint_state_us_ = now_us + PeriodUs(options_.config.control().joint_state_rate_hz());
     joint_state_.seq = ++joint_state_seq_;
     joint_state_.time_us = dds::WallClockMicros();
-    FillJointState({&feedback_, &last_output_, applied_target_seq_, applied_capture_time_us_,
-                    goal_write_time_us_},
+    const OperatorLinkTiming::Latency latency =
+        link_timing_.HandToGoal(applied_capture_mono_us_, goal_write_mono_us_);
+    FillJointState({.feedback = &feedback_,
+                    .output = &last_output_,
+                    .applied_target_seq = applied_target_seq_,
+                    .applied_target_capture_time_us = applied_capture_time_us_,
+                    .goal_write_time_us = goal_write_time_us_,
+                    .applied_target_capture_mono_us = applied_capture_mono_us_,
+                    .goal_write_mono_us = goal_write_mono_us_,
+                    .latency_us = latency.us,
+                    .latency_uncertainty_us = latency.uncertainty_us},
                    &joint_state_);
+    link_timing_.FillEcho(SteadyMicros(), &joint_state_);  // as close to the write as can be
     NoteWrite(joint_state_writer_.Write(joint_state_));
   }
   PublishStatus(now_us);
@@ -377,11 +420,13 @@ void RobotNode::PublishEvents() {
     if (event.kind == EventKind::kFault) {
       FillFault(event, ++fault_seq_, &fault_);
       fault_.time_us = wall;
+      fault_.session_id = served_session_id_;
       NoteWrite(fault_writer_.Write(fault_));
       log->warn("fault {}: {}", FaultCodeName(event.code), event.message());
     } else {
       FillHarvestEvent(event, &harvest_);
       harvest_.time_us = wall;
+      harvest_.session_id = served_session_id_;
       NoteWrite(harvest_writer_.Write(harvest_));
       log->info("{}", event.message());
     }

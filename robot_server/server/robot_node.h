@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "handpick/config/robot.pb.h"
 #include "handpick_operator.h"
@@ -18,6 +19,7 @@
 #include "robot_server/hardware/joint_bus_interface.h"
 #include "robot_server/hardware/tool_drivers/tool_drivers_interface.h"
 #include "robot_server/server/journal_writer.h"
+#include "robot_server/server/operator_link_timing.h"
 #include "robot_server/server/pick_journal.h"
 #include "shared/app/state_directory.h"
 #include "shared/app/systemd_notify.h"
@@ -66,6 +68,8 @@ class RobotNode {
   // Counts and logs (throttled) a command or gesture whose stamp no real station produces.
   void RefuseImplausible(const char* what, std::uint64_t session_id, std::uint64_t seq,
                          std::int64_t time_us);
+  void LogGateRefusal(const char* what, std::uint64_t seq, std::string_view station_id,
+                      const dds::GateDecision& gate);
   void ReadServos(std::int64_t now_us);
   void WriteActuators(const ControlOutput& output, std::int64_t now_us);
   void Publish(std::int64_t now_us, bool periodic);
@@ -109,9 +113,16 @@ class RobotNode {
   // The newest accepted target and when its frame was captured, until its goal is written.
   std::uint64_t pending_target_seq_ = 0;
   std::int64_t pending_capture_time_us_ = 0;
+  std::int64_t pending_capture_mono_us_ = 0;
   std::uint64_t applied_target_seq_ = 0;
   std::int64_t applied_capture_time_us_ = 0;
+  std::int64_t applied_capture_mono_us_ = 0;
   std::int64_t goal_write_time_us_ = 0;
+  std::int64_t goal_write_mono_us_ = 0;
+  OperatorLinkTiming link_timing_{dds::MonotonicMicros()};
+  // The station session the robot serves (its newest admitted sample's); stamped on harvest
+  // events and faults so a station counts its own by identity, never by comparing clocks.
+  std::uint64_t served_session_id_ = 0;
   std::int64_t last_cycle_us_ = 0;
   std::int64_t next_joint_state_us_ = 0;
   std::int64_t next_status_us_ = 0;

@@ -28,6 +28,10 @@ TargetSample ToTargetSample(const handpick_TargetPose& pose) {
   sample.capture_time_us = pose.capture_time_us;
   sample.send_time_us = pose.send_time_us;
   sample.hand_frame_id = pose.hand_frame_id;
+  sample.capture_mono_us = pose.capture_mono_us;
+  sample.send_mono_us = pose.send_mono_us;
+  sample.echo_robot_mono_us = pose.echo_robot_mono_us;
+  sample.echo_receive_mono_us = pose.echo_receive_mono_us;
   sample.position_m = {pose.position_m.x, pose.position_m.y, pose.position_m.z};
   sample.approach_pitch_rad = pose.approach_pitch_rad;
   sample.wrist_twist_rad = pose.wrist_twist_rad;
@@ -139,6 +143,10 @@ void FillJointState(const JointStateInputs& in, handpick_JointState* out) {
   out->applied_target_seq = in.applied_target_seq;
   out->applied_target_capture_time_us = in.applied_target_capture_time_us;
   out->goal_write_time_us = in.goal_write_time_us;
+  out->applied_target_capture_mono_us = in.applied_target_capture_mono_us;
+  out->goal_write_mono_us = in.goal_write_mono_us;
+  out->applied_target_latency_us = in.latency_us;
+  out->latency_uncertainty_us = in.latency_uncertainty_us;
 }
 
 void FillStatus(const ControllerStatus& status, handpick_GestureKind harvest_gesture,
@@ -159,6 +167,7 @@ void FillStatus(const ControllerStatus& status, handpick_GestureKind harvest_ges
   out->harvest_gesture = harvest_gesture;
   out->last_command_seq = last_command_seq;
   out->targets_rejected = status.targets_rejected;
+  out->targets_late = status.targets_late;
   const SelfCheck& check = status.self_check;
   SetCheck(&out->self_check[0], "communication", check.communication, "every servo answers");
   SetCheck(&out->self_check[1], "hand_source", check.hand_source, "operator samples arrive");

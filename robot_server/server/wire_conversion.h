@@ -29,6 +29,10 @@ struct JointStateInputs {
   std::uint64_t applied_target_seq = 0;
   std::int64_t applied_target_capture_time_us = 0;
   std::int64_t goal_write_time_us = 0;
+  std::int64_t applied_target_capture_mono_us = 0;  // the station's clock
+  std::int64_t goal_write_mono_us = 0;              // the robot's clock
+  std::int64_t latency_us = -1;                     // hand frame -> goals, -1 unknown
+  std::int64_t latency_uncertainty_us = 0;
 };
 void FillJointState(const JointStateInputs& in, handpick_JointState* out);
 

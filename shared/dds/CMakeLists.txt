@@ -12,6 +12,7 @@ handpick_library(handpick_dds
     security_identity_registry.cc
     security_participant.cc
     security_refusal_log.cc
+    link_clock.cc
     sequence_gate.cc
     status.cc
     wait_set.cc

@@ -45,14 +45,16 @@ GateDecision SequenceGate::Next(Station& station, std::uint64_t seq) {
 GateDecision SequenceGate::Admit(std::string_view station_id, std::uint64_t session_id,
                                  std::uint64_t seq) {
   Station* station = Find(station_id);
-  if (station == nullptr) {
-    station = &Claim(station_id);
-    station->session_id = session_id;
-  } else if (session_id < station->session_id) {
-    return {GateVerdict::kOldSession, 0};
-  } else if (session_id > station->session_id) {
-    station->session_id = session_id;
-    station->last_seq = 0;
+  if (station == nullptr) station = &Claim(station_id);
+  switch (station->sessions.Classify(session_id)) {
+    case SessionHistory::Kind::kReplaced:
+      return {GateVerdict::kOldSession, 0};
+    case SessionHistory::Kind::kNew:
+      station->sessions.Start(session_id);
+      station->last_seq = 0;
+      break;
+    case SessionHistory::Kind::kCurrent:
+      break;
   }
   station->last_used = ++admissions_;
   return Next(*station, seq);

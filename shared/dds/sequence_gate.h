@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shared/dds/session_history.h"
 #include "shared/dds/text_field.h"
 
 namespace handpick::dds {
@@ -19,7 +20,7 @@ enum class GateVerdict {
   kAcceptedAfterGap,  // newer than expected: apply it; `missed` earlier ones never arrived
   kDuplicate,         // this seq was already admitted: ignore
   kStale,             // older than the last admitted seq of this session: ignore
-  kOldSession,        // from a session older than the station's current one: ignore
+  kOldSession,        // from a session the station's current one replaced: ignore
 };
 
 struct GateDecision {
@@ -31,8 +32,8 @@ struct GateDecision {
   }
 };
 
-// A station's sequence numbers start at 1 in each session; a session id is the station's
-// start time in microseconds, so a later session has a larger id.
+// A station's sequence numbers start at 1 in each session; a session id is random per station
+// start, and a session not seen before replaces the station's current one (SessionHistory).
 class SequenceGate {
  public:
   // Remembers up to `max_stations` stations; beyond that the least recently admitted one is
@@ -55,7 +56,7 @@ class SequenceGate {
   struct Station {
     std::array<char, kStationIdMax> id{};
     std::size_t id_length = 0;
-    std::uint64_t session_id = 0;
+    SessionHistory sessions;
     std::uint64_t last_seq = 0;
     std::uint64_t last_used = 0;  // admission counter, for least-recently-used eviction
     bool in_use = false;

@@ -65,6 +65,10 @@ void ToProtoInto(const handpick_TargetPose& in, TargetPose* out) {
   out->set_hand_present(in.hand_present);
   out->set_clamped(in.clamped);
   out->set_hand_frame_id(in.hand_frame_id);
+  out->set_capture_mono_us(in.capture_mono_us);
+  out->set_send_mono_us(in.send_mono_us);
+  out->set_echo_robot_mono_us(in.echo_robot_mono_us);
+  out->set_echo_receive_mono_us(in.echo_receive_mono_us);
 }
 
 void ToProtoInto(const handpick_GestureEvent& in, GestureEvent* out) {
@@ -119,6 +123,13 @@ void ToProtoInto(const handpick_JointState& in, JointState* out) {
   out->set_applied_target_seq(in.applied_target_seq);
   out->set_applied_target_capture_time_us(in.applied_target_capture_time_us);
   out->set_goal_write_time_us(in.goal_write_time_us);
+  out->set_mono_us(in.mono_us);
+  out->set_echo_station_mono_us(in.echo_station_mono_us);
+  out->set_echo_receive_mono_us(in.echo_receive_mono_us);
+  out->set_applied_target_capture_mono_us(in.applied_target_capture_mono_us);
+  out->set_goal_write_mono_us(in.goal_write_mono_us);
+  out->set_applied_target_latency_us(in.applied_target_latency_us);
+  out->set_latency_uncertainty_us(in.latency_uncertainty_us);
 }
 
 void ToProtoInto(const handpick_RobotStatus& in, RobotStatus* out) {
@@ -155,6 +166,7 @@ void ToProtoInto(const handpick_RobotStatus& in, RobotStatus* out) {
   out->set_servo_timeouts(in.servo_timeouts);
   out->set_servo_corrupt_replies(in.servo_corrupt_replies);
   out->set_servo_error_replies(in.servo_error_replies);
+  out->set_targets_late(in.targets_late);
 }
 
 void ToProtoInto(const handpick_HarvestEvent& in, HarvestEvent* out) {
@@ -167,6 +179,7 @@ void ToProtoInto(const handpick_HarvestEvent& in, HarvestEvent* out) {
   out->set_duration_us(in.duration_us);
   out->set_time_us(in.time_us);
   out->mutable_reason()->assign(dds::TextOf(in.reason));
+  out->set_session_id(in.session_id);
 }
 
 void ToProtoInto(const handpick_Fault& in, Fault* out) {
@@ -180,6 +193,7 @@ void ToProtoInto(const handpick_Fault& in, Fault* out) {
   out->set_joint_index(in.joint_index);
   out->mutable_text()->assign(dds::TextOf(in.text));
   out->set_time_us(in.time_us);
+  out->set_session_id(in.session_id);
 }
 
 #define HANDPICK_TO_PROTO_VALUE(wire, proto) \
@@ -213,6 +227,10 @@ void FromProto(const TargetPose& in, handpick_TargetPose* out) {
   out->hand_present = in.hand_present();
   out->clamped = in.clamped();
   out->hand_frame_id = in.hand_frame_id();
+  out->capture_mono_us = in.capture_mono_us();
+  out->send_mono_us = in.send_mono_us();
+  out->echo_robot_mono_us = in.echo_robot_mono_us();
+  out->echo_receive_mono_us = in.echo_receive_mono_us();
 }
 
 void FromProto(const GestureEvent& in, handpick_GestureEvent* out) {
@@ -270,6 +288,13 @@ void FromProto(const JointState& in, handpick_JointState* out) {
   out->applied_target_seq = in.applied_target_seq();
   out->applied_target_capture_time_us = in.applied_target_capture_time_us();
   out->goal_write_time_us = in.goal_write_time_us();
+  out->mono_us = in.mono_us();
+  out->echo_station_mono_us = in.echo_station_mono_us();
+  out->echo_receive_mono_us = in.echo_receive_mono_us();
+  out->applied_target_capture_mono_us = in.applied_target_capture_mono_us();
+  out->goal_write_mono_us = in.goal_write_mono_us();
+  out->applied_target_latency_us = in.applied_target_latency_us();
+  out->latency_uncertainty_us = in.latency_uncertainty_us();
 }
 
 void FromProto(const RobotStatus& in, handpick_RobotStatus* out) {
@@ -305,6 +330,7 @@ void FromProto(const RobotStatus& in, handpick_RobotStatus* out) {
   out->servo_timeouts = in.servo_timeouts();
   out->servo_corrupt_replies = in.servo_corrupt_replies();
   out->servo_error_replies = in.servo_error_replies();
+  out->targets_late = in.targets_late();
 }
 
 void FromProto(const HarvestEvent& in, handpick_HarvestEvent* out) {
@@ -317,6 +343,7 @@ void FromProto(const HarvestEvent& in, handpick_HarvestEvent* out) {
   out->duration_us = in.duration_us();
   out->time_us = in.time_us();
   dds::SetText(out->reason, in.reason());
+  out->session_id = in.session_id();
 }
 
 void FromProto(const Fault& in, handpick_Fault* out) {
@@ -330,6 +357,7 @@ void FromProto(const Fault& in, handpick_Fault* out) {
   out->joint_index = static_cast<std::int16_t>(in.joint_index());
   dds::SetText(out->text, in.text());
   out->time_us = in.time_us();
+  out->session_id = in.session_id();
 }
 
 namespace {

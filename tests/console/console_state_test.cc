@@ -105,15 +105,16 @@ TEST(ConsoleStateTest, LatencyCountsEachAppliedTargetOnce) {
   ConsoleState state;
   handpick_JointState joints = Joints(kT0, 0);
   joints.applied_target_seq = 7;
-  joints.applied_target_capture_time_us = kT0 - 3'000;
-  joints.goal_write_time_us = kT0;
+  joints.applied_target_latency_us = 3'000;  // the robot's figure, across the two clocks
+  joints.latency_uncertainty_us = 150;
   state.OnJointState(joints, kT0);
   joints.time_us += 5'000;
-  joints.goal_write_time_us += 5'000;  // same target again: not a new sample
+  joints.applied_target_latency_us += 5'000;  // same target again: not a new sample
   state.OnJointState(joints, kT0);
   const auto latency = state.Snapshot(kT0, 0)["latency_ms"];
   EXPECT_EQ(latency["count"], 1u);
   EXPECT_DOUBLE_EQ(latency["last"], 3.0);
+  EXPECT_DOUBLE_EQ(latency["uncertainty"], 0.15);
 }
 
 TEST(ConsoleStateTest, CommandsShowWhenTheRobotAppliedThem) {

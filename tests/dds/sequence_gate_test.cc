@@ -54,6 +54,18 @@ TEST(SequenceGateTest, NewerSessionRestartsTheSequence) {
   EXPECT_EQ(gate.Admit("station", kSession, 3).verdict, GateVerdict::kOldSession);
 }
 
+// Session ids are random: a restarted station may well draw a smaller one, and the robot must
+// follow it; the session it replaced stays refused.
+TEST(SequenceGateTest, ASmallerNewSessionIdIsANewSessionAndTheReplacedOneStaysRefused) {
+  SequenceGate gate;
+  ASSERT_TRUE(gate.Admit("station", kSession, 7).accepted());
+  EXPECT_EQ(gate.Admit("station", 42, 1).verdict, GateVerdict::kAccepted);
+  EXPECT_EQ(gate.Admit("station", kSession, 8).verdict, GateVerdict::kOldSession);
+  EXPECT_EQ(gate.Admit("station", 42, 2).verdict, GateVerdict::kAccepted);
+  EXPECT_EQ(gate.Admit("station", kSession + 5, 1).verdict, GateVerdict::kAccepted);
+  EXPECT_EQ(gate.Admit("station", 42, 3).verdict, GateVerdict::kOldSession);
+}
+
 TEST(SequenceGateTest, StationsAreIndependent) {
   SequenceGate gate;
   ASSERT_TRUE(gate.Admit("left", kSession, 1).accepted());

@@ -104,8 +104,8 @@ class IntakeSession {
     auto pose = handpick::dds::MakeSample<handpick_TargetPose>("arm1");
     pose.session_id = 1'000;
     pose.seq = ++target_seq_;
-    pose.source_time_us = pose.capture_time_us = pose.send_time_us =
-        1'000'000 + 10'000 * target_seq_;
+    pose.source_time_us = pose.capture_time_us = pose.send_time_us = pose.capture_mono_us =
+        pose.send_mono_us = 1'000'000 + 10'000 * target_seq_;
     pose.position_m = {0.10, 0.30, 0.15};
     pose.hand_present = hand_present;
     pose.hand_frame_id = static_cast<long long>(target_seq_);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "shared/dds/link_clock.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
 
@@ -39,6 +40,7 @@ handpick_TargetPose HostileOperator::Heartbeat() {
   pose.seq = ++seq_;
   pose.source_time_us = SteadyMicros();
   pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
+  pose.capture_mono_us = pose.send_mono_us = dds::MonotonicMicros();
   return pose;
 }
 

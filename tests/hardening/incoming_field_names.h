@@ -32,6 +32,10 @@ inline constexpr NamedOffset kTargetPoseNumbers[] = {
     HANDPICK_FIELD(handpick_TargetPose, approach_pitch_rad),
     HANDPICK_FIELD(handpick_TargetPose, wrist_twist_rad),
     HANDPICK_FIELD(handpick_TargetPose, hand_frame_id),
+    HANDPICK_FIELD(handpick_TargetPose, capture_mono_us),
+    HANDPICK_FIELD(handpick_TargetPose, send_mono_us),
+    HANDPICK_FIELD(handpick_TargetPose, echo_robot_mono_us),
+    HANDPICK_FIELD(handpick_TargetPose, echo_receive_mono_us),
 };
 inline constexpr NamedOffset kOperatorCommandNumbers[] = {
     HANDPICK_FIELD(handpick_OperatorCommand, wire_version),

@@ -37,7 +37,7 @@ TEST(IncomingFieldTableTest, NamesExactlyTheNumericFieldsOfEachIncomingType) {
   ExpectEveryFieldNamed(handpick_OperatorCommand_desc, kOperatorCommandNumbers);
   ExpectEveryFieldNamed(handpick_GestureEvent_desc, kGestureEventNumbers);
   // The walk finds nested members too: Vec3 has three doubles.
-  EXPECT_EQ(NumericFieldsOf(handpick_TargetPose_desc).size(), 12u);
+  EXPECT_EQ(NumericFieldsOf(handpick_TargetPose_desc).size(), 16u);
 }
 
 class TargetFieldBoundsTest : public ::testing::Test {
@@ -54,6 +54,7 @@ class TargetFieldBoundsTest : public ::testing::Test {
     pose.seq = ++seq_;
     pose.source_time_us = 1'000'000 + 10'000 * static_cast<std::int64_t>(seq_);
     pose.capture_time_us = pose.send_time_us = 1'700'000'000'000'000 + pose.source_time_us;
+    pose.capture_mono_us = pose.send_mono_us = 5'000'000 + pose.source_time_us;
     pose.position_m = {0.10, 0.30, 0.15};
     pose.hand_present = true;
     pose.hand_frame_id = static_cast<std::int64_t>(seq_);
@@ -82,7 +83,7 @@ TEST_F(TargetFieldBoundsTest, RefusesEveryBadValueInEveryNumericFieldAsAFault) {
       ++tried;
     }
   }
-  EXPECT_EQ(tried, 3 * 1 + 4 * 3 + 5 * 5);  // uint32/64 fields, int64 fields, doubles
+  EXPECT_EQ(tried, 3 * 1 + 8 * 3 + 5 * 5);  // uint32/64 fields, int64 fields, doubles
 }
 
 TEST_F(TargetFieldBoundsTest, AcceptsTheEdgesOfThePlausibleRanges) {

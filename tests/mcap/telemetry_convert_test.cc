@@ -48,6 +48,13 @@ TEST(TelemetryConvert, JointStateKeepsEveryServoField) {
   state.applied_target_seq = 55;
   state.applied_target_capture_time_us = 123;
   state.goal_write_time_us = 456;
+  state.mono_us = 1'001;
+  state.echo_station_mono_us = 1'002;
+  state.echo_receive_mono_us = 1'003;
+  state.applied_target_capture_mono_us = 1'004;
+  state.goal_write_mono_us = 1'005;
+  state.applied_target_latency_us = 1'006;
+  state.latency_uncertainty_us = 1'007;
   const JointState proto = ToProto(state);
   EXPECT_EQ(proto.robot_id(), "arm1");
   ASSERT_EQ(proto.joints_size(), 4);
@@ -73,12 +80,14 @@ TEST(TelemetryConvert, RobotStatusKeepsOnlyValidSelfCheckItems) {
   dds::SetText(status.self_check[1].detail, "joint 2 silent");
   dds::SetText(status.self_check[5].name, "garbage beyond the count");
   status.servo_timeouts = 9;
+  status.targets_late = 4;
   const RobotStatus proto = ToProto(status);
   ASSERT_EQ(proto.self_check_size(), 2);
   EXPECT_EQ(proto.self_check(1).detail(), "joint 2 silent");
   EXPECT_EQ(proto.mode(), MODE_HARVESTING);
   EXPECT_EQ(proto.harvest_phase(), PHASE_TWIST);
   EXPECT_EQ(proto.servo_timeouts(), 9u);
+  EXPECT_EQ(proto.targets_late(), 4u);
   handpick_RobotStatus back;
   FromProto(proto, &back);
   EXPECT_EQ(back.self_check_count, 2u);
@@ -93,6 +102,10 @@ TEST(TelemetryConvert, EveryTypeSurvivesAProtobufRoundTrip) {
   pose.position_m = {0.1, 0.2, 0.3};
   pose.hand_present = true;
   pose.hand_frame_id = -4;
+  pose.capture_mono_us = 11;
+  pose.send_mono_us = 12;
+  pose.echo_robot_mono_us = 13;
+  pose.echo_receive_mono_us = 14;
   ExpectRoundTrip(pose);
 
   auto frame = Zeroed<handpick_HandFrameSample>();
@@ -107,6 +120,7 @@ TEST(TelemetryConvert, EveryTypeSurvivesAProtobufRoundTrip) {
   dds::SetText(fault.text, "servo 2 did not answer; check the cable");
   fault.code = handpick_FAULT_SERVO_TIMEOUT;
   fault.joint_index = -1;
+  fault.session_id = 31;
   ExpectRoundTrip(fault);
 
   auto gesture = Zeroed<handpick_GestureEvent>();
@@ -131,6 +145,7 @@ TEST(TelemetryConvert, EveryTypeSurvivesAProtobufRoundTrip) {
   event.outcome = handpick_OUTCOME_TIMEOUT;
   event.duration_us = 1500;
   dds::SetText(event.reason, "cutter timed out");
+  event.session_id = 32;
   ExpectRoundTrip(event);
 }
 

@@ -138,8 +138,7 @@ TEST_F(MonitorIntegrationTest, EchoJointStatePrintsEveryFieldAsJson) {
     EXPECT_EQ(state["cutter_on"], true);
     const auto target_seq = state["applied_target_seq"].get<std::uint64_t>();
     EXPECT_EQ(target_seq, TargetSeqOfCycle(state["seq"].get<std::uint64_t>() - 1));
-    const std::int64_t latency_us = state["goal_write_time_us"].get<std::int64_t>() -
-                                    state["applied_target_capture_time_us"].get<std::int64_t>();
+    const auto latency_us = state["applied_target_latency_us"].get<std::int64_t>();
     const bool first_write = state["seq"].get<std::uint64_t>() % 2 == 1;
     if (first_write) {
       EXPECT_EQ(latency_us, LatencyUsOfTarget(target_seq)) << line;

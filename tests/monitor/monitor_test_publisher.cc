@@ -61,6 +61,7 @@ handpick_JointState JointStateOf(const std::string& robot_id, std::uint64_t cycl
   if (cycle % 2 == 0) first_write_us = now_us;  // the target's goals are written first now
   s.applied_target_capture_time_us = first_write_us - LatencyUsOfTarget(s.applied_target_seq);
   s.goal_write_time_us = now_us;
+  s.applied_target_latency_us = now_us - s.applied_target_capture_time_us;
   return s;
 }
 

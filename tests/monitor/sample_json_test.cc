@@ -36,11 +36,12 @@ TEST(SampleJson, TargetPoseHasEveryField) {
   s.clamped = false;
   s.hand_frame_id = 9001;
   const json j = ToJson(s);
-  EXPECT_EQ(KeysOf(j), (std::set<std::string>{"robot_id", "wire_version", "session_id", "seq",
-                                              "source_time_us",
-                                              "capture_time_us", "send_time_us", "position_m",
-                                              "approach_pitch_rad", "wrist_twist_rad",
-                                              "hand_present", "clamped", "hand_frame_id"}));
+  EXPECT_EQ(KeysOf(j),
+            (std::set<std::string>{"robot_id", "wire_version", "session_id", "seq",
+                                   "source_time_us", "capture_time_us", "send_time_us",
+                                   "position_m", "approach_pitch_rad", "wrist_twist_rad",
+                                   "hand_present", "clamped", "hand_frame_id", "capture_mono_us",
+                                   "send_mono_us", "echo_robot_mono_us", "echo_receive_mono_us"}));
   EXPECT_EQ(j["robot_id"], "arm1");
   EXPECT_EQ(j["seq"], 42u);
   EXPECT_EQ(j["capture_time_us"], 12);
@@ -104,10 +105,13 @@ TEST(SampleJson, JointStateHasJointsToolsAndTargetTimes) {
   s.applied_target_capture_time_us = 1000;
   s.goal_write_time_us = 1600;
   const json j = ToJson(s);
-  EXPECT_EQ(KeysOf(j),
-            (std::set<std::string>{"robot_id", "wire_version", "seq", "time_us", "joints", "tools",
-                                   "cutter_on", "applied_target_seq",
-                                   "applied_target_capture_time_us", "goal_write_time_us"}));
+  EXPECT_EQ(
+      KeysOf(j),
+      (std::set<std::string>{
+          "robot_id", "wire_version", "seq", "time_us", "joints", "tools", "cutter_on",
+          "applied_target_seq", "applied_target_capture_time_us", "goal_write_time_us", "mono_us",
+          "echo_station_mono_us", "echo_receive_mono_us", "applied_target_capture_mono_us",
+          "goal_write_mono_us", "applied_target_latency_us", "latency_uncertainty_us"}));
   ASSERT_EQ(j["joints"].size(), 4u);
   ASSERT_EQ(j["tools"].size(), 2u);
   EXPECT_EQ(
@@ -152,6 +156,7 @@ TEST(SampleJson, RobotStatusListsOnlyTheValidSelfCheckItems) {
                                               "fruit_count",
                                               "picks_aborted",
                                               "targets_rejected",
+                                              "targets_late",
                                               "last_pick_duration_us",
                                               "last_pick_time_us",
                                               "operator_link",
@@ -187,8 +192,9 @@ TEST(SampleJson, HarvestEventAndFault) {
   h.duration_us = 2500000;
   dds::SetText(h.reason, "cutter stalled");
   const json hj = ToJson(h);
-  EXPECT_EQ(KeysOf(hj), (std::set<std::string>{"robot_id", "wire_version", "pick_number", "phase",
-                                               "outcome", "duration_us", "time_us", "reason"}));
+  EXPECT_EQ(KeysOf(hj),
+            (std::set<std::string>{"robot_id", "wire_version", "pick_number", "phase", "outcome",
+                                   "duration_us", "time_us", "reason", "session_id"}));
   EXPECT_EQ(hj["outcome"], "OUTCOME_TIMEOUT");
   EXPECT_EQ(hj["reason"], "cutter stalled");
 
@@ -201,7 +207,7 @@ TEST(SampleJson, HarvestEventAndFault) {
   const json fj = ToJson(f);
   EXPECT_EQ(KeysOf(fj),
             (std::set<std::string>{"robot_id", "wire_version", "seq", "code", "severity", "active",
-                                   "joint_index", "text", "time_us"}));
+                                   "joint_index", "text", "time_us", "session_id"}));
   EXPECT_EQ(fj["code"], "FAULT_TOOL");
   EXPECT_EQ(fj["severity"], "SEVERITY_CRITICAL");
   EXPECT_EQ(fj["joint_index"], -1);

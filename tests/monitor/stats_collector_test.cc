@@ -22,6 +22,7 @@ handpick_JointState Joint(const char* robot, std::int64_t time_us, std::uint64_t
   s.applied_target_seq = target_seq;
   s.goal_write_time_us = time_us;
   s.applied_target_capture_time_us = time_us - latency_us;
+  s.applied_target_latency_us = latency_us;
   return s;
 }
 

@@ -5,12 +5,15 @@
 namespace handpick::monitor {
 namespace {
 
+// The robot's figure: goal write minus capture, -1 when it has no clock exchange yet. The wall
+// times are those of two machines whose clocks differ by 3 h: the tracker must not use them.
 handpick_JointState State(std::uint64_t target_seq, std::int64_t capture_us,
                           std::int64_t write_us) {
   handpick_JointState s{};
   s.applied_target_seq = target_seq;
-  s.applied_target_capture_time_us = capture_us;
+  s.applied_target_capture_time_us = capture_us + 10'800'000'000;
   s.goal_write_time_us = write_us;
+  s.applied_target_latency_us = capture_us < 0 || write_us < 0 ? -1 : write_us - capture_us;
   return s;
 }
 
@@ -29,19 +32,12 @@ TEST(TargetLatencyTracker, ARestartedStationsSmallerSeqIsANewTarget) {
   EXPECT_EQ(tracker.Observe(State(1, 5'000'000, 5'020'000)), 20.0);
 }
 
-TEST(TargetLatencyTracker, NoTargetOrMissingTimesGiveNothing) {
+TEST(TargetLatencyTracker, NoTargetOrAnUnmeasuredLatencyGivesNothing) {
   TargetLatencyTracker tracker;
   (void)tracker.Observe(State(0, 0, 0));
-  EXPECT_FALSE(tracker.Observe(State(0, 0, 5)));      // still no target
-  EXPECT_FALSE(tracker.Observe(State(1, 0, 5'000)));  // capture time missing
-  EXPECT_FALSE(tracker.Observe(State(2, 5'000, 0)));  // write time missing
+  EXPECT_FALSE(tracker.Observe(State(0, 0, 5)));       // still no target
+  EXPECT_FALSE(tracker.Observe(State(1, -1, 5'000)));  // no clock exchange yet
   EXPECT_EQ(tracker.Observe(State(3, 5'000, 6'000)), 1.0);
-}
-
-TEST(TargetLatencyTracker, ClockSkewShowsAsNegativeLatencyInsteadOfBeingHidden) {
-  TargetLatencyTracker tracker;
-  (void)tracker.Observe(State(1, 1, 1));
-  EXPECT_EQ(tracker.Observe(State(2, 10'000, 7'000)), -3.0);
 }
 
 }  // namespace

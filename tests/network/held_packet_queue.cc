@@ -20,10 +20,13 @@ HeldPacketQueue::HeldPacketQueue(const DelaySpec& spec, std::size_t capacity)
     : capacity_(capacity),
       random_(spec.seed),
       delay_ms_(std::max(0.0, spec.mean_ms - spec.jitter_ms), spec.mean_ms + spec.jitter_ms),
+      ramp_ms_per_s_(spec.ramp_ms_per_s),
       heap_(ReservedHeap<decltype(heap_)>(capacity)) {}
 
-std::int64_t HeldPacketQueue::DrawDelayUs() {
-  const double delay_ms = delay_ms_(random_);
+std::int64_t HeldPacketQueue::DrawDelayUs(std::int64_t now_us) {
+  if (first_hold_us_ < 0) first_hold_us_ = now_us;
+  const double ramp_ms = ramp_ms_per_s_ * static_cast<double>(now_us - first_hold_us_) / 1e6;
+  const double delay_ms = delay_ms_(random_) + ramp_ms;
   delay_sum_ms_ += delay_ms;
   max_delay_ms_ = std::max(max_delay_ms_, delay_ms);
   return std::llround(delay_ms * 1000.0);
@@ -31,7 +34,7 @@ std::int64_t HeldPacketQueue::DrawDelayUs() {
 
 bool HeldPacketQueue::Hold(std::uint32_t id, std::int64_t now_us) {
   if (heap_.size() >= capacity_) return false;
-  heap_.push(Held{now_us + DrawDelayUs(), id});
+  heap_.push(Held{now_us + DrawDelayUs(now_us), id});
   ++total_held_;
   return true;
 }

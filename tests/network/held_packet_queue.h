@@ -15,6 +15,9 @@ struct DelaySpec {
   double mean_ms = 30;
   double jitter_ms = 10;  // each delay is uniform in [mean - jitter, mean + jitter]
   std::uint64_t seed = 1;
+  // The delay grows by this much per second from the first packet held: Wi-Fi buffering up
+  // without a gap in delivery (below 1000, each packet still leaves after the one before it).
+  double ramp_ms_per_s = 0;
 };
 
 class HeldPacketQueue {
@@ -44,11 +47,13 @@ class HeldPacketQueue {
     bool operator>(const Held& other) const { return release_us > other.release_us; }
   };
 
-  std::int64_t DrawDelayUs();
+  std::int64_t DrawDelayUs(std::int64_t now_us);
 
   std::size_t capacity_;
   std::mt19937_64 random_;
   std::uniform_real_distribution<double> delay_ms_;
+  double ramp_ms_per_s_;
+  std::int64_t first_hold_us_ = -1;
   std::priority_queue<Held, std::vector<Held>, std::greater<Held>> heap_;
   std::uint64_t total_held_ = 0;
   double delay_sum_ms_ = 0;

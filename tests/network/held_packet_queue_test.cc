@@ -39,6 +39,24 @@ TEST(HeldPacketQueueTest, PacketsLeaveInOrderOfTheirReleaseTimeSoJitterReorders)
   EXPECT_FALSE(queue.NextReleaseUs().has_value());
 }
 
+// Buffering that builds up: the delay grows with time, yet every packet still leaves after
+// the one before it (no gap a link deadline would see, no reordering).
+TEST(HeldPacketQueueTest, ARampGrowsTheDelayWithoutReordering) {
+  HeldPacketQueue queue({.mean_ms = 20, .jitter_ms = 0, .seed = 1, .ramp_ms_per_s = 100}, 4096);
+  std::int64_t previous_release = 0;
+  for (std::uint32_t id = 0; id < 800; ++id) {  // 8 s at 100 Hz
+    const std::int64_t now = static_cast<std::int64_t>(id) * 10 * kMs;
+    ASSERT_TRUE(queue.Hold(id, now));
+    std::vector<std::uint32_t> out;
+    const std::int64_t release = *queue.NextReleaseUs();
+    queue.PopAll(&out);
+    EXPECT_GT(release, previous_release) << "packet " << id;
+    EXPECT_NEAR(static_cast<double>(release - now) / kMs, 20.0 + 0.1 * (now / kMs), 0.01);
+    previous_release = release;
+  }
+  EXPECT_NEAR(queue.max_delay_ms(), 20.0 + 799.0, 0.01);
+}
+
 TEST(HeldPacketQueueTest, AFullQueueRefusesAndShutdownReleasesEverything) {
   HeldPacketQueue queue({.mean_ms = 30, .jitter_ms = 0, .seed = 1}, 3);
   EXPECT_TRUE(queue.Hold(1, 0));

@@ -27,6 +27,12 @@ bool JointStateFromJson(const json& sample, handpick_JointState* out) {
   out->applied_target_capture_time_us =
       sample.value("applied_target_capture_time_us", std::int64_t{0});
   out->goal_write_time_us = sample.value("goal_write_time_us", std::int64_t{0});
+  out->mono_us = sample.value("mono_us", std::int64_t{0});
+  out->applied_target_capture_mono_us =
+      sample.value("applied_target_capture_mono_us", std::int64_t{0});
+  out->goal_write_mono_us = sample.value("goal_write_mono_us", std::int64_t{0});
+  out->applied_target_latency_us = sample.value("applied_target_latency_us", std::int64_t{-1});
+  out->latency_uncertainty_us = sample.value("latency_uncertainty_us", std::int64_t{0});
   return true;
 }
 

@@ -127,11 +127,7 @@ class NetworkFaultTest : public ::testing::Test {
 
   std::vector<std::string> ProgramArgs(const std::vector<std::string>& extra,
                                        const std::string& peer) const {
-    std::vector<std::string> args = {"--robot-id", robot_id_, "--log-level", "warn"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const std::vector<std::string> dds = WifiDdsArgs(domain_, peer);
-    args.insert(args.end(), dds.begin(), dds.end());
-    return args;
+    return HostProgramArgs(robot_id_, extra, domain_, peer);
   }
 
   // The first status stamped at or after `since_us` that passes `test`.
@@ -205,7 +201,8 @@ std::vector<handpick_JointState> WhileFollowing(const std::vector<json>& statuse
   return following;
 }
 
-// Ages (µs) of the applied target, joint-state time minus the target's capture time, over the
+// Ages (µs) of the applied target, joint-state publication minus the target's capture, both on
+// CLOCK_MONOTONIC (the network namespaces share one kernel: the true figure), over the
 // joint states taken while the robot follows the hand: between two consecutive statuses that
 // both show picking-ready with tracking on and the link up, and not in the first status period
 // after a pick (the pick's last target is still the applied one until the next arrives).
@@ -219,7 +216,7 @@ std::vector<std::int64_t> TrackingTargetAges(const std::vector<json>& statuses,
     for (const handpick_JointState& j : joints) {
       if (j.time_us < TimeOf(statuses[i - 1]) || j.time_us >= TimeOf(statuses[i])) continue;
       if (j.applied_target_seq == 0) continue;
-      ages.push_back(j.time_us - j.applied_target_capture_time_us);
+      ages.push_back(j.mono_us - j.applied_target_capture_mono_us);
     }
   }
   return ages;
@@ -435,6 +432,116 @@ TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm)
       static_cast<double>(TimeOf(*lost) - cut_us) / 1000.0,
       static_cast<double>(TimeOf(*timed_out) - cut_us) / 1000.0, MaxDrift(held),
       static_cast<double>(TimeOf(*rearmed) - TimeOf(*back)) / 1e6, steps.excess_rad);
+}
+
+// The oldest target behind any goal written in `joints`: goal write minus capture, both on the
+// one CLOCK_MONOTONIC the namespaces share (the true age, not the robot's estimate).
+std::int64_t OldestAppliedTargetUs(const std::vector<handpick_JointState>& joints) {
+  std::int64_t oldest = 0;
+  std::uint64_t last_seq = 0;
+  for (const handpick_JointState& j : joints) {
+    if (j.applied_target_seq == last_seq || j.applied_target_capture_mono_us == 0) continue;
+    last_seq = j.applied_target_seq;
+    oldest = std::max(oldest, j.goal_write_mono_us - j.applied_target_capture_mono_us);
+  }
+  return oldest;
+}
+
+// Wi-Fi that buffers, then delivers everything at once: the link holds every packet for 1.5 s
+// and releases them in one burst. In order and unique, the held targets pass every sequence
+// rule; their age on the robot's clock refuses those past safety.max_target_age_ms. The arm
+// holds as on a link loss, the late ones are counted, and it follows only after a re-arm.
+TEST_F(NetworkFaultTest, ABurstOfHeldTargetsIsRefusedAsLateAndTheArmWaitsForReArm) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(4, "net-burst", system_testing::kQuickRobotConfig));
+  StartStationHost({"--fruits", "20", "--auto-start", "--duration", "30", "--config",
+                    NoPickStationConfig(), "--commands", "12:re-arm"});
+  const auto tracking = WaitStatus(
+      0, [](const json& s) { return s["tracking_on"] == true; }, 90s);
+  ASSERT_TRUE(tracking.has_value()) << "the station never switched tracking on";
+  SleepUntilWall(TimeOf(*tracking) + 3 * kSecondUs);
+  const std::int64_t hold_us = dds::WallClockMicros();
+  delay_ = link_->AddDelay(kDelayQueue, {.mean_ms = 1500, .jitter_ms = 0, .seed = 4}, 20);
+  std::this_thread::sleep_for(1500ms);
+  delay_->Signal(SIGTERM);  // the tool releases everything it still holds, at once
+  const std::int64_t release_us = dds::WallClockMicros();
+  const std::optional<json> delayed = system_testing::ReadJsonLine(*delay_, 10s);
+  ASSERT_TRUE(delayed.has_value()) << "handpick-netem-delay printed no summary";
+  EXPECT_GT((*delayed)["held"].get<std::uint64_t>(), 100u) << delayed->dump();
+
+  // Reported: the hold as a lost link, the burst's old targets as late.
+  const auto lost = WaitStatus(
+      hold_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 5s);
+  ASSERT_TRUE(lost.has_value()) << "the hold was not reported as a lost link";
+  // The reader keeps only the newest few samples of a burst (latest wins): some of those the
+  // robot takes are old, and each of them counts.
+  const auto late = WaitStatus(
+      release_us, [](const json& s) { return s["targets_late"].get<std::uint64_t>() > 0; }, 5s);
+  ASSERT_TRUE(late.has_value()) << "the burst's late targets were not counted";
+
+  // The arm held from the loss to the re-arm, then followed again.
+  const auto rearmed = WaitStatus(
+      release_us, [](const json& s) { return s["rearm_required"] == false && Link(s, "LINK_OK"); },
+      20s);
+  ASSERT_TRUE(rearmed.has_value()) << "the re-arm was not applied";
+  const auto held = JointsBetween(TimeOf(*lost) + 500 * kMsUs, TimeOf(*rearmed) - 200 * kMsUs);
+  ASSERT_GE(held.size(), 50u);
+  EXPECT_LT(MaxDrift(held), kStillRad) << "the arm moved before the re-arm";
+  const auto after = JointsBetween(TimeOf(*rearmed), TimeOf(*rearmed) + 3 * kSecondUs);
+  EXPECT_GT(MaxDrift(after), 0.05) << "the arm did not follow the hand after the re-arm";
+
+  // No goal anywhere in the run came from a target older than the limit.
+  const auto run = JointsBetween(TimeOf(*tracking), TimeOf(*rearmed) + 3 * kSecondUs);
+  const std::int64_t oldest_us = OldestAppliedTargetUs(run);
+  EXPECT_LE(oldest_us, kMaxTargetAgeUs) << "a goal came from a target that old";
+  std::printf(
+      "[figure] 1.5 s hold then burst: %llu packets held, link lost at %.0f ms, %llu targets "
+      "refused as late, oldest target behind a goal %.1f ms (limit %.0f ms), re-armed after "
+      "%.1f s\n",
+      static_cast<unsigned long long>((*delayed)["held"].get<std::uint64_t>()),
+      static_cast<double>(TimeOf(*lost) - hold_us) / 1000.0,
+      static_cast<unsigned long long>((*late)["targets_late"].get<std::uint64_t>()),
+      static_cast<double>(oldest_us) / 1000.0, static_cast<double>(kMaxTargetAgeUs) / 1000.0,
+      static_cast<double>(TimeOf(*rearmed) - release_us) / 1e6);
+}
+
+// Wi-Fi buffering that builds up without a gap: the link's delay grows by 100 ms per second
+// while targets keep arriving in order, so no deadline trips. Only their age on the robot's
+// clock can tell: past safety.max_target_age_ms they are refused, the robot holds as on a link
+// loss, and no goal comes from a target older than the limit (before: it followed them).
+TEST_F(NetworkFaultTest, ADelayThatGrowsPastTheMaximumAgeIsRefusedNotFollowed) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(5, "net-ramp", system_testing::kQuickRobotConfig));
+  StartStationHost(
+      {"--fruits", "20", "--auto-start", "--duration", "30", "--config", NoPickStationConfig()});
+  const auto tracking = WaitStatus(
+      0, [](const json& s) { return s["tracking_on"] == true; }, 90s);
+  ASSERT_TRUE(tracking.has_value()) << "the station never switched tracking on";
+  SleepUntilWall(TimeOf(*tracking) + 2 * kSecondUs);
+  const std::int64_t ramp_us = dds::WallClockMicros();
+  delay_ = link_->AddDelay(kDelayQueue,
+                           {.mean_ms = 5, .jitter_ms = 0, .seed = 5, .ramp_ms_per_s = 100}, 8);
+  const auto lost = WaitStatus(
+      ramp_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 15s);
+  ASSERT_TRUE(lost.has_value()) << "the robot kept following a stream that grew late";
+  const auto late = WaitStatus(
+      ramp_us, [](const json& s) { return s["targets_late"].get<std::uint64_t>() > 0; }, 5s);
+  ASSERT_TRUE(late.has_value()) << "no target was refused as late";
+  const std::int64_t lost_after_us = TimeOf(*lost) - ramp_us;
+  EXPECT_GT(lost_after_us, 3 * kSecondUs) << "lost before the delay reached the limit: a gap?";
+
+  // Followed while the delay was below the limit; never a goal from an older target.
+  const auto run = JointsBetween(TimeOf(*tracking), TimeOf(*lost) + 2 * kSecondUs);
+  const std::int64_t oldest_us = OldestAppliedTargetUs(run);
+  // One control cycle between the robot's intake and the goal write.
+  EXPECT_LE(oldest_us, kMaxTargetAgeUs + 20 * kMsUs) << "a goal came from a target that old";
+  EXPECT_GT(oldest_us, kMaxTargetAgeUs / 2) << "the delay never grew: the test tested nothing";
+  const auto held = JointsBetween(TimeOf(*lost) + 500 * kMsUs, TimeOf(*lost) + 2 * kSecondUs);
+  EXPECT_LT(MaxDrift(held), kStillRad) << "the arm moved after the targets grew late";
+  std::printf(
+      "[figure] delay growing 100 ms/s: link lost after %.1f s (delay ≈ %.0f ms), %llu targets "
+      "refused as late, oldest target behind a goal %.1f ms (limit %.0f ms)\n",
+      static_cast<double>(lost_after_us) / 1e6, 5.0 + static_cast<double>(lost_after_us) / 1e4,
+      static_cast<unsigned long long>((*late)["targets_late"].get<std::uint64_t>()),
+      static_cast<double>(oldest_us) / 1000.0, static_cast<double>(kMaxTargetAgeUs) / 1000.0);
 }
 
 // A cut while the automatic pick runs, for each setting of safety.pick_on_link_loss.

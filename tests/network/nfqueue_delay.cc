@@ -168,6 +168,10 @@ void AddOptions(CLI::App& app, Options& options) {
       ->check(CLI::Range(0.0, 10000.0))
       ->capture_default_str();
   app.add_option("--seed", options.delay.seed, "Random seed")->capture_default_str();
+  app.add_option("--ramp-ms-per-s", options.delay.ramp_ms_per_s,
+                 "The delay grows by this many ms per second from the first packet")
+      ->check(CLI::Range(0.0, 999.0))
+      ->capture_default_str();
   app.add_option("--seconds", options.seconds, "Exit after this long (the tool never outlives it)")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();

@@ -31,8 +31,10 @@ class RobotControllerTest : public ::testing::Test {
     TargetSample s;
     s.robot_id = config_.robot_id();
     s.wire_version = kWire;
+    s.session_id = 77;
     s.sequence = ++sequence_;
     s.source_time_us = now_;
+    s.capture_mono_us = s.send_mono_us = now_ + 1;
     s.position_m = p;
     s.hand_present = true;
     return s;

@@ -5,6 +5,8 @@
 
 #include <limits>
 
+#include "shared/dds/session_history.h"
+
 namespace handpick::robot {
 namespace {
 
@@ -26,6 +28,7 @@ class TargetValidatorTest : public ::testing::Test {
     s.session_id = 1;
     s.sequence = seq;
     s.source_time_us = t_us == 0 ? static_cast<std::int64_t>(seq) * 10'000 : t_us;
+    s.capture_mono_us = s.send_mono_us = 5'000'000 + s.source_time_us;
     s.position_m = {0.0, 0.34, 0.09};
     s.hand_present = true;
     return s;
@@ -123,8 +126,49 @@ TEST_F(TargetValidatorTest, ARestartedStationStartsANewSequence) {
   EXPECT_EQ(validator_.Check(old_station), TargetVerdict::kOldSession);
 }
 
+// Session ids are random per start: a smaller id is just another new session.
+TEST_F(TargetValidatorTest, ARestartedStationWithASmallerSessionIdIsFollowed) {
+  TargetSample first = Good(100, 50'000'000);
+  first.session_id = 9'000;
+  ASSERT_EQ(validator_.Check(first), TargetVerdict::kAccept);
+  TargetSample restarted = Good(1, 10'000);
+  restarted.session_id = 12;
+  EXPECT_EQ(validator_.Check(restarted), TargetVerdict::kAccept);
+  TargetSample late_old = Good(101, 50'010'000);
+  late_old.session_id = 9'000;
+  EXPECT_EQ(validator_.Check(late_old), TargetVerdict::kOldSession);
+}
+
+// A stream delayed in order (Wi-Fi buffering, then a burst) passes every sequence and source
+// clock rule; its age on the robot's clock is what refuses it, with or without a hand.
+TEST_F(TargetValidatorTest, ATargetOlderThanTheMaximumAgeIsLateEvenInOrder) {
+  TargetSample fresh = Good(1);
+  fresh.age_us = 499'000;
+  EXPECT_EQ(validator_.Check(fresh), TargetVerdict::kAccept);
+  TargetSample late = Good(2);
+  late.age_us = 501'000;
+  EXPECT_EQ(validator_.Check(late), TargetVerdict::kLate);
+  late.hand_present = false;
+  EXPECT_EQ(validator_.Check(late), TargetVerdict::kLate);
+  TargetSample unknown_age = Good(3);  // before the first clock exchange: judged by the rest
+  EXPECT_EQ(validator_.Check(unknown_age), TargetVerdict::kAccept);
+  TargetSample unstamped = Good(4);  // every station stamps its targets since wire version 3
+  unstamped.send_mono_us = 0;
+  EXPECT_EQ(validator_.Check(unstamped), TargetVerdict::kImplausible);
+  EXPECT_TRUE(IsFaultVerdict(TargetVerdict::kLate));
+}
+
+// Random session ids stay inside the range the robot takes as plausible, and are never 0.
+TEST(SessionIds, ANewSessionIdIsAlwaysPlausible) {
+  for (int i = 0; i < 10'000; ++i) {
+    const std::uint64_t id = dds::NewSessionId();
+    ASSERT_TRUE(IsPlausibleStamp(id, 1, 0)) << id;
+  }
+  EXPECT_FALSE(IsPlausibleStamp(0, 1, 0)) << "session 0 is no station's";
+}
+
 TEST(TargetVerdictNames, EveryVerdictHasText) {
-  for (int v = 0; v <= static_cast<int>(TargetVerdict::kOutsideWorkspace); ++v) {
+  for (int v = 0; v <= static_cast<int>(TargetVerdict::kImplausible); ++v) {
     EXPECT_NE(TargetVerdictName(static_cast<TargetVerdict>(v)), "unknown");
   }
 }

@@ -11,6 +11,7 @@
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 #include "shared/dds/dds_flags.h"
+#include "shared/dds/link_clock.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
@@ -48,6 +49,7 @@ struct Intrusion {
     auto pose = dds::MakeSample<handpick_TargetPose>(robot_id);
     pose.seq = ++target_seq;
     pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
+    pose.capture_mono_us = pose.send_mono_us = dds::MonotonicMicros();
     pose.hand_present = true;
     pose.position_m = system_testing::kValidPositionM;
     (void)targets.Write(pose);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <thread>
 
+#include "shared/dds/link_clock.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
@@ -61,9 +62,11 @@ TargetInjector::TargetInjector(const dds::DdsFlags& flags, double heartbeat_hz)
 
 handpick_TargetPose TargetInjector::NextPose(bool hand_present) {
   auto pose = dds::MakeSample<handpick_TargetPose>(flags_.robot_id);
+  pose.session_id = session_id_;
   pose.seq = ++target_seq_;
   pose.source_time_us = SteadyMicros();
   pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
+  pose.capture_mono_us = pose.send_mono_us = dds::MonotonicMicros();
   pose.hand_present = hand_present;
   if (hand_present) pose.position_m = kValidPositionM;
   return pose;
