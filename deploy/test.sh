@@ -42,12 +42,13 @@ if [[ ${sanitize_job} == 1 ]]; then
   # 13 minutes). An early exit (a failed GCC build) stops the whole tree.
   "${idle[@]}" bash deploy/ci/sanitize.sh build >build-asan/sanitize-build.log 2>&1 &
   sanitize_build=$!
-  stop_tree() {
+  # signal_tree SIGNAL PID: PID and all its descendants.
+  signal_tree() {
     local child
-    for child in $(pgrep -P "$1"); do stop_tree "${child}"; done
-    kill "$1" 2>/dev/null || true
+    for child in $(pgrep -P "$2"); do signal_tree "$1" "${child}"; done
+    kill "-$1" "$2" 2>/dev/null || true
   }
-  trap 'stop_tree "${sanitize_build}"' EXIT
+  trap 'signal_tree CONT "${sanitize_build}"; signal_tree TERM "${sanitize_build}"' EXIT
 fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDPICK_BUILD_TESTS=ON \
   -DHANDPICK_BUILD_BENCHMARKS="$([[ ${HANDPICK_BENCHMARKS:-0} == 1 ]] && echo ON || echo OFF)" \
@@ -57,7 +58,16 @@ part_done "GCC build" "$(cache_summary) so far, both builds"
 
 status=0
 bash deploy/ci/test-summary.sh --reset build
-ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@" || status=1
+# The tests labelled `paced` (a serial line timed through a pty) run while the sanitizer build
+# is paused: even at idle priority a compiler beside them stalls the pty (tests/faults/).
+if (($# > 0)); then  # the caller's own selection, in one run
+  ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@" || status=1
+else
+  [[ ${sanitize_job} == 1 ]] && signal_tree STOP "${sanitize_build}"
+  ctest --test-dir build -L paced -LE bench --output-on-failure -j"$jobs" || status=1
+  [[ ${sanitize_job} == 1 ]] && signal_tree CONT "${sanitize_build}"
+  ctest --test-dir build -LE 'bench|paced' --output-on-failure -j"$jobs" || status=1
+fi
 bash deploy/ci/test-summary.sh build gcc || status=1
 part_done tests
 

@@ -20,24 +20,31 @@ class ConsoleCommandInbox {
  public:
   static constexpr std::size_t kCapacity = 32;
 
-  // Queues `command`; false when kCapacity commands are already waiting.
+  // Queues `command`; false when kCapacity commands are already waiting. An emergency stop is
+  // never refused and never waits behind the others: it is sent first at the next Drain.
   bool Push(const QueuedCommand& command);
-  // Moves every waiting command, oldest first, to `send` (called without the lock held).
+  // Moves every waiting command to `send` (called without the lock held): an emergency stop
+  // first, then the others oldest first.
   template <class Send>
   std::size_t Drain(Send&& send) {
     std::array<QueuedCommand, kCapacity> batch;
     std::size_t count = 0;
+    bool estop = false;
     {
       std::lock_guard lock(mutex_);
+      estop = estop_pending_;
+      estop_pending_ = false;
       for (; count < size_; ++count) batch[count] = ring_[(head_ + count) % kCapacity];
       head_ = (head_ + size_) % kCapacity;
       size_ = 0;
     }
+    if (estop) send(QueuedCommand{handpick_CMD_EMERGENCY_STOP, 0});
     for (std::size_t i = 0; i < count; ++i) send(batch[i]);
-    return count;
+    return count + (estop ? 1 : 0);
   }
 
  private:
+  bool estop_pending_ = false;
   std::mutex mutex_;
   std::array<QueuedCommand, kCapacity> ring_{};
   std::size_t head_ = 0;

@@ -83,6 +83,7 @@ StationNode::StationNode(StationOptions options)
       target_writer_(participant_),
       gesture_writer_(participant_),
       command_writer_(participant_),
+      estop_writer_(participant_),
       hand_writer_(participant_),
       status_reader_(participant_,
                      {.robot_id = options_.config.robot_id(), .max_samples_per_take = 4}),
@@ -235,7 +236,8 @@ std::uint64_t StationNode::SendCommand(handpick_CommandKind kind, double value) 
   command.speed_fraction = value;
   command.harvest_gesture = value > 0.5 ? handpick_GESTURE_PINCH : handpick_GESTURE_DOUBLE_TAP;
   command.time_us = dds::WallClockMicros();
-  const dds::Status written = command_writer_.Write(command);
+  const bool estop = kind == handpick_CMD_EMERGENCY_STOP;
+  const dds::Status written = (estop ? estop_writer_ : command_writer_).Write(command);
   auto log = logging::Get("station");
   if (!written.ok()) {
     log->error("command {} not sent: {}", CommandName(kind), written.ToString());

@@ -125,6 +125,9 @@ class StationNode {
   dds::Writer<handpick_TargetPose> target_writer_;
   dds::Writer<handpick_GestureEvent> gesture_writer_;
   dds::Writer<handpick_OperatorCommand> command_writer_;
+  // The emergency stop's own writer: reliable delivery is in order per writer, so on a lossy
+  // link a stop sent here never waits behind the retransmission of an earlier command.
+  dds::Writer<handpick_OperatorCommand> estop_writer_;
   dds::Writer<handpick_HandFrameSample> hand_writer_;
   dds::Reader<handpick_RobotStatus> status_reader_;
   dds::Reader<handpick_JointState> joint_reader_;

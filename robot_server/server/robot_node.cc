@@ -1,5 +1,6 @@
 #include "robot_server/server/robot_node.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -236,7 +237,9 @@ void RobotNode::TakeTargets(std::int64_t now_us) {
   if (!taken.ok()) return;
   for (const handpick_TargetPose& pose : taken->samples) {
     TargetSample sample = ToTargetSample(pose);
-    sample.age_us = link_timing_.AgeOf(pose, now_us);
+    // Stamps out of any real range (corrupt, hostile) are refused by the validator; their age
+    // is not computed (its arithmetic could overflow).
+    if (IsPlausible(sample)) sample.age_us = link_timing_.AgeOf(pose, now_us);
     const TargetVerdict verdict = controller_.OnTarget(sample, now_us);
     if (verdict == TargetVerdict::kAccept || verdict == TargetVerdict::kNoHand) {
       served_session_id_ = pose.session_id;
@@ -251,25 +254,25 @@ void RobotNode::TakeTargets(std::int64_t now_us) {
   }
 }
 
+// Emergency stops first, whatever their place in the batch or their sequence number, and
+// outside the sequence gate: a stop must never wait for (or be refused behind) an earlier
+// command the link lost. Applying one twice is harmless; each is logged once.
 void RobotNode::TakeCommands(std::int64_t now_us) {
   const auto taken = commands_.Take();
   if (!taken.ok()) return;
+  for (const handpick_OperatorCommand& command : taken->samples) {
+    if (command.kind == handpick_CMD_EMERGENCY_STOP && Admissible(command)) {
+      ApplyEmergencyStop(command, now_us);
+    }
+  }
   auto log = logging::Get("robot.commands");
   for (const handpick_OperatorCommand& command : taken->samples) {
-    if (dds::CheckWireVersion(command) != dds::WireCheck::kMatch) {
-      log->error("{}", dds::DescribeWireMismatch(command));
-      continue;
-    }
-    if (!IsPlausibleStamp(command.session_id, command.seq, command.time_us)) {
-      RefuseImplausible("command", command.session_id, command.seq, command.time_us);
-      continue;
-    }
+    if (command.kind == handpick_CMD_EMERGENCY_STOP || !Admissible(command)) continue;
     if (const dds::GateDecision gate = command_gate_.Admit(command); !gate.accepted()) {
       LogGateRefusal("command", command.seq, dds::TextOf(command.station_id), gate);
       continue;
     }
-    last_command_seq_ = command.seq;
-    served_session_id_ = command.session_id;
+    NoteApplied(command.session_id, command.seq);
     if (command.kind == handpick_CMD_SET_HARVEST_GESTURE) {
       harvest_gesture_ = command.harvest_gesture;
       continue;
@@ -280,6 +283,45 @@ void RobotNode::TakeCommands(std::int64_t now_us) {
     log->info("command {} #{} from {}: {}{}", CommandKindName(*kind), command.seq,
               dds::TextOf(command.station_id),
               result.applied ? "applied" : "refused: ", result.reason);
+  }
+}
+
+// Commands, gestures and stops come on three streams, so their sequence numbers can arrive out
+// of order: the status shows the highest applied of the session served.
+void RobotNode::NoteApplied(std::uint64_t session_id, std::uint64_t seq) {
+  served_session_id_ = session_id;
+  if (session_id != last_command_session_id_) {
+    last_command_session_id_ = session_id;
+    last_command_seq_ = seq;
+  } else {
+    last_command_seq_ = std::max(last_command_seq_, seq);
+  }
+}
+
+bool RobotNode::Admissible(const handpick_OperatorCommand& command) {
+  if (dds::CheckWireVersion(command) != dds::WireCheck::kMatch) {
+    logging::Get("robot.commands")->error("{}", dds::DescribeWireMismatch(command));
+    return false;
+  }
+  if (!IsPlausibleStamp(command.session_id, command.seq, command.time_us)) {
+    RefuseImplausible("command", command.session_id, command.seq, command.time_us);
+    return false;
+  }
+  return true;
+}
+
+void RobotNode::ApplyEmergencyStop(const handpick_OperatorCommand& command, std::int64_t now_us) {
+  const bool repeat =
+      command.session_id == last_estop_session_id_ && command.seq == last_estop_seq_;
+  last_estop_session_id_ = command.session_id;
+  last_estop_seq_ = command.seq;
+  const CommandResult result =
+      controller_.OnCommand(CommandKind::kEmergencyStop, command.speed_fraction, now_us);
+  NoteApplied(command.session_id, command.seq);
+  if (!repeat) {
+    logging::Get("robot.commands")
+        ->warn("command e-stop #{} from {}: {}{}", command.seq, dds::TextOf(command.station_id),
+               result.applied ? "applied" : "refused: ", result.reason);
   }
 }
 
@@ -320,8 +362,7 @@ void RobotNode::TakeGestures(std::int64_t now_us) {
       LogGateRefusal("gesture", gesture.seq, dds::TextOf(gesture.station_id), gate);
       continue;
     }
-    last_command_seq_ = gesture.seq;
-    served_session_id_ = gesture.session_id;
+    NoteApplied(gesture.session_id, gesture.seq);
     if (gesture.kind != handpick_GESTURE_HARVEST) continue;
     const CommandResult result = controller_.OnHarvestGesture(now_us);
     logging::Get("robot.commands")

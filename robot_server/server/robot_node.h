@@ -65,6 +65,10 @@ class RobotNode {
   void TakeTargets(std::int64_t now_us);
   void TakeCommands(std::int64_t now_us);
   void TakeGestures(std::int64_t now_us);
+  // Wire version and plausible stamps; logs (throttled) and false otherwise.
+  bool Admissible(const handpick_OperatorCommand& command);
+  void ApplyEmergencyStop(const handpick_OperatorCommand& command, std::int64_t now_us);
+  void NoteApplied(std::uint64_t session_id, std::uint64_t seq);
   // Counts and logs (throttled) a command or gesture whose stamp no real station produces.
   void RefuseImplausible(const char* what, std::uint64_t session_id, std::uint64_t seq,
                          std::int64_t time_us);
@@ -106,7 +110,8 @@ class RobotNode {
   handpick_Fault fault_{};
   handpick_HarvestEvent harvest_{};
   handpick_GestureKind harvest_gesture_ = handpick_GESTURE_DOUBLE_TAP;
-  std::uint64_t last_command_seq_ = 0;
+  std::uint64_t last_command_seq_ = 0;  // of last_command_session_id_
+  std::uint64_t last_command_session_id_ = 0;
   std::uint64_t fault_seq_ = 0;
   std::uint64_t joint_state_seq_ = 0;
   std::uint64_t status_seq_ = 0;
@@ -123,6 +128,9 @@ class RobotNode {
   // The station session the robot serves (its newest admitted sample's); stamped on harvest
   // events and faults so a station counts its own by identity, never by comparing clocks.
   std::uint64_t served_session_id_ = 0;
+  // The newest emergency stop applied, so a redelivered one is not logged again.
+  std::uint64_t last_estop_session_id_ = 0;
+  std::uint64_t last_estop_seq_ = 0;
   std::int64_t last_cycle_us_ = 0;
   std::int64_t next_joint_state_us_ = 0;
   std::int64_t next_status_us_ = 0;

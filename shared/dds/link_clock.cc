@@ -8,6 +8,10 @@ namespace {
 // Two readings of one monotonic clock a few µs apart can come out in either order on some
 // boards; a round trip more negative than this is a corrupt echo, not a fast link.
 constexpr std::int64_t kReadingToleranceUs = 50;
+// Stamps beyond 2^61 µs (73,000 years) are corrupt or hostile; below it no sum or difference
+// of the arithmetic here can overflow.
+constexpr std::int64_t kLargestStampUs = std::int64_t{1} << 61;
+bool Sane(std::int64_t t) { return t > 0 && t <= kLargestStampUs; }
 
 // Moves on to a new half-window bucket when the current one is full; a bucket older than a
 // whole window is dropped too.
@@ -33,7 +37,7 @@ LinkClock::LinkClock(std::int64_t window_us)
     : half_window_us_(std::max<std::int64_t>(window_us / 2, 1)) {}
 
 void LinkClock::AddExchange(std::int64_t t1, std::int64_t t2, std::int64_t t3, std::int64_t t4) {
-  if (t1 == 0 || t2 == 0 || t3 == 0 || t4 == 0) return;
+  if (!Sane(t1) || !Sane(t2) || !Sane(t3) || !Sane(t4)) return;
   const std::int64_t round_trip = (t4 - t1) - (t3 - t2);
   if (round_trip < -kReadingToleranceUs) return;
   const Best exchange{true, ((t2 - t1) + (t3 - t4)) / 2, std::max<std::int64_t>(round_trip, 0), t4};
@@ -69,7 +73,7 @@ LinkEstimate LinkClock::Estimate(std::int64_t own_now_us) const {
 }
 
 void LinkClock::AddOneWay(std::int64_t peer_send_us, std::int64_t own_receive_us) {
-  if (peer_send_us == 0) return;
+  if (!Sane(peer_send_us) || !Sane(own_receive_us)) return;
   StartNewBucket(&one_way_, own_receive_us, half_window_us_);
   const std::int64_t delay = own_receive_us - peer_send_us;
   if (!one_way_.current.valid || delay < one_way_.current.delay_us) {
@@ -81,7 +85,7 @@ std::int64_t LinkClock::OneWayExcessUs(std::int64_t peer_send_us,
                                        std::int64_t own_receive_us) const {
   const Delay& a = one_way_.current;
   const Delay& b = one_way_.previous;
-  if (!a.valid && !b.valid) return -1;
+  if ((!a.valid && !b.valid) || !Sane(peer_send_us) || !Sane(own_receive_us)) return -1;
   const std::int64_t fastest =
       a.valid && b.valid ? std::min(a.delay_us, b.delay_us) : (a.valid ? a.delay_us : b.delay_us);
   return std::max<std::int64_t>(own_receive_us - peer_send_us - fastest, 0);

@@ -32,7 +32,8 @@ class LinkClock {
   explicit LinkClock(std::int64_t window_us = 30'000'000);
 
   // One complete exchange (see above). Ignored when its round trip is negative beyond what
-  // clock reading granularity explains, or when a stamp is missing (0): a corrupt echo.
+  // clock reading granularity explains, or when a stamp is missing (0) or beyond any real
+  // clock (corrupt or hostile, and arithmetic on it could overflow).
   void AddExchange(std::int64_t t1_own_send, std::int64_t t2_peer_receive,
                    std::int64_t t3_peer_send, std::int64_t t4_own_receive);
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
 #include "operator_station/console/console_page.h"
@@ -56,14 +57,30 @@ TEST(ConsoleCommandInboxTest, DrainsInOrderAndRefusesWhenFull) {
   for (std::size_t i = 0; i < station::ConsoleCommandInbox::kCapacity; ++i) {
     ASSERT_TRUE(inbox.Push({handpick_CMD_SET_SPEED, static_cast<double>(i) / 100}));
   }
-  EXPECT_FALSE(inbox.Push({handpick_CMD_EMERGENCY_STOP, 0}));
+  EXPECT_FALSE(inbox.Push({handpick_CMD_SET_SPEED, 1.0}));
   std::vector<double> values;
   EXPECT_EQ(inbox.Drain([&](const station::QueuedCommand& c) { values.push_back(c.value); }),
             station::ConsoleCommandInbox::kCapacity);
   ASSERT_EQ(values.size(), station::ConsoleCommandInbox::kCapacity);
   EXPECT_DOUBLE_EQ(values[1], 0.01);
-  EXPECT_TRUE(inbox.Push({handpick_CMD_EMERGENCY_STOP, 0}));  // room again after the drain
+  EXPECT_TRUE(inbox.Push({handpick_CMD_SET_SPEED, 1.0}));  // room again after the drain
   EXPECT_EQ(inbox.Drain([](const station::QueuedCommand&) {}), 1u);
+}
+
+// An emergency stop gets in when the queue is full and goes out before everything queued.
+TEST(ConsoleCommandInboxTest, AnEmergencyStopIsNeverRefusedAndGoesFirst) {
+  station::ConsoleCommandInbox inbox;
+  for (std::size_t i = 0; i < station::ConsoleCommandInbox::kCapacity; ++i) {
+    ASSERT_TRUE(inbox.Push({handpick_CMD_SET_SPEED, 0.5}));
+  }
+  EXPECT_TRUE(inbox.Push({handpick_CMD_EMERGENCY_STOP, 0}));
+  EXPECT_TRUE(inbox.Push({handpick_CMD_EMERGENCY_STOP, 0}));  // twice is one stop
+  std::vector<handpick_CommandKind> kinds;
+  EXPECT_EQ(inbox.Drain([&](const station::QueuedCommand& c) { kinds.push_back(c.kind); }),
+            station::ConsoleCommandInbox::kCapacity + 1);
+  ASSERT_FALSE(kinds.empty());
+  EXPECT_EQ(kinds.front(), handpick_CMD_EMERGENCY_STOP);
+  EXPECT_EQ(std::count(kinds.begin(), kinds.end(), handpick_CMD_EMERGENCY_STOP), 1);
 }
 
 TEST(ConsolePageTest, FetchesNothingFromAnywhereElse) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 
 namespace handpick::dds {
 namespace {
@@ -76,8 +77,12 @@ TEST(LinkClockTest, MissingOrImpossibleEchoesAreIgnored) {
   LinkClock clock;
   clock.AddExchange(0, 5, 6, 7);                  // no echo yet
   clock.AddExchange(1'000, 2'000, 3'000, 1'500);  // answered before it was asked
+  // Hostile extremes: ignored before any arithmetic could overflow.
+  clock.AddExchange(INT64_MAX, INT64_MIN, INT64_MAX, 1'000);
+  clock.AddOneWay(INT64_MIN, 1'000);
   EXPECT_FALSE(clock.Estimate(10'000).valid);
   EXPECT_EQ(clock.latest_round_trip_us(), -1);
+  EXPECT_EQ(clock.OneWayExcessUs(INT64_MAX, 1'000), -1);
 }
 
 // Before any exchange: how much longer than the fastest delivery a sample took, whatever the

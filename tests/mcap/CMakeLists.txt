@@ -3,7 +3,7 @@
 handpick_test(mcap_file_test LABEL unit SANITIZE SOURCES mcap_file_test.cc DEPS handpick_mcap)
 handpick_test(telemetry_test LABEL unit
   SOURCES telemetry_convert_test.cc link_transforms_test.cc telemetry_channels_test.cc
-  DEPS handpick_telemetry handpick_config)
+  DEPS handpick_telemetry handpick_config handpick_hardening_support)
 handpick_test(mcap_source_test LABEL unit SOURCES mcap_source_test.cc
   DEPS handpick_hand_sources handpick_recording)
 handpick_test(mcap_system_test LABEL integration TIMEOUT 400

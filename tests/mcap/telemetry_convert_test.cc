@@ -10,9 +10,11 @@
 #include <map>
 #include <regex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "shared/dds/text_field.h"
+#include "tests/hardening/wire_numeric_fields.h"
 
 namespace handpick::telemetry {
 namespace {
@@ -31,6 +33,48 @@ void ExpectRoundTrip(const T& original) {
   T back;
   FromProto(ToProto(original), &back);
   EXPECT_EQ(std::memcmp(&original, &back, sizeof(T)), 0);
+}
+
+// Every number of `T` (found in Cyclone's type description, so a field added to the IDL is in
+// the list) set to a value of its own survives ToProto and FromProto: the protobuf mirror
+// cannot lose a new field silently.
+template <class T>
+void ExpectEveryNumberMirrored(const dds_topic_descriptor_t& type, const char* name) {
+  const std::vector<hardening::NumericField> fields = hardening::NumericFieldsOf(type);
+  ASSERT_FALSE(fields.empty()) << name;
+  T original = Zeroed<T>();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const auto n = static_cast<std::int64_t>(i);
+    hardening::WriteBadValue(&original, fields[i],
+                             {"distinct", 0.5 + static_cast<double>(n), 1'000 + n,
+                              static_cast<std::uint64_t>(2'000 + n)});
+  }
+  if constexpr (std::is_same_v<T, handpick_RobotStatus>) {
+    original.self_check_count = handpick_SELF_CHECK_ITEMS_MAX;  // only valid items are kept
+  }
+  T back;
+  FromProto(ToProto(original), &back);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const auto* a = reinterpret_cast<const unsigned char*>(&original) + fields[i].offset;
+    const auto* b = reinterpret_cast<const unsigned char*>(&back) + fields[i].offset;
+    EXPECT_EQ(std::memcmp(a, b, fields[i].size), 0)
+        << name << ": numeric field " << i << " of " << fields.size() << " ("
+        << hardening::KindName(fields[i]) << " at byte " << fields[i].offset
+        << ") is lost by the protobuf mirror (shared/telemetry)";
+  }
+}
+
+TEST(TelemetryConvert, EveryNumericFieldOfEveryTopicSurvivesTheMirror) {
+  ExpectEveryNumberMirrored<handpick_TargetPose>(handpick_TargetPose_desc, "TargetPose");
+  ExpectEveryNumberMirrored<handpick_GestureEvent>(handpick_GestureEvent_desc, "GestureEvent");
+  ExpectEveryNumberMirrored<handpick_OperatorCommand>(handpick_OperatorCommand_desc,
+                                                      "OperatorCommand");
+  ExpectEveryNumberMirrored<handpick_HandFrameSample>(handpick_HandFrameSample_desc,
+                                                      "HandFrameSample");
+  ExpectEveryNumberMirrored<handpick_JointState>(handpick_JointState_desc, "JointState");
+  ExpectEveryNumberMirrored<handpick_RobotStatus>(handpick_RobotStatus_desc, "RobotStatus");
+  ExpectEveryNumberMirrored<handpick_HarvestEvent>(handpick_HarvestEvent_desc, "HarvestEvent");
+  ExpectEveryNumberMirrored<handpick_Fault>(handpick_Fault_desc, "Fault");
 }
 
 TEST(TelemetryConvert, JointStateKeepsEveryServoField) {

@@ -149,7 +149,8 @@ class NetworkFaultTest : public ::testing::Test {
                                                                 {"joint_state", joints_.get()},
                                                                 {"harvest_event", harvest_.get()},
                                                                 {"fault", faults_.get()},
-                                                                {"gesture_event", gestures_.get()}};
+                                                                {"gesture_event", gestures_.get()},
+                                                                {"operator_command", commands_.get()}};
     for (const auto& [topic, feed] : feeds) {
       if (feed == nullptr) continue;
       std::string text;
@@ -180,6 +181,7 @@ class NetworkFaultTest : public ::testing::Test {
   std::unique_ptr<MonitorFeed> harvest_;
   std::unique_ptr<MonitorFeed> faults_;
   std::unique_ptr<MonitorFeed> gestures_;
+  std::unique_ptr<MonitorFeed> commands_;
 };
 
 // The robot follows the hand: picking-ready, tracking on, link up, not waiting for a re-arm.
@@ -542,6 +544,60 @@ TEST_F(NetworkFaultTest, ADelayThatGrowsPastTheMaximumAgeIsRefusedNotFollowed) {
       static_cast<double>(lost_after_us) / 1e6, 5.0 + static_cast<double>(lost_after_us) / 1e4,
       static_cast<unsigned long long>((*late)["targets_late"].get<std::uint64_t>()),
       static_cast<double>(oldest_us) / 1000.0, static_cast<double>(kMaxTargetAgeUs) / 1000.0);
+}
+
+// The emergency stop on the lossy link with the command path full: 10 stops, each followed by
+// a reset, among speed commands every 100 ms. Each stop must latch the robot, whatever was
+// lost or queued before it (its own writer, applied first, outside the sequence gate).
+// Latency: the command's time_us (when the station sent it) to the first status showing the
+// e-stop latched, both on this one machine's wall clock.
+TEST_F(NetworkFaultTest, EveryEmergencyStopLatchesOnALossyLinkWithTheCommandPathFull) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(6, "net-estop", system_testing::kQuickRobotConfig));
+  commands_ = Monitor("operator_command", /*on_operator_host=*/true);
+  link_->AddRandomLoss(0.2);
+  delay_ = link_->AddDelay(kDelayQueue, {.mean_ms = 30, .jitter_ms = 10, .seed = 8}, 120);
+  constexpr int kStops = 10;
+  std::string script;
+  for (int tenth = 5; tenth < 10 * (2 * kStops + 1); ++tenth) {
+    if (!script.empty()) script += ",";
+    const double at_s = tenth / 10.0;
+    if (tenth % 20 == 10) {
+      script += std::to_string(at_s) + ":e-stop";
+    } else if (tenth % 20 == 0) {
+      script += std::to_string(at_s) + ":reset";
+    } else {
+      script += std::to_string(at_s) + ":speed=" + (tenth % 2 == 0 ? "0.6" : "0.9");
+    }
+  }
+  StartStationHost({"--fruits", "20", "--auto-start", "--duration", "60", "--config",
+                    NoPickStationConfig(), "--commands", script});
+  ASSERT_TRUE(WaitStatus(
+      0, [](const json& s) { return s["tracking_on"] == true; }, 90s))
+      << "the station never switched tracking on";
+  std::this_thread::sleep_for(std::chrono::seconds(2 * kStops + 3));
+
+  std::vector<std::int64_t> latencies;
+  const std::vector<json> statuses = status_->Samples();
+  for (const json& c : commands_->Samples()) {
+    if (c["kind"] != "CMD_EMERGENCY_STOP") continue;
+    const std::int64_t sent_us = TimeOf(c);
+    const auto before = std::find_if(statuses.rbegin(), statuses.rend(),
+                                     [&](const json& s) { return TimeOf(s) < sent_us; });
+    ASSERT_TRUE(before != statuses.rend() && before->at("estop_latched") == false)
+        << "the reset before e-stop #" << c["seq"] << " had not released the robot";
+    const auto latched = WaitStatus(
+        sent_us, [](const json& s) { return s["estop_latched"] == true; }, 0ms);
+    ASSERT_TRUE(latched.has_value()) << "e-stop #" << c["seq"] << " never latched the robot";
+    latencies.push_back(TimeOf(*latched) - sent_us);
+  }
+  ASSERT_EQ(latencies.size(), static_cast<std::size_t>(kStops)) << "the station sent fewer stops";
+  EXPECT_LT(*std::max_element(latencies.begin(), latencies.end()), 2 * kSecondUs);
+  std::printf("[figure] e-stop on 20%% loss + 30±10 ms, a command every 100 ms: %d stops, key -> "
+              "EMERGENCY_STOP p50 %.1f ms, p99 %.1f ms, max %.1f ms; %llu packets dropped\n",
+              kStops, static_cast<double>(Percentile(latencies, 0.5)) / 1000.0,
+              static_cast<double>(Percentile(latencies, 0.99)) / 1000.0,
+              static_cast<double>(*std::max_element(latencies.begin(), latencies.end())) / 1000.0,
+              static_cast<unsigned long long>(link_->RandomlyDropped()));
 }
 
 // A cut while the automatic pick runs, for each setting of safety.pick_on_link_loss.
