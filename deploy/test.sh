@@ -10,9 +10,10 @@
 # HANDPICK_SANITIZE_JOB=0 skip those two jobs; HANDPICK_BENCHMARKS=1 also builds the benchmarks
 # (CI does not run them, so it does not build them).
 # Both builds go through ccache (deploy/ccache-env.sh); CCACHE_DISABLE=1 measures a cold run.
-# The sanitizer build starts right after the install at idle priority (SCHED_IDLE): it runs on
-# what the GCC build, the tests and the packaging leave of the CPU (most of it while the tests
-# wait on processes and timers) and yields at once to them, so it adds no load to timed tests.
+# The sanitizer build starts right after the install at idle priority (SCHED_IDLE), on what the
+# GCC build leaves of the CPU, and is paused while the GCC tests run: even at idle priority a
+# compiler beside them stalled the pty-timed serial tests and the DDS deadline test (measured in
+# two fresh-root runs); it resumes beside the packaging.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -58,16 +59,9 @@ part_done "GCC build" "$(cache_summary) so far, both builds"
 
 status=0
 bash deploy/ci/test-summary.sh --reset build
-# The tests labelled `paced` (a serial line timed through a pty) run while the sanitizer build
-# is paused: even at idle priority a compiler beside them stalls the pty (tests/faults/).
-if (($# > 0)); then  # the caller's own selection, in one run
-  ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@" || status=1
-else
-  [[ ${sanitize_job} == 1 ]] && signal_tree STOP "${sanitize_build}"
-  ctest --test-dir build -L paced -LE bench --output-on-failure -j"$jobs" || status=1
-  [[ ${sanitize_job} == 1 ]] && signal_tree CONT "${sanitize_build}"
-  ctest --test-dir build -LE 'bench|paced' --output-on-failure -j"$jobs" || status=1
-fi
+[[ ${sanitize_job} == 1 ]] && signal_tree STOP "${sanitize_build}"
+ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@" || status=1
+[[ ${sanitize_job} == 1 ]] && signal_tree CONT "${sanitize_build}"
 bash deploy/ci/test-summary.sh build gcc || status=1
 part_done tests
 

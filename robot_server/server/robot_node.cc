@@ -141,11 +141,10 @@ void RobotNode::ReportInterruptedPick(std::int64_t now_us) {
   }
   controller_.HoldAfterInterruptedPick(now_us);
   PublishInterruptedPick(record, read);
-  // Reported once: the journal now says no pick is in progress.
-  journaled_ = {record.pick_number, HarvestPhase::kIdle, 0, dds::WallClockMicros()};
-  if (!journal_.Write(journaled_)) {
-    logging::Get("robot.journal")->error("cannot clear {}", journal_.path().string());
-  }
+  // The journal keeps the interrupted pick until the operator's fault reset: a second crash
+  // before it reports the pick again instead of forgetting it.
+  journaled_ = record;
+  interrupted_pick_held_ = true;
 }
 
 void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead read) {
@@ -176,6 +175,13 @@ void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead rea
 
 void RobotNode::JournalPick() {
   const ControllerStatus& status = controller_.status();
+  if (interrupted_pick_held_) {
+    if (status.safety.fault_latched) return;  // not reset yet: the record stays
+    interrupted_pick_held_ = false;           // reset: the journal may say "no pick" again
+    journaled_ = {status.pick_number, HarvestPhase::kIdle, 0, dds::WallClockMicros(),
+                  served_session_id_};
+    journal_post_pending_ = true;
+  }
   if (status.phase != journaled_.phase || status.pick_number != journaled_.pick_number) {
     const std::int64_t wall = dds::WallClockMicros();
     const bool starting = !journaled_.in_progress() && status.phase != HarvestPhase::kIdle;
@@ -317,7 +323,11 @@ void RobotNode::ApplyEmergencyStop(const handpick_OperatorCommand& command, std:
   last_estop_seq_ = command.seq;
   const CommandResult result =
       controller_.OnCommand(CommandKind::kEmergencyStop, command.speed_fraction, now_us);
-  NoteApplied(command.session_id, command.seq);
+  // A stop is obeyed from any session (a late one of a replaced station too), but only one of
+  // the session served counts in the status.
+  if (last_command_session_id_ == 0 || command.session_id == last_command_session_id_) {
+    NoteApplied(command.session_id, command.seq);
+  }
   if (!repeat) {
     logging::Get("robot.commands")
         ->warn("command e-stop #{} from {}: {}{}", command.seq, dds::TextOf(command.station_id),

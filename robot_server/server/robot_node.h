@@ -102,6 +102,7 @@ class RobotNode {
   JournalWriter journal_writer_;
   PickRecord journaled_;  // the newest record handed (or to hand) to the writer
   bool journal_post_pending_ = false;
+  bool interrupted_pick_held_ = false;  // reported after a restart, not yet fault-reset
 
   hardware::JointFeedbacks feedback_{};
   ControlOutput last_output_;

@@ -18,8 +18,3 @@ handpick_test(faults_process_test LABEL fault TIMEOUT 600
   SOURCES process_fault_test.cc
   DEPS handpick_fault_test_support)
 add_dependencies(faults_process_test robot_server operator_station handpick-monitor handpick-virtual-bus)
-# `paced`: these two time a serial line through a pty for seconds at a stretch. A compiler
-# running beside them, even at idle priority, starves the pty's delivery for seconds (measured:
-# both failed with the sanitizer build running, passed with busy loops), so deploy/test.sh
-# runs them while that build is paused.
-set_property(TEST faults_servo_test faults_process_test APPEND PROPERTY LABELS paced)

@@ -2,8 +2,10 @@
 #include "robot_server/server/pick_journal.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 
@@ -45,6 +47,35 @@ TEST_F(PickJournalTest, AWrittenRecordReadsBackAndNoTempFileStays) {
   int files = 0;
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir_)) ++files;
   EXPECT_EQ(files, 1) << "the temporary file of the atomic replace was left behind";
+}
+
+// A kill at any instant of a write loses nothing: a child process writes the records of a
+// pick's phases in a loop and is SIGKILLed at 200 different moments; every time, the journal
+// reads back as one complete record that was written (never torn, never missing).
+TEST_F(PickJournalTest, AKillAtAnyMomentOfAWriteLeavesOneCompleteRecord) {
+  const PickJournal journal(dir_, "arm1");
+  ASSERT_TRUE(journal.Write({1, HarvestPhase::kIdle, 0, 1}));
+  for (int kill = 0; kill < 200; ++kill) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (std::uint32_t n = 1;; ++n) {
+        const auto phase = static_cast<HarvestPhase>(n % 8);
+        (void)journal.Write({n, phase, 1'000 + n, 2'000 + n, 7});
+      }
+    }
+    ::usleep(static_cast<useconds_t>(200 + (kill * 397) % 3'000));  // spread over a write
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    PickRecord read;
+    ASSERT_EQ(journal.Read(&read), JournalRead::kRecord) << "torn journal after kill " << kill;
+    const bool first = read.pick_number == 1 && read.phase == HarvestPhase::kIdle;
+    EXPECT_TRUE(first || (read.started_time_us == 1'000 + read.pick_number &&
+                          read.phase == static_cast<HarvestPhase>(read.pick_number % 8) &&
+                          read.session_id == 7))
+        << "kill " << kill << " left a record nobody wrote: " << FormatPickRecord(read);
+  }
 }
 
 TEST_F(PickJournalTest, EachRobotIdHasItsOwnJournal) {

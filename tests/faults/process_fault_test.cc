@@ -139,11 +139,30 @@ TEST(ProcessFaultTest, ARobotKilledMidPickRestartsWhereTheServosAreAndReportsThe
       EXPECT_EQ(s.mode, handpick_MODE_SAFE_STOP) << "status " << s.seq;
     }
   }
-  // Reported once: the journal now says no pick is in progress.
+  // A second crash before the fault reset: the restarted server reports the pick again (the
+  // journal keeps it until the reset), then the reset clears it.
+  robot->Signal(SIGKILL);
+  ASSERT_EQ(robot->WaitForExit(10s), 128 + SIGKILL);
+  const std::int64_t second_restart_us = dds::WallClockMicros();
+  robot = system_testing::StartRobot(domain, robot_id, RobotOnBus(link, state_dir));
+  const auto again = observer.WaitForFault(
+      robot_id, second_restart_us,
+      [](const handpick_Fault& f) { return f.code == handpick_FAULT_PICK_INTERRUPTED; }, 30s);
+  ASSERT_TRUE(again.has_value()) << "a second crash before the reset forgot the interrupted pick";
+  EXPECT_NE(std::string(dds::TextOf(again->text)).find("pick 1 interrupted"), std::string::npos);
+  // The reset needs the operator link up: the station keeps streaming meanwhile.
+  CommandSender operator_commands(domain, robot_id);
+  ASSERT_TRUE(operator_commands.WaitForRobot(10s));
+  const std::int64_t reset_us = dds::WallClockMicros();
+  ASSERT_TRUE(operator_commands.Send(handpick_CMD_FAULT_RESET));
+  const auto reset = observer.WaitForStatus(
+      robot_id, [&](const auto& s) { return s.time_us > reset_us && !s.fault_latched; }, 10s);
+  ASSERT_TRUE(reset.has_value()) << "the fault reset was not applied";
+  std::this_thread::sleep_for(500ms);  // the journal writer's thread writes the record
   std::ifstream journal(state_dir / ("pick-journal-" + robot_id + ".txt"));
   std::string line;
   std::getline(journal, line);
-  EXPECT_NE(line.find(" phase 0 "), std::string::npos) << line;
+  EXPECT_NE(line.find(" phase 0 "), std::string::npos) << "after the reset: " << line;
 
   system_testing::Stop(*station, 10s);
   EXPECT_EQ(system_testing::Stop(*robot, 15s), 0);
