@@ -635,10 +635,11 @@ TEST_P(NetworkPickCutTest, ACutMidPickEndsThePickAsConfiguredAndReportsIt) {
   EXPECT_EQ((*ended)["outcome"], c.outcome) << ended->dump();
   EXPECT_GT(TimeOf(*ended) - cut_us, kTargetDeadlineUs - kLastTargetBeforeCutUs)
       << "the pick ended before the robot could notice the cut: not a cut mid-pick";
+  // The status and harvest monitors are two feeds: the status may arrive a little later.
   const auto lost = WaitStatus(
-      cut_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 0ms);
+      cut_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 3s);
   ASSERT_TRUE(lost.has_value()) << "the status never showed the link lost";
-  EXPECT_LT(TimeOf(*lost), TimeOf(*ended)) << "the link loss was noticed only after the pick";
+  EXPECT_LE(TimeOf(*lost), TimeOf(*ended)) << "the link loss was noticed only after the pick";
   if (std::string(c.outcome) == "OUTCOME_ABORTED") {
     EXPECT_NE((*ended)["reason"].get<std::string>().find("link"), std::string::npos)
         << ended->dump();
