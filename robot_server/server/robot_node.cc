@@ -21,12 +21,6 @@ namespace {
 
 enum WakeToken : dds::WaitToken { kWakeTargets = 1, kWakeCommands = 2, kWakeGestures = 3 };
 
-std::int64_t SteadyMicros() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 // A noisy line (corrupted replies) can spoil one bring-up; each attempt starts from configure.
 constexpr int kBringUpAttempts = 20;
 constexpr std::chrono::milliseconds kBringUpPause{50};
@@ -122,7 +116,7 @@ void RobotNode::BringUpHardware() {
     throw std::runtime_error("servo bus " + std::string(bus_->name()) + ": " + failure +
                              "; check power, wiring, IDs, baud and noise with handpick-dxl scan");
   }
-  const std::int64_t now = SteadyMicros();
+  const std::int64_t now = dds::MonotonicMicros();
   if (tools_->Open(ToolTime(now)) != hardware::ToolStatus::kOk) {
     throw std::runtime_error("tool drivers " + std::string(tools_->name()) + ": " +
                              std::string(tools_->last_error()));
@@ -194,7 +188,7 @@ void RobotNode::JournalPick() {
 
 int RobotNode::Run(const std::atomic<bool>& stop) {
   const std::int64_t period = PeriodUs(options_.config.control().loop_rate_hz());
-  const std::int64_t start = SteadyMicros();
+  const std::int64_t start = dds::MonotonicMicros();
   const std::int64_t end = options_.run_seconds > 0
                                ? start + static_cast<std::int64_t>(options_.run_seconds * 1e6)
                                : INT64_MAX;
@@ -202,11 +196,11 @@ int RobotNode::Run(const std::atomic<bool>& stop) {
   last_cycle_us_ = start;
   systemd_.Ready();  // a Type=notify unit counts as started from here
   while (!stop.load(std::memory_order_relaxed)) {
-    std::int64_t now = SteadyMicros();
+    std::int64_t now = dds::MonotonicMicros();
     if (now >= end) break;
     const auto woke =
         waitset_.Wait(std::chrono::microseconds(std::max<std::int64_t>(0, next_tick - now)));
-    now = SteadyMicros();
+    now = dds::MonotonicMicros();
     const bool periodic = now >= next_tick;
     if (periodic) {
       next_tick += period;
@@ -395,7 +389,7 @@ void RobotNode::WriteActuators(const ControlOutput& output, std::int64_t now_us)
     applied_capture_time_us_ = pending_capture_time_us_;
     applied_capture_mono_us_ = pending_capture_mono_us_;
     goal_write_time_us_ = dds::WallClockMicros();
-    goal_write_mono_us_ = SteadyMicros();  // after the bus exchange, not the cycle's start
+    goal_write_mono_us_ = dds::MonotonicMicros();  // after the bus exchange, not the cycle's start
     pending_target_seq_ = 0;
   }
   const auto when = ToolTime(now_us);
@@ -427,7 +421,8 @@ void RobotNode::Publish(std::int64_t now_us, bool periodic) {
                     .latency_us = latency.us,
                     .latency_uncertainty_us = latency.uncertainty_us},
                    &joint_state_);
-    link_timing_.FillEcho(SteadyMicros(), &joint_state_);  // as close to the write as can be
+    link_timing_.FillEcho(dds::MonotonicMicros(),
+                          &joint_state_);  // as close to the write as can be
     NoteWrite(joint_state_writer_.Write(joint_state_));
   }
   PublishStatus(now_us);
