@@ -14,8 +14,8 @@ target_link_libraries(handpick_dds_test_peer PRIVATE handpick_dds)
 
 handpick_test(dds_unit_test LABEL unit SANITIZE
   SOURCES sequence_gate_test.cc qos_test.cc wire_version_test.cc dds_flags_test.cc
-          link_clock_test.cc
-  DEPS handpick_dds)
+          link_clock_test.cc cdr_normalizer_bounds_test.cc
+  DEPS handpick_dds handpick_fuzz_support)
 
 handpick_test(dds_layer_test LABEL integration SANITIZE TIMEOUT 180
   SOURCES dds_layer_test.cc

@@ -2,6 +2,7 @@
 
 #include <dds/ddsi/ddsi_cdrstream.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace handpick::fuzz {
@@ -15,9 +16,10 @@ bool DecodeCdr(std::span<const std::uint8_t> bytes, CdrEncoding encoding,
                const dds_topic_descriptor_t& type, void* sample) {
   std::memset(sample, 0, type.m_size);
   if (bytes.empty()) return false;  // no sample has an empty serialisation
-  // The normaliser swaps in place, so it works on a copy (as a reader does on its buffer).
-  std::vector<char> buffer(bytes.begin(), bytes.end());
-  const auto size = static_cast<std::uint32_t>(buffer.size());
+  // The normaliser swaps in place, so it works on a copy with a reader's slack behind it.
+  std::vector<char> buffer(bytes.size() + kNormalizerSlackBytes, 0);
+  std::copy(bytes.begin(), bytes.end(), buffer.begin());
+  const auto size = static_cast<std::uint32_t>(bytes.size());
   std::uint32_t offset = 0;
   if (dds_stream_normalize_data(buffer.data(), &offset, size, encoding.swap_bytes,
                                 encoding.xcdr_version, type.m_ops) == nullptr) {

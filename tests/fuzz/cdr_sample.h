@@ -5,6 +5,7 @@
 
 #include <dds/dds.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -18,6 +19,13 @@ struct CdrEncoding {
   std::uint32_t xcdr_version = 1;  // 1 or 2
   bool swap_bytes = false;         // the sender's byte order differs from this host's
 };
+
+// Cyclone 0.10.2's normaliser, swapping XCDR2 data, can write up to this many bytes past the
+// size it is given (tests/dds/cdr_normalizer_bounds_test.cc measures it). Its own reader
+// never feels it: a received sample's buffer is sized for the whole payload, the 4-byte
+// encapsulation header included, and that header is kept apart. A copy checked here must
+// carry the same slack, or the stray bytes land on the next heap chunk's header.
+inline constexpr std::size_t kNormalizerSlackBytes = 4;
 
 // One header byte: bit 0 the XCDR version, bit 1 the byte order.
 CdrEncoding TakeCdrEncoding(FuzzInput& input);
