@@ -60,7 +60,9 @@ part_done "GCC build" "$(cache_summary) so far, both builds"
 status=0
 bash deploy/ci/test-summary.sh --reset build
 [[ ${sanitize_job} == 1 ]] && signal_tree STOP "${sanitize_build}"
-ctest --test-dir build -LE bench --output-on-failure -j"$jobs" "$@" || status=1
+# Twice the cores: the suite mostly waits (timers, links, child programs). Measured here:
+# 60 CPU-s in 240 s at -j2, 44 CPU-s in 116 s at -j4.
+ctest --test-dir build -LE bench --output-on-failure -j"$((2 * jobs))" "$@" || status=1
 [[ ${sanitize_job} == 1 ]] && signal_tree CONT "${sanitize_build}"
 bash deploy/ci/test-summary.sh build gcc || status=1
 part_done tests

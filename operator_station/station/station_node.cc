@@ -33,6 +33,8 @@ enum RobotWake : dds::WaitToken { kWakeStatus = 1, kWakeJoints, kWakeHarvest, kW
 
 // How long the robot must be idle after the source ended before the session counts as done.
 constexpr std::int64_t kDoneQuietUs = 2 * kSecondUs;
+// How often a start-up command the robot has not echoed yet goes again.
+constexpr std::int64_t kStartCommandResendUs = 2 * kSecondUs;
 
 }  // namespace
 
@@ -235,16 +237,21 @@ std::uint64_t StationNode::SendCommand(handpick_CommandKind kind, double value) 
   command.kind = kind;
   command.speed_fraction = value;
   command.harvest_gesture = value > 0.5 ? handpick_GESTURE_PINCH : handpick_GESTURE_DOUBLE_TAP;
+  WriteCommand(command);
+  last_command_ = command;
+  return command.seq;
+}
+
+void StationNode::WriteCommand(handpick_OperatorCommand& command) {
   command.time_us = dds::WallClockMicros();
-  const bool estop = kind == handpick_CMD_EMERGENCY_STOP;
+  const bool estop = command.kind == handpick_CMD_EMERGENCY_STOP;
   const dds::Status written = (estop ? estop_writer_ : command_writer_).Write(command);
   auto log = logging::Get("station");
   if (!written.ok()) {
-    log->error("command {} not sent: {}", CommandName(kind), written.ToString());
+    log->error("command {} not sent: {}", CommandName(command.kind), written.ToString());
   } else {
-    log->info("sent {} (#{})", CommandName(kind), command.seq);
+    log->info("sent {} (#{})", CommandName(command.kind), command.seq);
   }
-  return command.seq;
 }
 
 void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
@@ -429,7 +436,12 @@ void StationNode::DrainConsoleCommands() {
   console_inbox_.Drain([this](const QueuedCommand& c) { SendCommand(c.kind, c.value); });
 }
 
-bool StationNode::RobotSeen() const { return robot_seen_ && joint_state_seen_; }
+// Its status and joints arrived, and its command reader is matched: a command written before
+// that match would reach no one.
+bool StationNode::RobotSeen() const {
+  const auto matched = command_writer_.Matched();
+  return robot_seen_ && joint_state_seen_ && matched.ok() && matched->current_count > 0;
+}
 
 // The robot applied the ready command (its status echoes the command's seq) and its arm has
 // stopped moving: status is published on every change, so this cannot be an old sample.
@@ -441,12 +453,21 @@ bool StationNode::RobotReadyAndSettled() const {
 bool StationNode::RobotTracking() const { return robot_status_.tracking_on; }
 
 bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
-                          bool (StationNode::*ready)() const) {
+                          bool (StationNode::*ready)() const, bool resend_last_command) {
   const std::int64_t deadline = SteadyNowUs() + static_cast<std::int64_t>(timeout_s * 1e6);
+  std::int64_t next_resend = SteadyNowUs() + kStartCommandResendUs;
   while (!stop && SteadyNowUs() < deadline) {
     DrainConsoleCommands();  // an e-stop from the console must not wait for the start-up
     WaitForRobot(std::chrono::milliseconds(20));
     if ((this->*ready)()) return true;
+    // A reader that matched the command writer after a write never gets that sample (volatile),
+    // and over a lossy link discovery can take seconds: the same command (same seq, which the
+    // robot applies once) goes again until the robot's status echoes it.
+    if (resend_last_command && robot_status_.last_command_seq < last_command_.seq &&
+        SteadyNowUs() >= next_resend) {
+      WriteCommand(last_command_);
+      next_resend = SteadyNowUs() + kStartCommandResendUs;
+    }
   }
   if (!stop) logging::Get("station")->error("gave up waiting {:.0f} s for {}", timeout_s, what);
   return false;
@@ -463,11 +484,12 @@ bool StationNode::AutoStart(const std::atomic<bool>& stop) {
   }
   ready_command_seq_ = SendCommand(handpick_CMD_PICKING_READY_MODE, 0);
   if (!WaitFor(stop, 30, "the arm to reach the picking-ready pose",
-               &StationNode::RobotReadyAndSettled)) {
+               &StationNode::RobotReadyAndSettled, /*resend_last_command=*/true)) {
     return false;
   }
   SendCommand(handpick_CMD_TRACKING_ON, 0);
-  return WaitFor(stop, 10, "tracking to be switched on", &StationNode::RobotTracking);
+  return WaitFor(stop, 10, "tracking to be switched on", &StationNode::RobotTracking,
+                 /*resend_last_command=*/true);
 }
 
 bool StationNode::WorkDone() const {

@@ -90,11 +90,15 @@ class StationNode {
   void NoteWrite(const dds::Status& written);
   // Publishes a command; returns its sequence number.
   std::uint64_t SendCommand(handpick_CommandKind kind, double value);
+  // Stamps the send time and writes (again, when resent) on the e-stop's or the commands' writer.
+  void WriteCommand(handpick_OperatorCommand& command);
   void SendGesture(handpick_GestureKind kind, std::int64_t time_us);
   void PollRobot();
   bool AutoStart(const std::atomic<bool>& stop);
+  // Waits for `ready`; with `resend_last_command`, the last command goes again every 2 s
+  // until the robot echoes its seq.
   bool WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
-               bool (StationNode::*ready)() const);
+               bool (StationNode::*ready)() const, bool resend_last_command = false);
   bool RobotSeen() const;
   bool RobotReadyAndSettled() const;
   bool RobotTracking() const;
@@ -167,6 +171,7 @@ class StationNode {
   bool robot_seen_ = false;
   bool joint_state_seen_ = false;
   std::uint64_t ready_command_seq_ = 0;
+  handpick_OperatorCommand last_command_{};  // the last one sent, for a start-up resend
   std::uint64_t last_latency_seq_ = 0;
   std::int64_t latency_uncertainty_us_ = -1;  // of the newest latency sample
   dds::LinkClock robot_clock_;  // this machine's view of the robot's clock, for the round trip

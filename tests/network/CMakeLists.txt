@@ -36,6 +36,3 @@ handpick_test(two_clocks_test LABEL fault TIMEOUT 600
   SOURCES two_clocks_test.cc
   DEPS handpick_network_test_support)
 add_dependencies(two_clocks_test robot_server operator_station handpick-monitor)
-# The two heaviest two-host tests (three programs and monitors each, timing checked) take
-# turns, so a 2-core CI never runs both at once; other tests still run beside either.
-set_tests_properties(network_fault_test two_clocks_test PROPERTIES RESOURCE_LOCK two_hosts)
