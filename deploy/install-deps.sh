@@ -16,6 +16,7 @@ packages=(
   libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libzstd-dev liblz4-dev libgpiod-dev
   libboost1.81-dev libssl-dev
+  libsqlite3-dev  # the harvest log (shared/harvest_log)
 )
 # The tests, the benchmarks and the CI jobs.
 test_packages=(
@@ -23,6 +24,7 @@ test_packages=(
   liborocos-kdl-dev  # the IK benchmark's baseline (KDL)
   zstd lz4  # command-line tools: tests/js/mcap_validate.mjs decompresses MCAP chunks (Node 18)
   iproute2 openssl procps
+  sqlite3  # the command-line shell: tests read harvest logs independently of the code
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump
   faketime  # libfaketime: each program its own wall clock (tests/network/two_clocks_test.cc)

@@ -176,15 +176,22 @@ function(handpick_test_environment out_var name label)
   set(${out_var} "HANDPICK_SOURCE_DIR=${PROJECT_SOURCE_DIR};HANDPICK_BINARY_DIR=${PROJECT_BINARY_DIR};STATE_DIRECTORY=${PROJECT_BINARY_DIR}/test-state/${name};HANDPICK_TEST_RESULTS=${PROJECT_BINARY_DIR}/test-results;HANDPICK_TEST_LABEL=${label}" PARENT_SCOPE)
 endfunction()
 
-# handpick_test(NAME LABEL kind SOURCES ... [DEPS ...] [TIMEOUT s] [RUN_SERIAL] [SANITIZE]):
+# handpick_test(NAME LABEL kind SOURCES ... [DEPS ...] [TIMEOUT s] [RUN_SERIAL] [SANITIZE]
+#               [SHARDS n] [COST s]):
 # a GoogleTest binary registered as one CTest test with the given label
 # (unit, integration, fault, security, fuzz, browser, bench). Its main (tests/support/
 # test_main.cc) exits with 77 when it skipped a test and failed none: ctest shows "Skipped".
 # SANITIZE adds the label `sanitize`: the test also runs in the ASan + UBSan job
 # (deploy/ci/sanitize.sh), which is for parsers, state machines, the DDS layer and the
 # control loop, where memory and undefined-behaviour bugs hide.
+# SHARDS splits the program's cases over n CTest tests NAME_1of<n>... (GoogleTest sharding,
+# round robin in declaration order) that ctest runs side by side: for the long multi-process
+# programs whose cases mostly wait, which would otherwise be the suite's critical path.
+# COST (seconds one test takes, roughly) makes ctest start the long ones first on a fresh
+# clone, which has no timings of earlier runs.
 function(handpick_test name)
-  cmake_parse_arguments(ARG "RUN_SERIAL;SANITIZE" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL;SANITIZE" "LABEL;TIMEOUT;SHARDS;COST" "SOURCES;DEPS"
+                        ${ARGN})
   if(NOT ARG_LABEL)
     message(FATAL_ERROR "handpick_test(${name}): LABEL is required")
   endif()
@@ -196,17 +203,37 @@ function(handpick_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${HANDPICK_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock handpick_test_main)
-  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
   handpick_test_environment(env ${name} ${ARG_LABEL})
   set(labels ${ARG_LABEL})
   if(ARG_SANITIZE)
     list(APPEND labels sanitize)
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT}
-    SKIP_RETURN_CODE 77 ENVIRONMENT "${env}")
-  if(ARG_RUN_SERIAL)
-    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  set(tests ${name})
+  if(ARG_SHARDS)
+    set(tests)
+    math(EXPR last "${ARG_SHARDS} - 1")
+    foreach(index RANGE ${last})
+      math(EXPR number "${index} + 1")
+      list(APPEND tests ${name}_${number}of${ARG_SHARDS})
+    endforeach()
   endif()
+  set(index 0)
+  foreach(test ${tests})
+    add_test(NAME ${test} COMMAND ${name} --gtest_color=no)
+    set(test_env "${env}")
+    if(ARG_SHARDS)
+      list(APPEND test_env GTEST_TOTAL_SHARDS=${ARG_SHARDS} GTEST_SHARD_INDEX=${index})
+    endif()
+    set_tests_properties(${test} PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT}
+      SKIP_RETURN_CODE 77 ENVIRONMENT "${test_env}")
+    if(ARG_RUN_SERIAL)
+      set_tests_properties(${test} PROPERTIES RUN_SERIAL TRUE)
+    endif()
+    if(ARG_COST)
+      set_tests_properties(${test} PROPERTIES COST ${ARG_COST})
+    endif()
+    math(EXPR index "${index} + 1")
+  endforeach()
 endfunction()
 
 # handpick_benchmark(NAME SOURCES ... [DEPS ...] [SMOKE_ARGS ...]): a benchmark program.

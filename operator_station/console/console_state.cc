@@ -4,8 +4,8 @@
 
 #include "operator_station/console/hand_reading.h"
 #include "operator_station/monitor/sample_json.h"
-#include "operator_station/monitor/wire_enum_names.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::console {
 namespace {
@@ -20,9 +20,7 @@ double AgeMs(std::int64_t now_us, std::int64_t then_us) {
   return then_us == 0 ? -1.0 : static_cast<double>(now_us - then_us) / 1000.0;
 }
 
-std::string Name(std::string_view enum_name) {
-  return std::string(monitor::WithoutPrefix(enum_name));
-}
+std::string Name(std::string_view enum_name) { return std::string(wire::WithoutPrefix(enum_name)); }
 
 json Vector(const handpick_Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
@@ -43,7 +41,7 @@ void ConsoleState::OnTarget(const handpick_TargetPose& sample, std::int64_t now_
 void ConsoleState::OnGesture(const handpick_GestureEvent& sample) {
   gesture_ = sample;
   AddEvent(sample.time_us, "gesture",
-           "gesture " + Name(monitor::GestureKindName(sample.kind)) + " from " +
+           "gesture " + Name(wire::GestureKindName(sample.kind)) + " from " +
                std::string(dds::TextOf(sample.station_id)));
 }
 
@@ -77,7 +75,7 @@ void ConsoleState::OnRobotStatus(const handpick_RobotStatus& sample, std::int64_
 void ConsoleState::NoteStatusChanges(const handpick_RobotStatus& next) {
   const bool first = !status_.has_value();
   if (first || status_->mode != next.mode) {
-    AddEvent(next.time_us, "mode", "mode " + Name(monitor::RobotModeName(next.mode)));
+    AddEvent(next.time_us, "mode", "mode " + Name(wire::RobotModeName(next.mode)));
   }
   if (!first && status_->tracking_on != next.tracking_on) {
     AddEvent(next.time_us, "tracking", next.tracking_on ? "tracking on" : "tracking off");
@@ -87,14 +85,14 @@ void ConsoleState::NoteStatusChanges(const handpick_RobotStatus& next) {
   }
   if (!first && status_->harvest_gesture != next.harvest_gesture) {
     AddEvent(next.time_us, "setting",
-             "harvest gesture " + Name(monitor::GestureKindName(next.harvest_gesture)));
+             "harvest gesture " + Name(wire::GestureKindName(next.harvest_gesture)));
   }
 }
 
 void ConsoleState::OnHarvestEvent(const handpick_HarvestEvent& sample) {
-  const std::string outcome = Name(monitor::HarvestOutcomeName(sample.outcome));
+  const std::string outcome = Name(wire::HarvestOutcomeName(sample.outcome));
   std::string text = "pick " + std::to_string(sample.pick_number) + " " +
-                     Name(monitor::HarvestPhaseName(sample.phase)) + " " + outcome;
+                     Name(wire::HarvestPhaseName(sample.phase)) + " " + outcome;
   if (sample.reason[0] != '\0') text += ": " + std::string(dds::TextOf(sample.reason));
   AddEvent(sample.time_us, "harvest", std::move(text));
   if (sample.phase == handpick_PHASE_IDLE && sample.outcome == handpick_OUTCOME_COMPLETED) {
@@ -113,9 +111,8 @@ void ConsoleState::OnFault(const handpick_Fault& sample) {
     active_faults_.erase(key);
   }
   AddEvent(sample.time_us, "fault",
-           std::string(sample.active ? "" : "cleared ") +
-               Name(monitor::FaultCodeName(sample.code)) + ": " +
-               std::string(dds::TextOf(sample.text)));
+           std::string(sample.active ? "" : "cleared ") + Name(wire::FaultCodeName(sample.code)) +
+               ": " + std::string(dds::TextOf(sample.text)));
 }
 
 void ConsoleState::AddEvent(std::int64_t time_us, std::string kind, std::string text) {
@@ -140,7 +137,7 @@ json ConsoleState::HandJson(std::int64_t now_us) const {
     hand["pinch"] = hand_->pinch_strength;
   }
   if (gesture_) {
-    hand["gesture"] = Name(monitor::GestureKindName(gesture_->kind));
+    hand["gesture"] = Name(wire::GestureKindName(gesture_->kind));
     hand["gesture_age_ms"] = AgeMs(now_us, gesture_->time_us);
   }
   if (target_) {
@@ -162,22 +159,23 @@ json ConsoleState::RobotJson(std::int64_t now_us) const {
   json checks = json::array();
   for (std::uint32_t i = 0; i < s.self_check_count && i < handpick_SELF_CHECK_ITEMS_MAX; ++i) {
     checks.push_back({{"name", std::string(dds::TextOf(s.self_check[i].name))},
-                      {"result", Name(monitor::SelfCheckResultName(s.self_check[i].result))},
+                      {"result", Name(wire::SelfCheckResultName(s.self_check[i].result))},
                       {"detail", std::string(dds::TextOf(s.self_check[i].detail))}});
   }
-  robot.update({{"mode", Name(monitor::RobotModeName(s.mode))},
-                {"phase", Name(monitor::HarvestPhaseName(s.harvest_phase))},
-                {"link", Name(monitor::LinkStateName(s.operator_link))},
+  robot.update({{"mode", Name(wire::RobotModeName(s.mode))},
+                {"phase", Name(wire::HarvestPhaseName(s.harvest_phase))},
+                {"link", Name(wire::LinkStateName(s.operator_link))},
                 {"tracking_on", s.tracking_on},
                 {"estop_latched", s.estop_latched},
                 {"fault_latched", s.fault_latched},
                 {"rearm_required", s.rearm_required},
                 {"arm_moving", s.arm_moving},
                 {"speed", s.speed_fraction},
-                {"harvest_gesture", Name(monitor::GestureKindName(s.harvest_gesture))},
-                {"last_fault", Name(monitor::FaultCodeName(s.last_fault))},
+                {"harvest_gesture", Name(wire::GestureKindName(s.harvest_gesture))},
+                {"last_fault", Name(wire::FaultCodeName(s.last_fault))},
                 {"targets_rejected", s.targets_rejected},
                 {"last_command_seq", s.last_command_seq},
+                {"last_command_session_id", s.last_command_session_id},
                 {"self_check", std::move(checks)}});
   return robot;
 }
@@ -214,9 +212,9 @@ json ConsoleState::CommandsJson() const {
   for (const handpick_OperatorCommand& c : commands_) {
     commands.push_back({{"t", static_cast<double>(c.time_us) / 1000.0},
                         {"seq", c.seq},
-                        {"command", Name(monitor::CommandKindName(c.kind))},
+                        {"command", Name(wire::CommandKindName(c.kind))},
                         {"speed", c.speed_fraction},
-                        {"gesture", Name(monitor::GestureKindName(c.harvest_gesture))},
+                        {"gesture", Name(wire::GestureKindName(c.harvest_gesture))},
                         {"station", std::string(dds::TextOf(c.station_id))},
                         {"applied", applied >= c.seq}});
   }
@@ -227,8 +225,8 @@ json ConsoleState::Snapshot(std::int64_t now_us, std::int64_t plot_since_us) con
   const stats::Summary latency = recent_latency_ms_.Summarize();
   json faults = json::array();
   for (const auto& [key, fault] : active_faults_) {
-    faults.push_back({{"code", Name(monitor::FaultCodeName(fault.code))},
-                      {"severity", Name(monitor::FaultSeverityName(fault.severity))},
+    faults.push_back({{"code", Name(wire::FaultCodeName(fault.code))},
+                      {"severity", Name(wire::FaultSeverityName(fault.severity))},
                       {"joint", fault.joint_index},
                       {"text", std::string(dds::TextOf(fault.text))}});
   }

@@ -1,5 +1,5 @@
-# handpick-monitor: the read-only DDS monitor (status, echo, stats).
-# handpick_monitor_core holds the pure parts other tools reuse (sample -> JSON, enum names,
+# handpick-monitor: the read-only DDS monitor (status, echo, stats, log, ...).
+# handpick_monitor_core holds the pure parts other tools reuse (sample -> JSON,
 # topic names, status lines, latency and pick statistics); handpick_monitor the DDS commands.
 handpick_library(handpick_monitor_core
   SOURCES
@@ -11,18 +11,18 @@ handpick_library(handpick_monitor_core
     status_board.cc
     target_latency_tracker.cc
     topic_catalog.cc
-    wire_enum_names.cc
-  DEPS handpick_idl handpick_dds handpick_stats nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS handpick_idl handpick_wire handpick_dds handpick_stats nlohmann_json::nlohmann_json fmt::fmt)
 
 handpick_library(handpick_monitor
   SOURCES
     echo_command.cc
+    harvest_log_command.cc
     monitor_cli.cc
     monitor_qos.cc
     stats_command.cc
     status_command.cc
     stop_signal.cc
   DEPS handpick_monitor_core handpick_dds handpick_app handpick_config handpick_logging
-       CLI11::CLI11 handpick_foxglove handpick_recording handpick_console)
+       CLI11::CLI11 handpick_foxglove handpick_recording handpick_console handpick_harvest_log)
 
 handpick_program(handpick-monitor SOURCES main.cc DEPS handpick_monitor)

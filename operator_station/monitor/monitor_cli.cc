@@ -11,6 +11,7 @@
 #include "operator_station/console/dashboard_command.h"
 #include "operator_station/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/echo_command.h"
+#include "operator_station/monitor/harvest_log_command.h"
 #include "operator_station/monitor/monitor_qos.h"
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
@@ -38,6 +39,7 @@ struct MonitorFlags {
   recording::RecordingFlags recording;
   foxglove_bridge::FoxgloveOptions foxglove;
   console::DashboardOptions dashboard;
+  HarvestLogFlags harvest_log;
 };
 
 // The DDS flags on a subcommand, with --robot-id as a filter (default: every robot).
@@ -174,17 +176,25 @@ int RunMonitorProgram(int argc, char** argv) {
   AddMonitorDdsFlags(*foxglove, flags.dds);
   CLI::App* dashboard = console::AddDashboardCommand(app, flags.dashboard);
   AddMonitorDdsFlags(*dashboard, flags.dds);
+  const HarvestLogCommands log_commands = AddHarvestLogCommands(app, flags.harvest_log);
+  AddMonitorDdsFlags(*log_commands.log, flags.dds);
   return app::RunProgram(app, argc, argv, flags.common, [&]() {
     const auto config = config::LoadOperatorConfig(flags.common.config_path());
     if (flags.common.print_config) return app::PrintConfig(config);
     if (app.get_subcommands().empty()) {
       std::cerr << app.help()
                 << "\nhandpick-monitor: a subcommand is required: status, echo, stats, record, "
-                   "replay, foxglove or dashboard\n";
+                   "replay, foxglove, dashboard or log\n";
       return static_cast<int>(app::kExitUsage);
     }
     if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, config, flags);
     if (dashboard->parsed()) return RunDashboardCommand(config, flags);
+    if (log_commands.parsed()) {
+      InstallStopSignals();
+      return RunHarvestLogCommand(log_commands, flags.harvest_log, flags.dds,
+                                  RobotFilter(*log_commands.log, flags.dds), StopRequested,
+                                  std::cout);
+    }
     if (recording_commands.parsed()) {
       InstallStopSignals();
       return recording::RunRecordingCommand(

@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <string>
 
-#include "operator_station/monitor/wire_enum_names.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::monitor {
 namespace {
@@ -39,7 +39,7 @@ json ToJson(const handpick_ServoState& servo) {
 
 json ToJson(const handpick_SelfCheckItem& item) {
   return {{"name", Text(item.name)},
-          {"result", Name(SelfCheckResultName(item.result))},
+          {"result", Name(wire::SelfCheckResultName(item.result))},
           {"detail", Text(item.detail)}};
 }
 
@@ -69,7 +69,7 @@ json ToJson(const handpick_GestureEvent& s) {
           {"station_id", Text(s.station_id)},
           {"session_id", s.session_id},
           {"seq", s.seq},
-          {"kind", Name(GestureKindName(s.kind))},
+          {"kind", Name(wire::GestureKindName(s.kind))},
           {"time_us", s.time_us},
           {"position_m", ToJson(s.position_m)}};
 }
@@ -80,9 +80,9 @@ json ToJson(const handpick_OperatorCommand& s) {
           {"station_id", Text(s.station_id)},
           {"session_id", s.session_id},
           {"seq", s.seq},
-          {"kind", Name(CommandKindName(s.kind))},
+          {"kind", Name(wire::CommandKindName(s.kind))},
           {"speed_fraction", s.speed_fraction},
-          {"harvest_gesture", Name(GestureKindName(s.harvest_gesture))},
+          {"harvest_gesture", Name(wire::GestureKindName(s.harvest_gesture))},
           {"time_us", s.time_us}};
 }
 
@@ -97,7 +97,7 @@ json ToJson(const handpick_HandFrameSample& s) {
           {"fingertips_mm", ArrayOf(s.fingertips_mm)},
           {"grab_strength", s.grab_strength},
           {"pinch_strength", s.pinch_strength},
-          {"gesture", Name(GestureKindName(s.gesture))}};
+          {"gesture", Name(wire::GestureKindName(s.gesture))}};
 }
 
 json ToJson(const handpick_JointState& s) {
@@ -125,9 +125,9 @@ json ToJson(const handpick_RobotStatus& s) {
           {"wire_version", s.wire_version},
           {"seq", s.seq},
           {"time_us", s.time_us},
-          {"mode", Name(RobotModeName(s.mode))},
-          {"harvest_phase", Name(HarvestPhaseName(s.harvest_phase))},
-          {"last_fault", Name(FaultCodeName(s.last_fault))},
+          {"mode", Name(wire::RobotModeName(s.mode))},
+          {"harvest_phase", Name(wire::HarvestPhaseName(s.harvest_phase))},
+          {"last_fault", Name(wire::FaultCodeName(s.last_fault))},
           {"fault_latched", s.fault_latched},
           {"rearm_required", s.rearm_required},
           {"fruit_count", s.fruit_count},
@@ -136,23 +136,24 @@ json ToJson(const handpick_RobotStatus& s) {
           {"targets_late", s.targets_late},
           {"last_pick_duration_us", s.last_pick_duration_us},
           {"last_pick_time_us", s.last_pick_time_us},
-          {"operator_link", Name(LinkStateName(s.operator_link))},
+          {"operator_link", Name(wire::LinkStateName(s.operator_link))},
           {"estop_latched", s.estop_latched},
           {"tracking_on", s.tracking_on},
           {"arm_moving", s.arm_moving},
           {"speed_fraction", s.speed_fraction},
-          {"harvest_gesture", Name(GestureKindName(s.harvest_gesture))},
+          {"harvest_gesture", Name(wire::GestureKindName(s.harvest_gesture))},
           {"self_check", ArrayOf(s.self_check, s.self_check_count)},
           {"self_check_count", s.self_check_count},
-          {"last_command_seq", s.last_command_seq}};
+          {"last_command_seq", s.last_command_seq},
+          {"last_command_session_id", s.last_command_session_id}};
 }
 
 json ToJson(const handpick_HarvestEvent& s) {
   return {{"robot_id", Text(s.robot_id)},
           {"wire_version", s.wire_version},
           {"pick_number", s.pick_number},
-          {"phase", Name(HarvestPhaseName(s.phase))},
-          {"outcome", Name(HarvestOutcomeName(s.outcome))},
+          {"phase", Name(wire::HarvestPhaseName(s.phase))},
+          {"outcome", Name(wire::HarvestOutcomeName(s.outcome))},
           {"duration_us", s.duration_us},
           {"time_us", s.time_us},
           {"reason", Text(s.reason)},
@@ -163,8 +164,8 @@ json ToJson(const handpick_Fault& s) {
   return {{"robot_id", Text(s.robot_id)},
           {"wire_version", s.wire_version},
           {"seq", s.seq},
-          {"code", Name(FaultCodeName(s.code))},
-          {"severity", Name(FaultSeverityName(s.severity))},
+          {"code", Name(wire::FaultCodeName(s.code))},
+          {"severity", Name(wire::FaultSeverityName(s.severity))},
           {"active", s.active},
           {"joint_index", s.joint_index},
           {"text", Text(s.text)},

@@ -1,7 +1,7 @@
 #include "operator_station/monitor/stats_collector.h"
 
-#include "operator_station/monitor/wire_enum_names.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::monitor {
 
@@ -52,7 +52,8 @@ void StatsCollector::Add(const handpick_HarvestEvent& event) {
 
 void StatsCollector::Add(const handpick_Fault& fault) {
   if (!fault.active) return;
-  ++SeriesOf(dds::TextOf(fault.robot_id)).faults_raised[std::string(FaultCodeName(fault.code))];
+  ++SeriesOf(dds::TextOf(fault.robot_id))
+        .faults_raised[std::string(wire::FaultCodeName(fault.code))];
 }
 
 RobotStatsReport StatsCollector::ReportOf(const std::string& robot_id, const RobotSeries& series) {

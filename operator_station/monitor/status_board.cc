@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cctype>
 
-#include "operator_station/monitor/wire_enum_names.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::monitor {
 namespace {
@@ -34,13 +34,13 @@ std::string PickDurationText(std::int64_t duration_us) {
 }
 
 std::string LastFaultText(handpick_FaultCode code) {
-  return code == handpick_FAULT_NONE ? "-" : DisplayName(FaultCodeName(code));
+  return code == handpick_FAULT_NONE ? "-" : DisplayName(wire::FaultCodeName(code));
 }
 
 }  // namespace
 
 std::string DisplayName(std::string_view enum_name) {
-  std::string name(WithoutPrefix(enum_name));
+  std::string name(wire::WithoutPrefix(enum_name));
   std::transform(name.begin(), name.end(), name.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return name;
@@ -55,9 +55,10 @@ std::string StatusHeader() {
 std::string StatusFields(const handpick_RobotStatus& status) {
   return fmt::format(
       fmt::runtime(kRowFormat), dds::TextOf(status.robot_id),
-      DisplayName(RobotModeName(status.mode)), DisplayName(HarvestPhaseName(status.harvest_phase)),
-      status.tracking_on ? "on" : "off", DisplayName(LinkStateName(status.operator_link)),
-      LatchText(status), status.fruit_count, PickDurationText(status.last_pick_duration_us),
+      DisplayName(wire::RobotModeName(status.mode)),
+      DisplayName(wire::HarvestPhaseName(status.harvest_phase)), status.tracking_on ? "on" : "off",
+      DisplayName(wire::LinkStateName(status.operator_link)), LatchText(status), status.fruit_count,
+      PickDurationText(status.last_pick_duration_us),
       fmt::format("{:.0f}%", status.speed_fraction * 100.0), LastFaultText(status.last_fault));
 }
 

@@ -13,7 +13,6 @@
 
 #include "operator_station/console/console_access.h"
 #include "operator_station/monitor/status_board.h"
-#include "operator_station/monitor/wire_enum_names.h"
 #include "operator_station/sources/hand_source_factory.h"
 #include "operator_station/sources/scripted_operator.h"
 #include "shared/app/program.h"
@@ -22,6 +21,7 @@
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
 #include "shared/logging/logging.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::station {
 namespace {
@@ -443,14 +443,24 @@ bool StationNode::RobotSeen() const {
   return robot_seen_ && joint_state_seen_ && matched.ok() && matched->current_count > 0;
 }
 
-// The robot applied the ready command (its status echoes the command's seq) and its arm has
-// stopped moving: status is published on every change, so this cannot be an old sample.
+// The robot applied the ready command (its status echoes this session and the command's seq)
+// and its arm has stopped moving: status is published on every change, so this cannot be an
+// old sample.
 bool StationNode::RobotReadyAndSettled() const {
-  return robot_status_.mode == handpick_MODE_PICKING_READY &&
-         robot_status_.last_command_seq >= ready_command_seq_ && !robot_status_.arm_moving;
+  return robot_status_.mode == handpick_MODE_PICKING_READY && Applied(ready_command_seq_) &&
+         !robot_status_.arm_moving;
 }
 
-bool StationNode::RobotTracking() const { return robot_status_.tracking_on; }
+// Whether the robot's status says it applied this session's command `seq` (a seq of an earlier
+// session, this station's before a restart, says nothing about this one's).
+bool StationNode::Applied(std::uint64_t seq) const {
+  return robot_status_.last_command_session_id == session_id_ &&
+         robot_status_.last_command_seq >= seq;
+}
+
+bool StationNode::RobotTracking() const {
+  return robot_status_.tracking_on && Applied(last_command_.seq);
+}
 
 bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
                           bool (StationNode::*ready)() const, bool resend_last_command) {
@@ -463,8 +473,7 @@ bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const
     // A reader that matched the command writer after a write never gets that sample (volatile),
     // and over a lossy link discovery can take seconds: the same command (same seq, which the
     // robot applies once) goes again until the robot's status echoes it.
-    if (resend_last_command && robot_status_.last_command_seq < last_command_.seq &&
-        SteadyNowUs() >= next_resend) {
+    if (resend_last_command && !Applied(last_command_.seq) && SteadyNowUs() >= next_resend) {
       WriteCommand(last_command_);
       next_resend = SteadyNowUs() + kStartCommandResendUs;
     }
@@ -524,11 +533,10 @@ void StationNode::ShowStatus(bool final_line) {
   }
   const stats::Summary latency = recent_latency_ms_.Summarize();
   const std::string mode =
-      robot_seen_ ? monitor::DisplayName(monitor::RobotModeName(robot_status_.mode)) : "not seen";
+      robot_seen_ ? monitor::DisplayName(wire::RobotModeName(robot_status_.mode)) : "not seen";
   const std::string phase =
-      monitor::DisplayName(monitor::HarvestPhaseName(robot_status_.harvest_phase));
-  const std::string link =
-      monitor::DisplayName(monitor::LinkStateName(robot_status_.operator_link));
+      monitor::DisplayName(wire::HarvestPhaseName(robot_status_.harvest_phase));
+  const std::string link = monitor::DisplayName(wire::LinkStateName(robot_status_.operator_link));
   const std::int64_t round_trip_us = std::max<std::int64_t>(robot_clock_.latest_round_trip_us(), 0);
   char line[360];
   std::snprintf(line, sizeof line,

@@ -101,6 +101,7 @@ class StationNode {
                bool (StationNode::*ready)() const, bool resend_last_command = false);
   bool RobotSeen() const;
   bool RobotReadyAndSettled() const;
+  bool Applied(std::uint64_t seq) const;
   bool RobotTracking() const;
   bool WorkDone() const;
   void HandleKey(char key);

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   std::string hardware;
   double duration_s = 0;
   std::string state_dir = app::DefaultStateDirectory().string();
+  harvest_log::Retention retention;
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
   app.add_option("--hardware", hardware,
@@ -52,7 +53,12 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--state-dir", state_dir,
                  "Directory of the crash-safe pick journal (pick-journal-ROBOT_ID.txt), read at "
-                 "start to report a pick the last run left unfinished")
+                 "start to report a pick the last run left unfinished, and of the harvest log "
+                 "(harvest-log-ROBOT_ID.sqlite: every pick, session and fault)")
+      ->capture_default_str();
+  app.add_option("--harvest-log-days", retention.days,
+                 "Days the harvest log keeps; older picks, sessions and faults are deleted")
+      ->check(CLI::Range(1.0, 36500.0))
       ->capture_default_str();
   return app::RunProgram(app, argc, argv, common, [&]() {
     auto config = config::LoadRobotConfig(common.config_path());
@@ -63,7 +69,7 @@ int main(int argc, char** argv) {
     if (common.print_config) return app::PrintConfig(config);
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
-    robot::RobotNode node({config, dds_flags, duration_s, state_dir});
+    robot::RobotNode node({config, dds_flags, duration_s, state_dir, retention});
     return node.Run(g_stop);
   });
 }

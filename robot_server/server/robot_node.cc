@@ -39,7 +39,8 @@ bool StatusChanged(const handpick_RobotStatus& a, const handpick_RobotStatus& b)
          a.arm_moving != b.arm_moving || a.rearm_required != b.rearm_required ||
          a.fruit_count != b.fruit_count || a.picks_aborted != b.picks_aborted ||
          a.speed_fraction != b.speed_fraction || a.harvest_gesture != b.harvest_gesture ||
-         a.last_command_seq != b.last_command_seq;
+         a.last_command_seq != b.last_command_seq ||
+         a.last_command_session_id != b.last_command_session_id;
 }
 
 }  // namespace
@@ -59,7 +60,11 @@ RobotNode::RobotNode(const RobotNodeOptions& options)
       tools_(hardware::MakeToolDrivers(options.config.tools())),
       controller_(options.config, dds::kWireVersion),
       journal_(options.state_dir, options.config.robot_id()),
-      journal_writer_(journal_) {
+      journal_writer_(journal_),
+      harvest_log_writer_(
+          options.state_dir / ("harvest-log-" + options.config.robot_id() + ".sqlite"),
+          options.harvest_log_retention, [] { return dds::WallClockMicros(); }),
+      harvest_log_(harvest_log_writer_) {
   waitset_.AttachData(targets_.handle(), kWakeTargets);
   waitset_.AttachData(commands_.handle(), kWakeCommands);
   waitset_.AttachData(gestures_.handle(), kWakeGestures);
@@ -72,6 +77,7 @@ RobotNode::RobotNode(const RobotNodeOptions& options)
 }
 
 RobotNode::~RobotNode() {
+  harvest_log_.FlushSession();  // the writer commits it before it stops
   tools_->Close();
   bus_->Close();
 }
@@ -154,7 +160,7 @@ void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead rea
   harvest_.time_us = dds::WallClockMicros();
   harvest_.session_id = record.session_id;  // the interrupted session's, for its station
   dds::SetText(harvest_.reason, what);
-  NoteWrite(harvest_writer_.Write(harvest_));
+  Send(harvest_writer_, harvest_);
   fault_.seq = ++fault_seq_;
   fault_.code = handpick_FAULT_PICK_INTERRUPTED;
   fault_.severity = handpick_SEVERITY_ERROR;
@@ -163,7 +169,7 @@ void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead rea
   fault_.time_us = harvest_.time_us;
   fault_.session_id = record.session_id;
   dds::SetText(fault_.text, what);
-  NoteWrite(fault_writer_.Write(fault_));
+  Send(fault_writer_, fault_);
   logging::Get("robot.journal")->warn("{} (journal {})", what, journal_.path().string());
 }
 
@@ -423,7 +429,7 @@ void RobotNode::Publish(std::int64_t now_us, bool periodic) {
                    &joint_state_);
     link_timing_.FillEcho(dds::MonotonicMicros(),
                           &joint_state_);  // as close to the write as can be
-    NoteWrite(joint_state_writer_.Write(joint_state_));
+    Send(joint_state_writer_, joint_state_);
   }
   PublishStatus(now_us);
   PublishEvents();
@@ -432,6 +438,7 @@ void RobotNode::Publish(std::int64_t now_us, bool periodic) {
 void RobotNode::PublishStatus(std::int64_t now_us) {
   handpick_RobotStatus next = status_;
   FillStatus(controller_.status(), harvest_gesture_, last_command_seq_, &next);
+  next.last_command_session_id = last_command_session_id_;
   if (!StatusChanged(next, status_) && now_us < next_status_us_) return;
   next.servo_timeouts = next.servo_corrupt_replies = next.servo_error_replies = 0;
   for (const hardware::JointFeedback& joint : feedback_) {
@@ -446,7 +453,13 @@ void RobotNode::PublishStatus(std::int64_t now_us) {
                                ? 0
                                : next.time_us - (now_us - controller_.status().last_pick_time_us);
   status_ = next;
-  NoteWrite(status_writer_.Write(status_));
+  Send(status_writer_, status_);
+}
+
+template <typename Sample>
+void RobotNode::Send(dds::Writer<Sample>& writer, const Sample& sample) {
+  NoteWrite(writer.Write(sample));
+  harvest_log_.Add(sample);
 }
 
 void RobotNode::NoteWrite(const dds::Status& written) {
@@ -467,13 +480,13 @@ void RobotNode::PublishEvents() {
       FillFault(event, ++fault_seq_, &fault_);
       fault_.time_us = wall;
       fault_.session_id = served_session_id_;
-      NoteWrite(fault_writer_.Write(fault_));
+      Send(fault_writer_, fault_);
       log->warn("fault {}: {}", FaultCodeName(event.code), event.message());
     } else {
       FillHarvestEvent(event, &harvest_);
       harvest_.time_us = wall;
       harvest_.session_id = served_session_id_;
-      NoteWrite(harvest_writer_.Write(harvest_));
+      Send(harvest_writer_, harvest_);
       log->info("{}", event.message());
     }
   }

@@ -29,6 +29,8 @@
 #include "shared/dds/sequence_gate.h"
 #include "shared/dds/wait_set.h"
 #include "shared/dds/writer.h"
+#include "shared/harvest_log/harvest_log_builder.h"
+#include "shared/harvest_log/harvest_log_writer.h"
 #include "shared/logging/logging.h"
 
 namespace handpick::robot {
@@ -37,7 +39,9 @@ struct RobotNodeOptions {
   config::RobotConfig config;
   dds::DdsFlags dds;
   double run_seconds = 0;  // stop after this long; 0 = until asked to stop
-  std::filesystem::path state_dir = app::DefaultStateDirectory();  // where the pick journal lives
+  // Where the pick journal and the harvest log (harvest-log-ROBOT.sqlite) live.
+  std::filesystem::path state_dir = app::DefaultStateDirectory();
+  harvest_log::Retention harvest_log_retention;
 };
 
 class RobotNode {
@@ -79,6 +83,9 @@ class RobotNode {
   void Publish(std::int64_t now_us, bool periodic);
   void PublishStatus(std::int64_t now_us);
   void PublishEvents();
+  // Publishes a sample and logs it in the harvest log: the log is what the robot said.
+  template <typename Sample>
+  void Send(dds::Writer<Sample>& writer, const Sample& sample);
   // Counts a failed DDS write and logs it at most once a second.
   void NoteWrite(const dds::Status& written);
 
@@ -100,6 +107,8 @@ class RobotNode {
   RobotController controller_;
   PickJournal journal_;
   JournalWriter journal_writer_;
+  harvest_log::HarvestLogWriter harvest_log_writer_;
+  harvest_log::HarvestLogBuilder harvest_log_;
   PickRecord journaled_;  // the newest record handed (or to hand) to the writer
   bool journal_post_pending_ = false;
   bool interrupted_pick_held_ = false;  // reported after a restart, not yet fault-reset

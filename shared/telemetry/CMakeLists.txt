@@ -30,4 +30,4 @@ handpick_library(handpick_telemetry NO_UNITY
     telemetry_channels.cc
     telemetry_tap.cc
   DEPS handpick_telemetry_proto handpick_kinematics handpick_monitor_core handpick_dds
-       handpick_idl)
+       handpick_idl handpick_wire)

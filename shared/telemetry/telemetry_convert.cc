@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <cstring>
 
-#include "operator_station/monitor/wire_enum_names.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::telemetry {
 namespace {
@@ -163,6 +163,7 @@ void ToProtoInto(const handpick_RobotStatus& in, RobotStatus* out) {
     item->mutable_detail()->assign(dds::TextOf(in.self_check[i].detail));
   }
   out->set_last_command_seq(in.last_command_seq);
+  out->set_last_command_session_id(in.last_command_session_id);
   out->set_servo_timeouts(in.servo_timeouts);
   out->set_servo_corrupt_replies(in.servo_corrupt_replies);
   out->set_servo_error_replies(in.servo_error_replies);
@@ -327,6 +328,7 @@ void FromProto(const RobotStatus& in, handpick_RobotStatus* out) {
   }
   out->self_check_count = static_cast<std::uint32_t>(items);
   out->last_command_seq = in.last_command_seq();
+  out->last_command_session_id = in.last_command_session_id();
   out->servo_timeouts = in.servo_timeouts();
   out->servo_corrupt_replies = in.servo_corrupt_replies();
   out->servo_error_replies = in.servo_error_replies();
@@ -386,7 +388,7 @@ void FaultLogInto(const handpick_Fault& fault, foxglove::Log* out) {
                                       1000);
   out->set_level(LevelOf(fault.severity));
   std::string* message = out->mutable_message();
-  message->assign(monitor::FaultCodeName(fault.code));
+  message->assign(wire::FaultCodeName(fault.code));
   message->append(fault.active ? " raised" : " cleared");
   if (fault.joint_index >= 0) {
     message->append(" (joint ").append(std::to_string(fault.joint_index)).append(")");

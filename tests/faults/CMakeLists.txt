@@ -9,12 +9,12 @@ handpick_library(handpick_fault_test_support
   SOURCES fault_rig.cc
   DEPS handpick_system_test_support handpick_dynamixel handpick_config)
 
-handpick_test(faults_servo_test LABEL fault TIMEOUT 600
+handpick_test(faults_servo_test LABEL fault COST 16 TIMEOUT 600
   SOURCES servo_fault_test.cc
   DEPS handpick_fault_test_support)
 add_dependencies(faults_servo_test robot_server handpick-virtual-bus)
 
-handpick_test(faults_process_test LABEL fault TIMEOUT 600
+handpick_test(faults_process_test LABEL fault COST 26 TIMEOUT 600
   SOURCES process_fault_test.cc
   DEPS handpick_fault_test_support)
 add_dependencies(faults_process_test robot_server operator_station handpick-monitor handpick-virtual-bus)

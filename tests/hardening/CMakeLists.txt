@@ -8,7 +8,7 @@ handpick_test(target_field_bounds_test LABEL unit SANITIZE
   SOURCES target_field_bounds_test.cc
   DEPS handpick_hardening_support handpick_robot_node handpick_config)
 
-handpick_test(incoming_fields_dds_test LABEL integration SANITIZE TIMEOUT 300
+handpick_test(incoming_fields_dds_test LABEL integration SANITIZE COST 17 TIMEOUT 300
   SOURCES incoming_fields_dds_test.cc
   DEPS handpick_hardening_support handpick_system_test_support)
 add_dependencies(incoming_fields_dds_test robot_server)

@@ -6,7 +6,7 @@ handpick_test(telemetry_test LABEL unit
   DEPS handpick_telemetry handpick_config handpick_hardening_support)
 handpick_test(mcap_source_test LABEL unit SOURCES mcap_source_test.cc
   DEPS handpick_hand_sources handpick_recording)
-handpick_test(mcap_system_test LABEL integration TIMEOUT 400
+handpick_test(mcap_system_test LABEL integration COST 21 TIMEOUT 400
   SOURCES mcap_system_test.cc
   DEPS handpick_system_test_support handpick_mcap)
 add_dependencies(mcap_system_test robot_server operator_station handpick-monitor)

@@ -10,7 +10,6 @@ handpick_test(monitor_unit_test LABEL unit
     status_board_test.cc
     target_latency_tracker_test.cc
     topic_catalog_test.cc
-    wire_enum_names_test.cc
   DEPS handpick_monitor)
 
 handpick_light_command_line_files(monitor_test_publisher.cc)

@@ -167,7 +167,8 @@ TEST(SampleJson, RobotStatusListsOnlyTheValidSelfCheckItems) {
                                               "harvest_gesture",
                                               "self_check",
                                               "self_check_count",
-                                              "last_command_seq"}));
+                                              "last_command_seq",
+                                              "last_command_session_id"}));
   EXPECT_EQ(j["mode"], "MODE_EMERGENCY_STOP");
   EXPECT_EQ(j["harvest_phase"], "PHASE_RETREAT");
   EXPECT_EQ(j["last_fault"], "FAULT_SERVO_OVERLOAD");

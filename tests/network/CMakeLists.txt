@@ -26,13 +26,14 @@ handpick_test(held_packet_queue_test LABEL unit SANITIZE
   SOURCES held_packet_queue_test.cc
   DEPS handpick_held_packet_queue)
 
-handpick_test(network_fault_test LABEL fault TIMEOUT 400
+# The two-host tests mostly wait on links and timers: their cases run as parallel shards.
+handpick_test(network_fault_test LABEL fault COST 50 TIMEOUT 400 SHARDS 3
   SOURCES network_fault_test.cc
   DEPS handpick_network_test_support)
 add_dependencies(network_fault_test handpick-netem-delay robot_server operator_station
   handpick-monitor)
 
-handpick_test(two_clocks_test LABEL fault TIMEOUT 600
+handpick_test(two_clocks_test LABEL fault COST 45 TIMEOUT 600 SHARDS 2
   SOURCES two_clocks_test.cc
   DEPS handpick_network_test_support)
 add_dependencies(two_clocks_test robot_server operator_station handpick-monitor)

@@ -18,6 +18,9 @@ struct DelaySpec {
   // The delay grows by this much per second from the first packet held: Wi-Fi buffering up
   // without a gap in delivery (below 1000, each packet still leaves after the one before it).
   double ramp_ms_per_s = 0;
+  // When the tool stops, what it still holds leaves spread over this long (a link draining its
+  // buffer at its rate) rather than all at once.
+  double drain_ms = 0;
 };
 
 class HeldPacketQueue {

@@ -63,11 +63,11 @@ std::unique_ptr<handpick::testing::ChildProcess> LinkImpairment::AddDelay(std::u
   // pass them undelayed anyway).
   auto tool = std::make_unique<handpick::testing::ChildProcess>(
       FindTool("nsenter"),
-      InNamespaceArgs(
-          ns_, NetemDelayProgram(),
-          {"--queue", std::to_string(queue), "--delay-ms", Number(delay.mean_ms), "--jitter-ms",
-           Number(delay.jitter_ms), "--seed", std::to_string(delay.seed), "--ramp-ms-per-s",
-           Number(delay.ramp_ms_per_s), "--seconds", Number(seconds), "--realtime"}));
+      InNamespaceArgs(ns_, NetemDelayProgram(),
+                      {"--queue", std::to_string(queue), "--delay-ms", Number(delay.mean_ms),
+                       "--jitter-ms", Number(delay.jitter_ms), "--seed", std::to_string(delay.seed),
+                       "--ramp-ms-per-s", Number(delay.ramp_ms_per_s), "--drain-ms",
+                       Number(delay.drain_ms), "--seconds", Number(seconds), "--realtime"}));
   const std::optional<std::string> ready = tool->ReadLine(10s);
   if (!ready || ready->rfind("ready", 0) != 0) {
     throw std::runtime_error("handpick-netem-delay did not bind NFQUEUE " + std::to_string(queue) +

@@ -449,10 +449,12 @@ std::int64_t OldestAppliedTargetUs(const std::vector<handpick_JointState>& joint
   return oldest;
 }
 
-// Wi-Fi that buffers, then delivers everything at once: the link holds every packet for 1.5 s
-// and releases them in one burst. In order and unique, the held targets pass every sequence
-// rule; their age on the robot's clock refuses those past safety.max_target_age_ms. The arm
-// holds as on a link loss, the late ones are counted, and it follows only after a re-arm.
+// Wi-Fi that buffers, then delivers everything in a burst: the link holds every packet for
+// 1.5 s and drains them in 0.4 s (released all in one instant, the reader's latest-wins history
+// could hold only fresh ones when the robot takes, and no old one would ever be seen). In order
+// and unique, the held targets pass every sequence rule; their age on the robot's clock refuses
+// those past safety.max_target_age_ms. The arm holds as on a link loss, the late ones are
+// counted, and it follows only after a re-arm.
 TEST_F(NetworkFaultTest, ABurstOfHeldTargetsIsRefusedAsLateAndTheArmWaitsForReArm) {
   ASSERT_NO_FATAL_FAILURE(StartRobotHost(4, "net-burst", system_testing::kQuickRobotConfig));
   StartStationHost({"--fruits", "20", "--auto-start", "--duration", "30", "--config",
@@ -462,9 +464,10 @@ TEST_F(NetworkFaultTest, ABurstOfHeldTargetsIsRefusedAsLateAndTheArmWaitsForReAr
   ASSERT_TRUE(tracking.has_value()) << "the station never switched tracking on";
   SleepUntilWall(TimeOf(*tracking) + 3 * kSecondUs);
   const std::int64_t hold_us = dds::WallClockMicros();
-  delay_ = link_->AddDelay(kDelayQueue, {.mean_ms = 1500, .jitter_ms = 0, .seed = 4}, 20);
+  delay_ = link_->AddDelay(kDelayQueue,
+                           {.mean_ms = 1500, .jitter_ms = 0, .seed = 4, .drain_ms = 400}, 20);
   std::this_thread::sleep_for(1500ms);
-  delay_->Signal(SIGTERM);  // the tool releases everything it still holds, at once
+  delay_->Signal(SIGTERM);  // the tool releases everything it still holds, over 0.4 s
   const std::int64_t release_us = dds::WallClockMicros();
   const std::optional<json> delayed = system_testing::ReadJsonLine(*delay_, 10s);
   ASSERT_TRUE(delayed.has_value()) << "handpick-netem-delay printed no summary";
@@ -474,8 +477,8 @@ TEST_F(NetworkFaultTest, ABurstOfHeldTargetsIsRefusedAsLateAndTheArmWaitsForReAr
   const auto lost = WaitStatus(
       hold_us, [](const json& s) { return Link(s, "LINK_LOST"); }, 5s);
   ASSERT_TRUE(lost.has_value()) << "the hold was not reported as a lost link";
-  // The reader keeps only the newest few samples of a burst (latest wins): some of those the
-  // robot takes are old, and each of them counts.
+  // While the burst drains, the newest target the robot takes each cycle is still old: each
+  // one refused counts.
   const auto late = WaitStatus(
       release_us, [](const json& s) { return s["targets_late"].get<std::uint64_t>() > 0; }, 5s);
   ASSERT_TRUE(late.has_value()) << "the burst's late targets were not counted";

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/network/held_packet_queue.h"
@@ -143,7 +144,14 @@ void Run(const Options& options, Session* session) {
   session->accepting_new = false;
   due.clear();
   session->held->PopAll(&due);
-  for (const std::uint32_t id : due) Accept(session->queue, id);
+  const auto spacing = std::chrono::microseconds(
+      due.empty() ? 0
+                  : static_cast<std::int64_t>(options.delay.drain_ms * 1e3) /
+                        static_cast<std::int64_t>(due.size()));
+  for (const std::uint32_t id : due) {
+    Accept(session->queue, id);
+    if (spacing.count() > 0) std::this_thread::sleep_for(spacing);
+  }
 }
 
 void PrintSummary(const Session& session) {
@@ -171,6 +179,10 @@ void AddOptions(CLI::App& app, Options& options) {
   app.add_option("--ramp-ms-per-s", options.delay.ramp_ms_per_s,
                  "The delay grows by this many ms per second from the first packet")
       ->check(CLI::Range(0.0, 999.0))
+      ->capture_default_str();
+  app.add_option("--drain-ms", options.delay.drain_ms,
+                 "On stop, release what is still held spread over this many ms (0: at once)")
+      ->check(CLI::Range(0.0, 10000.0))
       ->capture_default_str();
   app.add_option("--seconds", options.seconds, "Exit after this long (the tool never outlives it)")
       ->check(CLI::Range(0.1, 3600.0))

@@ -19,7 +19,7 @@ handpick_test(security_setup_test LABEL security TIMEOUT 120
   DEPS handpick_security_test_support)
 
 # Whole programs: authorized operation with encryption, intruders, the monitor's limits.
-handpick_test(security_system_test LABEL security TIMEOUT 400
+handpick_test(security_system_test LABEL security COST 22 TIMEOUT 400
   SOURCES security_system_test.cc
   DEPS handpick_security_test_support)
 add_dependencies(security_system_test security_intruder robot_server system_target_injector)

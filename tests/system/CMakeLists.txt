@@ -20,12 +20,12 @@ target_include_directories(system_target_injector PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(system_target_injector PRIVATE ${HANDPICK_WARNINGS})
 target_link_libraries(system_target_injector PRIVATE handpick_system_test_support CLI11::CLI11)
 
-handpick_test(system_session_test LABEL integration TIMEOUT 400
+handpick_test(system_session_test LABEL integration COST 45 TIMEOUT 400
   SOURCES system_session_test.cc
-  DEPS handpick_system_test_support)
+  DEPS handpick_system_test_support handpick_test_process_run)
 add_dependencies(system_session_test ${HANDPICK_SYSTEM_PROGRAMS})
 
-handpick_test(system_safety_test LABEL integration TIMEOUT 400
+handpick_test(system_safety_test LABEL integration COST 38 TIMEOUT 400
   SOURCES system_safety_test.cc
   DEPS handpick_system_test_support)
 add_dependencies(system_safety_test ${HANDPICK_SYSTEM_PROGRAMS})

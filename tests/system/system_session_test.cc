@@ -8,6 +8,7 @@
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
 #include "tests/dds/dds_test_env.h"
+#include "tests/support/process_run.h"
 #include "tests/system/motion_checks.h"
 #include "tests/system/robot_observer.h"
 #include "tests/system/system_launch.h"
@@ -69,10 +70,26 @@ std::string RunMonitor(std::uint32_t domain, std::vector<std::string> args, int*
   return monitor->output();
 }
 
-TEST(SystemSessionTest, AScriptedSessionPicksEveryFruit) {
+// One SQL query on a harvest log with the sqlite3 shell: read independently of handpick's code.
+std::string Sql(const std::filesystem::path& db, const std::string& query) {
+  const auto result =
+      handpick::testing::RunProcess("/usr/bin/sqlite3", {"-readonly", db.string(), query}, 30s);
+  EXPECT_EQ(result.exit_code, 0) << "sqlite3 (deploy/install-deps.sh installs it): " << result.err;
+  std::string out = result.out;
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+TEST(SystemSessionTest, AScriptedSessionPicksEveryFruitAndBothHarvestLogsKeepThePicks) {
   const std::uint32_t domain = TestDomain(0);
+  const std::filesystem::path state = TestDirectory() / "sys-pick-state";
+  const std::filesystem::path monitor_log = TestDirectory() / "monitor-harvest-log.sqlite";
   RobotObserver observer(domain);
-  auto robot = StartRobot(domain, "sys-pick", {"--hardware", "sim", "--config", QuickConfig()});
+  auto robot =
+      StartRobot(domain, "sys-pick",
+                 {"--hardware", "sim", "--config", QuickConfig(), "--state-dir", state.string()});
+  auto keeper =
+      StartMonitor(domain, {"log", "--db", monitor_log.string(), "--robot-id", "sys-pick"});
   ASSERT_TRUE(observer.WaitForStatus(
       "sys-pick", [](const auto&) { return true; }, kRobotUp))
       << "robot_server never published a status";
@@ -83,6 +100,31 @@ TEST(SystemSessionTest, AScriptedSessionPicksEveryFruit) {
       "sys-pick", [](const handpick_RobotStatus& s) { return s.fruit_count == 3; }, 10s);
   EXPECT_TRUE(status.has_value()) << "the robot's own fruit count never reached 3";
   EXPECT_EQ(Stop(*robot, 15s), 0) << "robot_server did not stop cleanly on SIGTERM";
+  EXPECT_EQ(Stop(*keeper, 15s), 0)
+      << "handpick-monitor log did not stop cleanly: " << keeper->output();
+
+  // The robot's log in its state folder and the monitor's, kept from the DDS events: three
+  // completed picks each, with the grip and cut phases timed, in the session the station ran.
+  const std::string session = std::to_string(summary["session_id"].get<std::uint64_t>());
+  for (const auto& db : {state / "harvest-log-sys-pick.sqlite", monitor_log}) {
+    SCOPED_TRACE(db.string());
+    EXPECT_EQ(Sql(db, "PRAGMA integrity_check"), "ok");
+    EXPECT_EQ(Sql(db,
+                  "SELECT count(*) FROM picks WHERE outcome = 'OUTCOME_COMPLETED' AND "
+                  "session_id = " +
+                      session + " AND grip_ms > 0 AND cut_ms > 0"),
+              "3");
+    EXPECT_EQ(Sql(db, "SELECT picks || ' ' || aborted FROM sessions WHERE session_id = " + session),
+              "3 0");
+  }
+  // And the monitor reads it back for the terminal.
+  int code = -1;
+  const std::string picks =
+      RunMonitor(domain, {"log", "--db", monitor_log.string(), "picks", "--json"}, &code);
+  ASSERT_EQ(code, 0) << picks;
+  const auto rows = Lines(picks);
+  ASSERT_EQ(rows.size(), 3u) << picks;
+  EXPECT_EQ(json::parse(rows[0])["outcome"], "OUTCOME_COMPLETED") << picks;
 }
 
 TEST(SystemSessionTest, ASessionOnTheRealSerialDriverPicksItsFruits) {

@@ -8,7 +8,7 @@
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 
-namespace handpick::monitor {
+namespace handpick::wire {
 
 inline constexpr std::string_view kUnknownEnumName = "UNKNOWN";
 
@@ -25,4 +25,4 @@ std::string_view HarvestOutcomeName(const handpick_HarvestOutcome& value);
 // The name without its IDL prefix, for narrow displays: "MODE_PICKING_READY" -> "PICKING_READY".
 std::string_view WithoutPrefix(std::string_view enum_name);
 
-}  // namespace handpick::monitor
+}  // namespace handpick::wire

@@ -1,13 +1,13 @@
 // Every enum value of the wire contract has its IDL name (independent lists written from
 // idl/*.idl, so a reordered or renamed value fails here).
-#include "operator_station/monitor/wire_enum_names.h"
+#include "shared/wire/wire_enum_names.h"
 
 #include <gtest/gtest.h>
 
 #include <string_view>
 #include <vector>
 
-namespace handpick::monitor {
+namespace handpick::wire {
 namespace {
 
 template <class Enum, class NameOf>
@@ -84,4 +84,4 @@ TEST(WireEnumNames, WithoutPrefixDropsTheFirstWordOnly) {
 }
 
 }  // namespace
-}  // namespace handpick::monitor
+}  // namespace handpick::wire

@@ -1,11 +1,11 @@
-#include "operator_station/monitor/wire_enum_names.h"
+#include "shared/wire/wire_enum_names.h"
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 
-namespace handpick::monitor {
+namespace handpick::wire {
 namespace {
 
 // Each table lists the names in the IDL's declaration order, so index == enum value.
@@ -117,4 +117,4 @@ std::string_view WithoutPrefix(std::string_view enum_name) {
   return enum_name.substr(underscore + 1);
 }
 
-}  // namespace handpick::monitor
+}  // namespace handpick::wire

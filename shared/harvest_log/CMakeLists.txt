@@ -1,0 +1,6 @@
+# The harvest log: picks, sessions and faults in SQLite (robot state folder or a monitor's
+# --db), built from the robot's published samples and written off the control loop.
+find_package(SQLite3 REQUIRED)
+handpick_library(handpick_harvest_log
+  SOURCES harvest_log_builder.cc harvest_log_db.cc harvest_log_writer.cc
+  DEPS handpick_idl handpick_wire handpick_logging SQLite::SQLite3 nlohmann_json::nlohmann_json)

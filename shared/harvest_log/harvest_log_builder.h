@@ -1,0 +1,61 @@
+// Turns the samples a robot publishes (status, joint states, harvest events, faults) into
+// harvest-log rows: the robot server feeds it what it writes, a monitor what it receives, so
+// both logs read the same way. Every time is the robot's wall clock from the samples. Nothing
+// here allocates: the robot calls it in its loop.
+#pragma once
+
+#include <cstdint>
+
+#include "handpick_robot.h"
+#include "shared/harvest_log/harvest_log_db.h"
+
+namespace handpick::harvest_log {
+
+// Where finished rows go (the writer's queue, or a vector in tests).
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  virtual void Put(const LogRow& row) = 0;
+};
+
+class HarvestLogBuilder {
+ public:
+  explicit HarvestLogBuilder(RowSink& sink) : sink_(sink) {}
+
+  void Add(const handpick_RobotStatus& status);
+  void Add(const handpick_JointState& joints);
+  void Add(const handpick_HarvestEvent& event);
+  void Add(const handpick_Fault& fault);
+  // Emits the session row now (at shutdown; otherwise on each pick, fault and minute).
+  void FlushSession();
+
+  bool pick_open() const { return pick_open_; }
+
+ private:
+  void EnterSession(std::uint64_t session_id, std::int64_t time_us, const char* robot_id);
+  void AdvanceTo(std::int64_t time_us);
+  void ClosePhase(std::int64_t time_us);
+  void ClosePick(std::int64_t end_us, handpick_HarvestOutcome outcome, const char* reason);
+  void EmitSession();
+
+  RowSink& sink_;
+  bool session_open_ = false;
+  SessionRow session_{};
+  std::int64_t last_session_emit_us_ = 0;
+  bool pick_open_ = false;
+  PickRow pick_{};
+  handpick_HarvestPhase phase_ = handpick_PHASE_IDLE;
+  std::int64_t phase_since_us_ = 0;
+  // From the newest status and joint state.
+  std::int64_t now_us_ = 0;
+  bool tracking_ = false;
+  bool cutter_on_ = false;
+  bool link_down_ = false;
+  std::int64_t link_down_since_us_ = 0;
+  std::uint64_t targets_rejected_ = 0;
+  std::uint64_t targets_late_ = 0;
+  std::uint64_t rejected_at_session_start_ = 0;
+  std::uint64_t late_at_session_start_ = 0;
+};
+
+}  // namespace handpick::harvest_log
