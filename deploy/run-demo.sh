@@ -2,7 +2,9 @@
 # The whole handpick system on one machine with no hardware: robot_server on the simulated
 # arm (or, with --virtual-bus, on the real Dynamixel driver talking to handpick-virtual-bus
 # over a pseudo-terminal), operator_station with the scripted operator picking a tree of
-# fruits, and handpick-monitor watching. Ends with a summary (--json: also one JSON line).
+# fruits, and handpick-monitor watching. Ends with a summary (--json: also one JSON line) and
+# the run's harvest log (every pick, its phases and outcome), kept in
+# ${XDG_STATE_HOME:-~/.local/state}/handpick/demo-runs/TIME/ with its path printed.
 #
 #   deploy/run-demo.sh [--fruits N] [--json] [--virtual-bus] [--source FILE] [--domain N]
 set -euo pipefail
@@ -20,7 +22,7 @@ while (($#)); do
     --virtual-bus) virtual_bus=1; shift ;;
     --source) source_args=(--source "$2"); shift 2 ;;
     --domain) domain=$2; shift 2 ;;
-    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run-demo: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -63,7 +65,8 @@ echo "run-demo: robot_server (${hardware[*]}) on DDS domain $domain" >&2
 # The demo's arm is simulated afresh each run, so its pick journal lives with the run's files.
 build/robot_server/server/robot_server "${dds[@]}" "${hardware[@]}" --log-level warn \
   --state-dir "$work" 2>"$work/robot.log" &
-pids+=($!)
+robot_pid=$!
+pids+=("$robot_pid")
 build/operator_station/monitor/handpick-monitor status "${dds[@]}" >&2 2>/dev/null &
 pids+=($!)
 
@@ -74,5 +77,20 @@ build/operator_station/station/operator_station "${dds[@]}" "${source_args[@]}" 
 if ((status != 0)); then
   echo "run-demo: operator_station failed ($status); robot log:" >&2
   tail -20 "$work/robot.log" >&2
+fi
+
+# The robot's harvest log outlives the run's scratch files: stopped first (it commits the
+# session's row on the way out), then kept with the robot's log.
+kill "$robot_pid" 2>/dev/null || true
+wait "$robot_pid" 2>/dev/null || true
+run_dir="${XDG_STATE_HOME:-$HOME/.local/state}/handpick/demo-runs/$(date +%Y%m%d-%H%M%S)"
+mkdir -p "$run_dir"
+cp "$work"/harvest-log-*.sqlite* "$work/robot.log" "$run_dir/" 2>/dev/null || true
+log_file=$(ls "$run_dir"/harvest-log-*.sqlite 2>/dev/null | head -n 1 || true)
+if [[ -n $log_file ]]; then
+  build/operator_station/monitor/handpick-monitor log --db "$log_file" picks >&2 || true
+  echo "run-demo: harvest log $log_file (build/operator_station/monitor/handpick-monitor log --db $log_file picks|sessions|faults)" >&2
+else
+  echo "run-demo: robot_server left no harvest log in $work; see $run_dir/robot.log" >&2
 fi
 exit "$status"
