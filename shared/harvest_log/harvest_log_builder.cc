@@ -106,28 +106,29 @@ void HarvestLogBuilder::Add(const handpick_HarvestEvent& event) {
   AdvanceTo(event.time_us);
   EnterSession(event.session_id, event.time_us, event.robot_id);
   if (event.outcome == handpick_OUTCOME_STARTED) {
-    if (pick_open_) ClosePick(event.time_us, handpick_OUTCOME_INTERRUPTED, "its end never came");
-    pick_ = PickRow{};
-    SetText(pick_.robot_id, event.robot_id);
-    pick_.session_id = event.session_id;
-    pick_.pick_number = event.pick_number;
-    pick_.start_us = event.time_us;
-    pick_open_ = true;
-    phase_ = handpick_PHASE_GRIP;
-    phase_since_us_ = event.time_us;
+    OpenPick(event, event.time_us, handpick_PHASE_GRIP);
     return;
   }
   if (!pick_open_ || pick_.pick_number != event.pick_number) {
     // The end of a pick whose start the log did not see (a restart's interrupted pick).
-    pick_ = PickRow{};
-    SetText(pick_.robot_id, event.robot_id);
-    pick_.session_id = event.session_id;
-    pick_.pick_number = event.pick_number;
-    pick_.start_us = event.time_us - std::max<std::int64_t>(event.duration_us, 0);
-    pick_open_ = true;
-    phase_ = handpick_PHASE_IDLE;
+    OpenPick(event, event.time_us - std::max<std::int64_t>(event.duration_us, 0),
+             handpick_PHASE_IDLE);
   }
   ClosePick(event.time_us, event.outcome, event.reason);
+}
+
+// A pick still open has lost its end: it is logged as interrupted rather than dropped.
+void HarvestLogBuilder::OpenPick(const handpick_HarvestEvent& event, std::int64_t start_us,
+                                 handpick_HarvestPhase phase) {
+  if (pick_open_) ClosePick(event.time_us, handpick_OUTCOME_INTERRUPTED, "its end never came");
+  pick_ = PickRow{};
+  SetText(pick_.robot_id, event.robot_id);
+  pick_.session_id = event.session_id;
+  pick_.pick_number = event.pick_number;
+  pick_.start_us = start_us;
+  pick_open_ = true;
+  phase_ = phase;
+  phase_since_us_ = start_us;
 }
 
 void HarvestLogBuilder::Add(const handpick_Fault& fault) {

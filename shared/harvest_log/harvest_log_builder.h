@@ -35,6 +35,8 @@ class HarvestLogBuilder {
   void EnterSession(std::uint64_t session_id, std::int64_t time_us, const char* robot_id);
   void AdvanceTo(std::int64_t time_us);
   void ClosePhase(std::int64_t time_us);
+  void OpenPick(const handpick_HarvestEvent& event, std::int64_t start_us,
+                handpick_HarvestPhase phase);
   void ClosePick(std::int64_t end_us, handpick_HarvestOutcome outcome, const char* reason);
   void EmitSession();
 

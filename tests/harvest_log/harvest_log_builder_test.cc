@@ -177,5 +177,18 @@ TEST(HarvestLogBuilderTest, AnInterruptedPickReportedAfterARestartGetsARow) {
   EXPECT_FALSE(builder.pick_open());
 }
 
+TEST(HarvestLogBuilderTest, AnOpenPickWhoseEndNeverCameIsLoggedNotDropped) {
+  CollectingSink sink;
+  HarvestLogBuilder builder(sink);
+  RobotScript robot(builder);
+  robot.Event(1000, 4, handpick_OUTCOME_STARTED);
+  robot.Event(9000, 5, handpick_OUTCOME_INTERRUPTED, "pick 5 interrupted by restart", 0);
+  const auto picks = sink.Of<PickRow>();
+  ASSERT_EQ(picks.size(), 2u);
+  EXPECT_EQ(picks[0].pick_number, 4u);
+  EXPECT_EQ(View(picks[0].outcome), "OUTCOME_INTERRUPTED");
+  EXPECT_EQ(picks[1].pick_number, 5u);
+}
+
 }  // namespace
 }  // namespace handpick::harvest_log
