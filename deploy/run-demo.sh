@@ -3,8 +3,9 @@
 # arm (or, with --virtual-bus, on the real Dynamixel driver talking to handpick-virtual-bus
 # over a pseudo-terminal), operator_station with the scripted operator picking a tree of
 # fruits, and handpick-monitor watching. Ends with a summary (--json: also one JSON line) and
-# the run's harvest log (every pick, its phases and outcome), kept in
-# ${XDG_STATE_HOME:-~/.local/state}/handpick/demo-runs/TIME/ with its path printed.
+# the run's harvest log (every pick, its phases and outcome) and its report (harvest-report.html,
+# opens offline), kept in ${XDG_STATE_HOME:-~/.local/state}/handpick/demo-runs/TIME/ with their
+# paths printed.
 #
 #   deploy/run-demo.sh [--fruits N] [--json] [--virtual-bus] [--source FILE] [--domain N]
 set -euo pipefail
@@ -90,6 +91,10 @@ log_file=$(ls "$run_dir"/harvest-log-*.sqlite 2>/dev/null | head -n 1 || true)
 if [[ -n $log_file ]]; then
   build/operator_station/monitor/handpick-monitor log --db "$log_file" picks >&2 || true
   echo "run-demo: harvest log $log_file (build/operator_station/monitor/handpick-monitor log --db $log_file picks|sessions|faults)" >&2
+  if build/operator_station/monitor/handpick-monitor report "$log_file" \
+      --out "$run_dir/harvest-report.html" >/dev/null; then
+    echo "run-demo: harvest report $run_dir/harvest-report.html (open it in a browser)" >&2
+  fi
 else
   echo "run-demo: robot_server left no harvest log in $work; see $run_dir/robot.log" >&2
 fi

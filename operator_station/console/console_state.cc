@@ -51,6 +51,7 @@ void ConsoleState::OnCommand(const handpick_OperatorCommand& sample) {
 }
 
 void ConsoleState::OnJointState(const handpick_JointState& sample, std::int64_t now_us) {
+  session_.Add(sample);
   joints_ = sample;
   joints_received_us_ = now_us;
   if (history_.Add(sample)) newest_plot_us_ = sample.time_us;
@@ -66,6 +67,7 @@ void ConsoleState::OnJointState(const handpick_JointState& sample, std::int64_t 
 }
 
 void ConsoleState::OnRobotStatus(const handpick_RobotStatus& sample, std::int64_t now_us) {
+  session_.Add(sample);
   NoteStatusChanges(sample);
   if (sample.tracking_on && tracking_since_us_ == 0) tracking_since_us_ = sample.time_us;
   status_ = sample;
@@ -90,6 +92,7 @@ void ConsoleState::NoteStatusChanges(const handpick_RobotStatus& next) {
 }
 
 void ConsoleState::OnHarvestEvent(const handpick_HarvestEvent& sample) {
+  session_.Add(sample);
   const std::string outcome = Name(wire::HarvestOutcomeName(sample.outcome));
   std::string text = "pick " + std::to_string(sample.pick_number) + " " +
                      Name(wire::HarvestPhaseName(sample.phase)) + " " + outcome;
@@ -103,6 +106,7 @@ void ConsoleState::OnHarvestEvent(const handpick_HarvestEvent& sample) {
 }
 
 void ConsoleState::OnFault(const handpick_Fault& sample) {
+  session_.Add(sample);
   const auto key =
       std::make_pair(static_cast<int>(sample.code), static_cast<int>(sample.joint_index));
   if (sample.active) {
@@ -203,7 +207,8 @@ json ConsoleState::HarvestJson() const {
       {"picks_seen", picks_completed_},
       {"mean_pick_s", picks_completed_ > 0 ? pick_s_total_ / picks_completed_ : 0.0},
       {"time_per_fruit_s", per_fruit_s},
-      {"last_pick_s", status_ ? static_cast<double>(status_->last_pick_duration_us) / 1e6 : 0.0}};
+      {"last_pick_s", status_ ? static_cast<double>(status_->last_pick_duration_us) / 1e6 : 0.0},
+      {"session", session_.Json()}};
 }
 
 json ConsoleState::CommandsJson() const {

@@ -15,6 +15,7 @@
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 #include "operator_station/console/joint_history.h"
+#include "operator_station/console/session_tally.h"
 #include "shared/stats/sample_stats.h"
 
 namespace handpick::console {
@@ -77,6 +78,7 @@ class ConsoleState {
   double pick_s_total_ = 0;
   std::int64_t tracking_since_us_ = 0;  // first status seen with tracking on
   std::int64_t last_completed_us_ = 0;
+  mutable SessionTally session_;  // its figures are cached until the next pick
 };
 
 }  // namespace handpick::console

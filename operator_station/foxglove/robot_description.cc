@@ -5,35 +5,13 @@
 #include <Eigen/Geometry>
 
 #include "shared/telemetry/link_transforms.h"
+#include "shared/web/markup_escape.h"
 
 namespace handpick::foxglove_bridge {
 namespace {
 
 constexpr double kLinkRadiusM = 0.02;
 constexpr double kShortestDrawnLinkM = 1e-6;
-
-std::string XmlEscaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // URDF's origin element: translation, then fixed-axis roll-pitch-yaw (R = Rz·Ry·Rx).
 std::string OriginXml(const Eigen::Isometry3d& pose) {
@@ -75,7 +53,7 @@ std::string RobotDescriptionParameter(std::string_view robot_id) {
 }
 
 std::string RobotDescriptionUrdf(const kinematics::ArmModel& arm, std::string_view robot_id) {
-  const std::string prefix = XmlEscaped(robot_id);
+  const std::string prefix = web::MarkupEscaped(robot_id);
   std::string urdf = fmt::format(
       "<?xml version=\"1.0\"?>\n<robot name=\"{0}\">\n"
       "  <material name=\"link\"><color rgba=\"0.9 0.55 0.1 1\"/></material>\n"

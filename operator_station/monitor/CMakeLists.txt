@@ -19,10 +19,21 @@ handpick_library(handpick_monitor
     harvest_log_command.cc
     monitor_cli.cc
     monitor_qos.cc
+    report/harvest_report_command.cc
     stats_command.cc
     status_command.cc
     stop_signal.cc
   DEPS handpick_monitor_core handpick_dds handpick_app handpick_config handpick_logging
-       CLI11::CLI11 handpick_foxglove handpick_recording handpick_console handpick_harvest_log)
+       CLI11::CLI11 handpick_foxglove handpick_recording handpick_console handpick_harvest_log
+       handpick_harvest_report)
+
+# The harvest report: figures from a harvest log, drawn as an offline HTML page, JSON or CSV.
+handpick_library(handpick_harvest_report
+  SOURCES
+    report/harvest_figures.cc
+    report/harvest_figures_export.cc
+    report/harvest_report_page.cc
+    report/svg_plot.cc
+  DEPS handpick_harvest_log handpick_stats nlohmann_json::nlohmann_json fmt::fmt)
 
 handpick_program(handpick-monitor SOURCES main.cc DEPS handpick_monitor)

@@ -14,6 +14,7 @@
 
 #include "operator_station/monitor/monitor_qos.h"
 #include "shared/app/program.h"
+#include "shared/config/config_loader.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/wait_set.h"
 #include "shared/dds/wall_clock.h"
@@ -57,7 +58,9 @@ nlohmann::json ToJson(const PickRow& p) {
           {"cutter_on_ms", p.cutter_on_ms},
           {"peak_load", p.peak_load},
           {"peak_temperature_c", p.peak_temperature_c},
-          {"faults", p.faults}};
+          {"faults", p.faults},
+          {"joint_goals_rad", p.joints_known ? nlohmann::json(p.joint_goals_rad) : nullptr},
+          {"target_m", p.target_known ? nlohmann::json(p.target_m) : nullptr}};
 }
 
 nlohmann::json ToJson(const SessionRow& s) {
@@ -142,8 +145,9 @@ void Print(const std::vector<Row>& rows, bool json, std::ostream& out) {
 class LogFeed {
  public:
   LogFeed(const dds::Participant& participant, const std::string& robot_id,
-          harvest_log::RowSink& sink)
+          harvest_log::RowSink& sink, const kinematics::ArmModel& arm)
       : sink_(sink),
+        arm_(arm),
         statuses_(participant, Options<handpick_RobotStatus>(robot_id)),
         joints_(participant, Options<handpick_JointState>(robot_id)),
         harvests_(participant, Options<handpick_HarvestEvent>(robot_id)),
@@ -196,7 +200,7 @@ class LogFeed {
   }
   HarvestLogBuilder& BuilderOf(const char* robot_id) {
     auto& builder = builders_[robot_id];
-    if (!builder) builder = std::make_unique<HarvestLogBuilder>(sink_);
+    if (!builder) builder = std::make_unique<HarvestLogBuilder>(sink_, arm_);
     return *builder;
   }
   static bool Fail(const dds::Status& status) {
@@ -205,6 +209,7 @@ class LogFeed {
   }
 
   harvest_log::RowSink& sink_;
+  kinematics::ArmModel arm_;
   dds::Reader<handpick_RobotStatus> statuses_;
   dds::Reader<handpick_JointState> joints_;
   dds::Reader<handpick_HarvestEvent> harvests_;
@@ -219,10 +224,15 @@ int KeepLog(const HarvestLogFlags& flags, const dds::DdsFlags& dds_flags,
             std::ostream& out) {
   // Opened here first, so a bad file is an error now rather than a log line of the writer.
   { harvest_log::HarvestLogDb check(flags.db); }
+  const auto arm = kinematics::ArmModel::FromConfig(
+      config::LoadRobotConfig(flags.robot_config.empty()
+                                  ? std::nullopt
+                                  : std::optional<std::filesystem::path>(flags.robot_config))
+          .arm());
   const dds::Participant participant = dds::MakeParticipant(dds_flags);
   harvest_log::HarvestLogWriter writer(flags.db, harvest_log::Retention{},
                                        [] { return dds::WallClockMicros(); });
-  LogFeed feed(participant, robot_filter, writer);
+  LogFeed feed(participant, robot_filter, writer, arm);
   out << "handpick-monitor: keeping the harvest log " << flags.db << " (Ctrl-C to stop)\n"
       << std::flush;
   int exit_code = app::kExitOk;
@@ -278,6 +288,11 @@ HarvestLogCommands AddHarvestLogCommands(CLI::App& app, HarvestLogFlags& flags) 
       "Keep a harvest log from the DDS events (--db FILE: picks, sessions, faults in SQLite, "
       "as the robot server keeps in its state folder), or read one (picks, sessions, faults)");
   commands.log->add_option("--db", flags.db, "The harvest log file (SQLite)")->required();
+  commands.log
+      ->add_option("--robot-config", flags.robot_config,
+                   "Keeping: the robot's config file, whose arm geometry turns each pick's joint "
+                   "goals into its target point (default: the built-in arm)")
+      ->check(CLI::ExistingFile);
   commands.log->require_subcommand(0, 1);
   commands.log->fallthrough();
   const auto add_reader = [&](const char* name, const char* what) {
@@ -324,6 +339,9 @@ int RunHarvestLogCommand(const HarvestLogCommands& commands, const HarvestLogFla
   } catch (const harvest_log::HarvestLogError& e) {
     std::cerr << "handpick-monitor log: " << e.what() << '\n';
     return app::kExitFailure;
+  } catch (const config::ConfigError& e) {
+    std::cerr << "handpick-monitor log: --robot-config: " << e.what() << '\n';
+    return app::kExitUsage;
   }
 }
 

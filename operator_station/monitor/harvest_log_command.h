@@ -18,6 +18,7 @@ namespace handpick::monitor {
 
 struct HarvestLogFlags {
   std::string db;
+  std::string robot_config;  // the robot's config, for its arm's geometry (pick targets)
   std::string since;  // "90m", "2h", "1d" (before now) or "2026-12-18T06:00" (local time)
   std::string until;
   bool json = false;

@@ -13,6 +13,7 @@
 #include "operator_station/monitor/echo_command.h"
 #include "operator_station/monitor/harvest_log_command.h"
 #include "operator_station/monitor/monitor_qos.h"
+#include "operator_station/monitor/report/harvest_report_command.h"
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
 #include "operator_station/monitor/stop_signal.h"
@@ -40,6 +41,7 @@ struct MonitorFlags {
   foxglove_bridge::FoxgloveOptions foxglove;
   console::DashboardOptions dashboard;
   HarvestLogFlags harvest_log;
+  report::ReportFlags report;
 };
 
 // The DDS flags on a subcommand, with --robot-id as a filter (default: every robot).
@@ -178,17 +180,19 @@ int RunMonitorProgram(int argc, char** argv) {
   AddMonitorDdsFlags(*dashboard, flags.dds);
   const HarvestLogCommands log_commands = AddHarvestLogCommands(app, flags.harvest_log);
   AddMonitorDdsFlags(*log_commands.log, flags.dds);
+  CLI::App* report = report::AddReportCommand(app, flags.report);
   return app::RunProgram(app, argc, argv, flags.common, [&]() {
     const auto config = config::LoadOperatorConfig(flags.common.config_path());
     if (flags.common.print_config) return app::PrintConfig(config);
     if (app.get_subcommands().empty()) {
       std::cerr << app.help()
                 << "\nhandpick-monitor: a subcommand is required: status, echo, stats, record, "
-                   "replay, foxglove, dashboard or log\n";
+                   "replay, foxglove, dashboard, log or report\n";
       return static_cast<int>(app::kExitUsage);
     }
     if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, config, flags);
     if (dashboard->parsed()) return RunDashboardCommand(config, flags);
+    if (report->parsed()) return report::RunReportCommand(flags.report, std::cout);
     if (log_commands.parsed()) {
       InstallStopSignals();
       return RunHarvestLogCommand(log_commands, flags.harvest_log, flags.dds,

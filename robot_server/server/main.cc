@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   double duration_s = 0;
   std::string state_dir = app::DefaultStateDirectory().string();
   harvest_log::Retention retention;
+  bool no_harvest_log = false;
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
   app.add_option("--hardware", hardware,
@@ -60,6 +61,8 @@ int main(int argc, char** argv) {
                  "Days the harvest log keeps; older picks, sessions and faults are deleted")
       ->check(CLI::Range(1.0, 36500.0))
       ->capture_default_str();
+  app.add_flag("--no-harvest-log", no_harvest_log,
+               "Keep no harvest log (a read-only disk, or measuring what the log costs)");
   return app::RunProgram(app, argc, argv, common, [&]() {
     auto config = config::LoadRobotConfig(common.config_path());
     ApplyHardwareFlag(hardware, &config);
@@ -69,7 +72,7 @@ int main(int argc, char** argv) {
     if (common.print_config) return app::PrintConfig(config);
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
-    robot::RobotNode node({config, dds_flags, duration_s, state_dir, retention});
+    robot::RobotNode node({config, dds_flags, duration_s, state_dir, retention, !no_harvest_log});
     return node.Run(g_stop);
   });
 }

@@ -62,9 +62,14 @@ RobotNode::RobotNode(const RobotNodeOptions& options)
       journal_(options.state_dir, options.config.robot_id()),
       journal_writer_(journal_),
       harvest_log_writer_(
-          options.state_dir / ("harvest-log-" + options.config.robot_id() + ".sqlite"),
-          options.harvest_log_retention, [] { return dds::WallClockMicros(); }),
-      harvest_log_(harvest_log_writer_) {
+          options.keep_harvest_log
+              ? std::make_unique<harvest_log::HarvestLogWriter>(
+                    options.state_dir / ("harvest-log-" + options.config.robot_id() + ".sqlite"),
+                    options.harvest_log_retention, [] { return dds::WallClockMicros(); })
+              : nullptr),
+      harvest_log_(harvest_log_writer_ ? static_cast<harvest_log::RowSink&>(*harvest_log_writer_)
+                                       : no_harvest_log_,
+                   kinematics::ArmModel::FromConfig(options.config.arm())) {
   waitset_.AttachData(targets_.handle(), kWakeTargets);
   waitset_.AttachData(commands_.handle(), kWakeCommands);
   waitset_.AttachData(gestures_.handle(), kWakeGestures);
@@ -459,7 +464,7 @@ void RobotNode::PublishStatus(std::int64_t now_us) {
 template <typename Sample>
 void RobotNode::Send(dds::Writer<Sample>& writer, const Sample& sample) {
   NoteWrite(writer.Write(sample));
-  harvest_log_.Add(sample);
+  if (harvest_log_writer_) harvest_log_.Add(sample);
 }
 
 void RobotNode::NoteWrite(const dds::Status& written) {

@@ -42,6 +42,7 @@ struct RobotNodeOptions {
   // Where the pick journal and the harvest log (harvest-log-ROBOT.sqlite) live.
   std::filesystem::path state_dir = app::DefaultStateDirectory();
   harvest_log::Retention harvest_log_retention;
+  bool keep_harvest_log = true;  // false: none (to measure its cost, or a read-only disk)
 };
 
 class RobotNode {
@@ -107,7 +108,8 @@ class RobotNode {
   RobotController controller_;
   PickJournal journal_;
   JournalWriter journal_writer_;
-  harvest_log::HarvestLogWriter harvest_log_writer_;
+  std::unique_ptr<harvest_log::HarvestLogWriter> harvest_log_writer_;  // null: no log kept
+  harvest_log::DiscardingRowSink no_harvest_log_;
   harvest_log::HarvestLogBuilder harvest_log_;
   PickRecord journaled_;  // the newest record handed (or to hand) to the writer
   bool journal_post_pending_ = false;

@@ -3,4 +3,4 @@
 find_package(SQLite3 REQUIRED)
 handpick_library(handpick_harvest_log
   SOURCES harvest_log_builder.cc harvest_log_db.cc harvest_log_writer.cc
-  DEPS handpick_idl handpick_wire handpick_logging SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  DEPS handpick_idl handpick_wire handpick_kinematics handpick_logging SQLite::SQLite3 nlohmann_json::nlohmann_json)

@@ -8,6 +8,8 @@
 #include "shared/wire/wire_enum_names.h"
 
 namespace handpick::harvest_log {
+static_assert(kArmJointCount == handpick_JOINT_COUNT &&
+              kArmJointCount == static_cast<std::size_t>(kinematics::kJointCount));
 namespace {
 
 // A longer silence between two samples (a restart, a monitor that missed samples) adds no time.
@@ -87,6 +89,8 @@ void HarvestLogBuilder::Add(const handpick_RobotStatus& status) {
 void HarvestLogBuilder::Add(const handpick_JointState& joints) {
   AdvanceTo(joints.time_us);
   cutter_on_ = joints.cutter_on;
+  goals_known_ = true;
+  for (std::size_t i = 0; i < kArmJointCount; ++i) goals_rad_[i] = joints.joints[i].goal_rad;
   if (pick_open_) {
     for (std::size_t i = 0; i < kServoCount; ++i) {
       const handpick_ServoState& servo =
@@ -126,9 +130,24 @@ void HarvestLogBuilder::OpenPick(const handpick_HarvestEvent& event, std::int64_
   pick_.session_id = event.session_id;
   pick_.pick_number = event.pick_number;
   pick_.start_us = start_us;
+  if (phase == handpick_PHASE_GRIP) RecordTarget();
   pick_open_ = true;
   phase_ = phase;
   phase_since_us_ = start_us;
+}
+
+// The goals the arm holds when a pick starts are the last target's IK solution: the pick runs
+// from there.
+void HarvestLogBuilder::RecordTarget() {
+  if (!goals_known_) return;
+  pick_.joints_known = true;
+  pick_.joint_goals_rad = goals_rad_;
+  if (!arm_) return;
+  const Eigen::Vector3d point =
+      arm_->ForwardPosition(Eigen::Map<const kinematics::JointVector>(goals_rad_.data()));
+  if (!point.allFinite()) return;
+  pick_.target_known = true;
+  pick_.target_m = {point.x(), point.y(), point.z()};
 }
 
 void HarvestLogBuilder::Add(const handpick_Fault& fault) {

@@ -4,10 +4,13 @@
 // here allocates: the robot calls it in its loop.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 
 #include "handpick_robot.h"
 #include "shared/harvest_log/harvest_log_db.h"
+#include "shared/kinematics/arm_model.h"
 
 namespace handpick::harvest_log {
 
@@ -18,9 +21,18 @@ class RowSink {
   virtual void Put(const LogRow& row) = 0;
 };
 
+// Keeps nothing: where the rows go when no log is kept.
+class DiscardingRowSink : public RowSink {
+ public:
+  void Put(const LogRow&) override {}
+};
+
 class HarvestLogBuilder {
  public:
-  explicit HarvestLogBuilder(RowSink& sink) : sink_(sink) {}
+  // `arm` turns the joint goals at a pick's start into its target point; without it the
+  // pick rows keep the joints only.
+  explicit HarvestLogBuilder(RowSink& sink, std::optional<kinematics::ArmModel> arm = {})
+      : sink_(sink), arm_(arm) {}
 
   void Add(const handpick_RobotStatus& status);
   void Add(const handpick_JointState& joints);
@@ -40,7 +52,10 @@ class HarvestLogBuilder {
   void ClosePick(std::int64_t end_us, handpick_HarvestOutcome outcome, const char* reason);
   void EmitSession();
 
+  void RecordTarget();
+
   RowSink& sink_;
+  std::optional<kinematics::ArmModel> arm_;
   bool session_open_ = false;
   SessionRow session_{};
   std::int64_t last_session_emit_us_ = 0;
@@ -52,6 +67,8 @@ class HarvestLogBuilder {
   std::int64_t now_us_ = 0;
   bool tracking_ = false;
   bool cutter_on_ = false;
+  bool goals_known_ = false;
+  std::array<double, kArmJointCount> goals_rad_{};
   bool link_down_ = false;
   std::int64_t link_down_since_us_ = 0;
   std::uint64_t targets_rejected_ = 0;

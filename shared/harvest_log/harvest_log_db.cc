@@ -43,6 +43,13 @@ CREATE TABLE faults (
   UNIQUE (robot_id, seq, time_us));
 CREATE INDEX faults_by_time ON faults (time_us);
 )sql",
+    // NULL where the log does not know them (a version-1 row, a pick whose start it missed).
+    R"sql(
+ALTER TABLE picks ADD COLUMN joint_goals_rad TEXT;  -- JSON array: waist, shoulder, elbow, wrist
+ALTER TABLE picks ADD COLUMN target_x_m REAL;
+ALTER TABLE picks ADD COLUMN target_y_m REAL;
+ALTER TABLE picks ADD COLUMN target_z_m REAL;
+)sql",
 };
 static_assert(static_cast<int>(std::size(kMigrations)) == kSchemaVersion);
 
@@ -94,11 +101,16 @@ class Statement {
     sqlite3_bind_double(stmt_, i, v);
     return *this;
   }
+  Statement& BindNull(int i) {
+    sqlite3_bind_null(stmt_, i);
+    return *this;
+  }
   Statement& Bind(int i, std::string_view v) {
     sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
     return *this;
   }
   // True while there is a row; throws on an error.
+  bool IsNull(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
   bool Step() {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
@@ -151,8 +163,8 @@ struct Where {
 constexpr const char* kInsertPick =
     "INSERT OR IGNORE INTO picks (robot_id, session_id, pick_number, start_us, end_us, outcome, "
     "reason, grip_ms, cut_ms, twist_ms, retreat_ms, to_basket_ms, release_ms, return_ms, "
-    "cutter_on_ms, peak_load, peak_temperature_c, faults) "
-    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
+    "cutter_on_ms, peak_load, peak_temperature_c, faults, joint_goals_rad, target_x_m, "
+    "target_y_m, target_z_m) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
 constexpr const char* kUpsertSession =
     "INSERT OR REPLACE INTO sessions (robot_id, session_id, start_us, end_us, picks, aborted, "
     "tracking_s, picking_s, targets_rejected, targets_late, longest_link_gap_ms, faults) "
@@ -174,6 +186,18 @@ void BindPick(Statement& s, const PickRow& p) {
       .Bind(16, JsonArray(p.peak_load))
       .Bind(17, JsonArray(p.peak_temperature_c))
       .Bind(18, static_cast<std::int64_t>(p.faults));
+  if (p.joints_known) {
+    s.Bind(19, JsonArray(p.joint_goals_rad));
+  } else {
+    s.BindNull(19);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    if (p.target_known) {
+      s.Bind(20 + axis, p.target_m[static_cast<std::size_t>(axis)]);
+    } else {
+      s.BindNull(20 + axis);
+    }
+  }
 }
 
 void BindSession(Statement& s, const SessionRow& r) {
@@ -205,6 +229,10 @@ void BindFault(Statement& s, const FaultRow& f) {
 }
 
 }  // namespace
+
+std::string_view SchemaStepSql(int version) {
+  return version >= 1 && version <= kSchemaVersion ? kMigrations[version - 1] : "";
+}
 
 std::string_view PhaseColumn(std::size_t phase) {
   return phase < kPhaseCount ? kPhaseColumns[phase] : std::string_view();
@@ -290,6 +318,11 @@ void HarvestLogDb::CheckAndMigrate(Mode mode) {
                               "); use a newer handpick to read it, or another file");
   }
   if (mode == Mode::kReadOnly) {
+    if (version == 0 && tables == 0) {
+      throw HarvestLogError(HarvestLogError::Kind::kIo,
+                            "harvest log " + path_.string() +
+                                " is empty: it was created but nothing was ever written to it");
+    }
     if (version < kSchemaVersion) {
       throw HarvestLogError(HarvestLogError::Kind::kNewerSchema,
                             "harvest log " + path_.string() + " has the older schema version " +
@@ -304,13 +337,13 @@ void HarvestLogDb::CheckAndMigrate(Mode mode) {
     // power cut loses at most what was not committed yet.
     Exec("PRAGMA journal_mode=WAL");
     Exec("PRAGMA synchronous=FULL");
-    for (int next = version + 1; next <= kSchemaVersion; ++next) {
-      Exec("BEGIN IMMEDIATE");
-      Exec(kMigrations[next - 1]);
-      Exec(("PRAGMA user_version=" + std::to_string(next)).c_str());
-      Exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
-      Exec("COMMIT");
-    }
+    if (version == kSchemaVersion) return;
+    // Every step in one transaction: a kill mid-way leaves the file as it was.
+    Exec("BEGIN IMMEDIATE");
+    for (int next = version + 1; next <= kSchemaVersion; ++next) Exec(kMigrations[next - 1]);
+    Exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+    Exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
+    Exec("COMMIT");
   } catch (const std::runtime_error&) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     Fail("creating or migrating its schema");
@@ -377,7 +410,8 @@ std::vector<PickRow> HarvestLogDb::Picks(const RowFilter& filter) const {
     Statement s(db_,
                 "SELECT robot_id, session_id, pick_number, start_us, end_us, outcome, reason, "
                 "grip_ms, cut_ms, twist_ms, retreat_ms, to_basket_ms, release_ms, return_ms, "
-                "cutter_on_ms, peak_load, peak_temperature_c, faults FROM picks" +
+                "cutter_on_ms, peak_load, peak_temperature_c, faults, joint_goals_rad, target_x_m, "
+                "target_y_m, target_z_m FROM picks" +
                     where.sql + " ORDER BY end_us, id");
     where.BindTo(s);
     while (s.Step()) {
@@ -394,6 +428,10 @@ std::vector<PickRow> HarvestLogDb::Picks(const RowFilter& filter) const {
       ParseJsonArray(s.Text(15), p.peak_load);
       ParseJsonArray(s.Text(16), p.peak_temperature_c);
       p.faults = static_cast<std::uint32_t>(s.Int(17));
+      p.joints_known = !s.IsNull(18);
+      ParseJsonArray(s.Text(18), p.joint_goals_rad);
+      p.target_known = !s.IsNull(19) && !s.IsNull(20) && !s.IsNull(21);
+      if (p.target_known) p.target_m = {s.Real(19), s.Real(20), s.Real(21)};
     }
   } catch (const std::runtime_error&) {
     Fail("reading picks");

@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -20,7 +21,8 @@
 
 namespace handpick::harvest_log {
 
-inline constexpr int kSchemaVersion = 1;
+// 2: the target point and the joint goals of each pick.
+inline constexpr int kSchemaVersion = 2;
 
 // Why a log cannot be opened or written: names the file and what to do.
 class HarvestLogError : public std::runtime_error {
@@ -34,6 +36,10 @@ class HarvestLogError : public std::runtime_error {
 };
 
 using LogRow = std::variant<PickRow, SessionRow, FaultRow>;
+
+// The SQL that takes a log from schema version - 1 to `version` (1 .. kSchemaVersion): what a
+// test runs to make a file of an older schema.
+std::string_view SchemaStepSql(int version);
 
 // Which rows a query returns; times are the robot's wall clock, µs since the epoch.
 struct RowFilter {

@@ -10,6 +10,8 @@ namespace handpick::harvest_log {
 
 // The servos whose peaks a pick row keeps: the four arm joints, then wrist twist and gripper.
 inline constexpr std::size_t kServoCount = 6;
+// The joints that position the gripper (waist, shoulder, elbow, wrist pitch).
+inline constexpr std::size_t kArmJointCount = 4;
 // The timed steps of a pick, in order (seed §2.8.2): grip, cut, twist, retreat, to basket,
 // release, return.
 inline constexpr std::size_t kPhaseCount = 7;
@@ -31,6 +33,13 @@ struct PickRow {
   std::int64_t end_us = 0;
   Text32 outcome{};  // the IDL name: "OUTCOME_COMPLETED", "OUTCOME_ABORTED" ...
   Text64 reason{};   // why it did not complete; empty when it did
+  // Where the arm was sent when the pick began: the joint goals it held (the IK solution of the
+  // last target) and the gripper point they give in the arm's base frame. Unknown for a pick
+  // whose start the log did not see, or when the builder has no arm model.
+  bool joints_known = false;
+  std::array<double, kArmJointCount> joint_goals_rad{};
+  bool target_known = false;
+  std::array<double, 3> target_m{};            // x forward, y left, z up
   std::array<double, kPhaseCount> phase_ms{};  // 0 for a phase not reached
   double cutter_on_ms = 0;
   std::array<double, kServoCount> peak_load{};  // |load| fraction of the servo's torque

@@ -180,6 +180,36 @@ TEST(ConsoleStateTest, TimePerFruitRunsFromTrackingOnToTheLastPick) {
   EXPECT_EQ(harvest["picks_seen"], 2u);
 }
 
+// The session tiles: figures as the harvest report computes them, from start and end events.
+TEST(ConsoleStateTest, TheSessionTilesCountPicksSuccessAndSplitTheTimePerFruit) {
+  ConsoleState state;
+  EXPECT_TRUE(state.Snapshot(kT0, 0)["harvest"]["session"]["operator_mean_s"].is_null());
+  const auto event = [&](std::uint32_t pick, handpick_HarvestOutcome outcome, double at_s) {
+    handpick_HarvestEvent e{};
+    e.session_id = 0xabc;
+    e.pick_number = pick;
+    e.phase = handpick_PHASE_IDLE;
+    e.outcome = outcome;
+    e.time_us = kT0 + static_cast<std::int64_t>(at_s * 1e6);
+    state.OnHarvestEvent(e);
+  };
+  // Pick 1: 10 s automatic. Pick 2 starts 4 s later, aborted. Pick 3 starts 6 s after that: 8 s.
+  event(1, handpick_OUTCOME_STARTED, 0);
+  event(1, handpick_OUTCOME_COMPLETED, 10);
+  event(2, handpick_OUTCOME_STARTED, 14);
+  event(2, handpick_OUTCOME_ABORTED, 15);
+  event(3, handpick_OUTCOME_STARTED, 21);
+  event(3, handpick_OUTCOME_COMPLETED, 29);
+  const auto session = state.Snapshot(kT0, 0)["harvest"]["session"];
+  EXPECT_EQ(session["session_id"], 0xabc);
+  EXPECT_EQ(session["picked"], 2);
+  EXPECT_EQ(session["failed"], 1);
+  EXPECT_DOUBLE_EQ(session["success_rate"].get<double>(), 2.0 / 3);
+  EXPECT_DOUBLE_EQ(session["automatic_mean_s"].get<double>(), 9.0);
+  EXPECT_DOUBLE_EQ(session["operator_mean_s"].get<double>(), 6.0)
+      << "pick 1's targeting is unknown; pick 3's runs from the end of the aborted pick 2";
+}
+
 TEST(ConsoleStateTest, LogsKeepTheNewestEntries) {
   ConsoleState state;
   for (std::uint64_t i = 1; i <= 40; ++i) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "shared/config/config_loader.h"
 #include "shared/dds/wire_version.h"
 
 namespace handpick::harvest_log {
@@ -54,6 +55,7 @@ class RobotScript {
       joints_.joints[2].temperature_c = elbow_temp;
       joints_.tools[1].temperature_c = 30;
       joints_.cutter_on = cutter;
+      for (int j = 0; j < 4; ++j) joints_.joints[j].goal_rad = goals_rad[j];
       builder_.Add(joints_);
     }
   }
@@ -78,6 +80,9 @@ class RobotScript {
     dds::SetText(fault_.text, "elbow: servo overheat");
     builder_.Add(fault_);
   }
+
+  // The joint goals the next joint states carry (a reachable pose of the default arm).
+  std::array<double, 4> goals_rad{0.2, 0.8, -1.1, 0.3};
 
  private:
   HarvestLogBuilder& builder_;
@@ -108,6 +113,7 @@ TEST(HarvestLogBuilderTest, APickRowHasItsPhasesCutterTimePeaksAndFaults) {
   robot.Status(3000, handpick_PHASE_IDLE, true);
 
   const auto picks = sink.Of<PickRow>();
+  EXPECT_FALSE(picks[0].joints_known) << "no joint state came before the first start";
   // The first STARTED had no end: it is logged as interrupted when the next one starts.
   ASSERT_EQ(picks.size(), 2u);
   EXPECT_EQ(View(picks[0].outcome), "OUTCOME_INTERRUPTED");
@@ -162,6 +168,41 @@ TEST(HarvestLogBuilderTest, ASessionCountsTrackingTimeLinkGapsAndRefusedTargets)
   const auto picks = sink.Of<PickRow>();
   ASSERT_EQ(picks.size(), 1u);
   EXPECT_EQ(View(picks[0].reason), "operator link lost");
+}
+
+TEST(HarvestLogBuilderTest, APickKeepsTheJointGoalsAtItsStartAndTheirGripperPoint) {
+  const auto arm = kinematics::ArmModel::FromConfig(config::LoadRobotConfig(std::nullopt).arm());
+  CollectingSink sink;
+  HarvestLogBuilder builder(sink, arm);
+  RobotScript robot(builder);
+  robot.Joints(0, 100, 0, 40, false);
+  const std::array<double, 4> at_start = robot.goals_rad;
+  robot.Event(100, 1, handpick_OUTCOME_STARTED);
+  robot.goals_rad = {0, 0, 0, 0};  // the pick moves the arm; the row keeps where it began
+  robot.Joints(100, 500, 0, 40, false);
+  robot.Event(500, 1, handpick_OUTCOME_COMPLETED, "", 400);
+  const auto picks = sink.Of<PickRow>();
+  ASSERT_EQ(picks.size(), 1u);
+  ASSERT_TRUE(picks[0].joints_known);
+  EXPECT_EQ(picks[0].joint_goals_rad, at_start);
+  ASSERT_TRUE(picks[0].target_known);
+  const Eigen::Vector3d expected = arm.ForwardPosition(
+      kinematics::JointVector(at_start[0], at_start[1], at_start[2], at_start[3]));
+  EXPECT_NEAR(picks[0].target_m[0], expected.x(), 1e-12);
+  EXPECT_NEAR(picks[0].target_m[1], expected.y(), 1e-12);
+  EXPECT_NEAR(picks[0].target_m[2], expected.z(), 1e-12);
+  EXPECT_GT(expected.norm(), 0.05) << "a real point, not the origin";
+
+  CollectingSink no_arm_sink;
+  HarvestLogBuilder no_arm(no_arm_sink);
+  RobotScript robot2(no_arm);
+  robot2.Joints(0, 100, 0, 40, false);
+  robot2.Event(100, 1, handpick_OUTCOME_STARTED);
+  robot2.Event(500, 1, handpick_OUTCOME_COMPLETED, "", 400);
+  const auto without = no_arm_sink.Of<PickRow>();
+  ASSERT_EQ(without.size(), 1u);
+  EXPECT_TRUE(without[0].joints_known);
+  EXPECT_FALSE(without[0].target_known) << "no arm model, no point";
 }
 
 TEST(HarvestLogBuilderTest, AnInterruptedPickReportedAfterARestartGetsARow) {

@@ -97,6 +97,47 @@ TEST_F(HarvestLogDbTest, RowsReadBackAsWrittenAndAPickIsKeptOnce) {
   EXPECT_EQ(db.IntegrityCheck(), "ok");
 }
 
+TEST_F(HarvestLogDbTest, APickKeepsItsTargetAndJointGoalsOrThatTheyAreUnknown) {
+  HarvestLogDb db(File());
+  PickRow known = Pick(1, 10'000'000);
+  known.joints_known = true;
+  known.joint_goals_rad = {0.1, 0.7, -1.2, 0.3};
+  known.target_known = true;
+  known.target_m = {0.25, -0.05, 0.18};
+  const LogRow rows[] = {known, Pick(2, 20'000'000)};
+  db.Write(rows);
+  const auto picks = db.Picks({});
+  ASSERT_EQ(picks.size(), 2u);
+  EXPECT_TRUE(picks[0].joints_known);
+  EXPECT_EQ(picks[0].joint_goals_rad, known.joint_goals_rad);
+  EXPECT_TRUE(picks[0].target_known);
+  EXPECT_EQ(picks[0].target_m, known.target_m);
+  EXPECT_FALSE(picks[1].joints_known) << "stored as NULL, not as zeros";
+  EXPECT_FALSE(picks[1].target_known);
+}
+
+TEST_F(HarvestLogDbTest, ALogOfSchemaOneIsMigratedAndKeepsItsRows) {
+  const std::string v1 =
+      "BEGIN;" + std::string(SchemaStepSql(1)) +
+      "INSERT INTO picks (robot_id, session_id, pick_number, start_us, end_us, "
+      "outcome, reason, grip_ms, cut_ms, twist_ms, retreat_ms, to_basket_ms, "
+      "release_ms, return_ms, cutter_on_ms, peak_load, peak_temperature_c, "
+      "faults) VALUES ('arm1', 77, 1, 1000, 9000, 'OUTCOME_COMPLETED', '', 1, 2, "
+      "3, 4, 5, 6, 7, 8, '[0.1]', '[40]', 0);"
+      "PRAGMA user_version=1; PRAGMA application_id=1213221959; COMMIT;";
+  RawSql(File(), v1.c_str());
+  EXPECT_THROW(HarvestLogDb(File(), HarvestLogDb::Mode::kReadOnly), HarvestLogError)
+      << "a reader does not migrate";
+  { HarvestLogDb migrate(File()); }
+  const HarvestLogDb db(File(), HarvestLogDb::Mode::kReadOnly);
+  const auto picks = db.Picks({});
+  ASSERT_EQ(picks.size(), 1u);
+  EXPECT_EQ(picks[0].end_us, 9000);
+  EXPECT_DOUBLE_EQ(picks[0].phase_ms[6], 7);
+  EXPECT_FALSE(picks[0].target_known);
+  EXPECT_EQ(db.IntegrityCheck(), "ok");
+}
+
 TEST_F(HarvestLogDbTest, FiltersByTimeAndRobot) {
   HarvestLogDb db(File());
   PickRow other = Pick(1, 15'000'000);

@@ -96,6 +96,10 @@ TEST_F(HarvestLogWriterTest, AKillAtAnyMomentKeepsEveryCommittedPickAndAnIntactF
     for (std::uint32_t n = 0; ::read(report[0], &n, sizeof n) == sizeof n;) committed = n;
     ::close(report[0]);
 
+    if (committed == 0 && next == 1) {
+      // Killed before its first commit: the file may not even have its schema yet.
+      HarvestLogDb(File()).IntegrityCheck();
+    }
     const HarvestLogDb db(File(), HarvestLogDb::Mode::kReadOnly);
     ASSERT_EQ(db.IntegrityCheck(), "ok") << "after kill " << kill;
     const auto picks = db.Picks({});

@@ -2,6 +2,7 @@
 # and real processes over real DDS on loopback (monitor_test_publisher -> handpick-monitor).
 handpick_test(monitor_unit_test LABEL unit
   SOURCES
+    harvest_figures_test.cc
     human_text_test.cc
     monitor_cli_test.cc
     monitor_qos_test.cc
@@ -26,3 +27,19 @@ handpick_built_program_paths(monitor_integration_test PRIVATE
   HANDPICK_MONITOR_PROGRAM handpick-monitor
   HANDPICK_MONITOR_TEST_PUBLISHER monitor_test_publisher)
 add_dependencies(monitor_integration_test handpick-monitor monitor_test_publisher)
+
+# `handpick-monitor report` on a synthetic 10-hour day: figures against SQL, the page in
+# headless Chromium (playwright-core), CSV, bad input.
+handpick_test(harvest_report_test LABEL integration TIMEOUT 300
+  SOURCES harvest_report_test.cc synthetic_harvest_day.cc
+  DEPS handpick_harvest_log handpick_test_process_run nlohmann_json::nlohmann_json)
+handpick_built_program_paths(harvest_report_test PRIVATE
+  HANDPICK_MONITOR_PROGRAM handpick-monitor)
+add_dependencies(harvest_report_test handpick-monitor)
+
+# The harvest log's write rate (writer thread against direct commits) and the report's cost
+# (against reading the rows) on a synthetic day.
+handpick_benchmark(harvest_report_bench
+  SOURCES harvest_report_bench.cc synthetic_harvest_day.cc
+  DEPS handpick_harvest_report CLI11::CLI11 fmt::fmt
+  SMOKE_ARGS --hours 1 --rows 2000)

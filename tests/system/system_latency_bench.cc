@@ -5,6 +5,8 @@
 // (handpick_dds_latency_floor, target QoS). Prints a table, or --json.
 //   handpick_system_latency [--seconds 30] [--rate 120] [--floor-seconds 10]
 //                           [--hardware sim|virtual-bus] [--json]
+// With --compare-harvest-log: the pipeline alone, robot_server without its harvest log and with
+// it, alternately twice (off, on, off, on), and the ratio of the latencies (on / off).
 #include <fmt/format.h>
 #include <signal.h>
 
@@ -29,6 +31,7 @@ struct BenchOptions {
   double floor_seconds = 10;
   std::string hardware = "sim";
   bool json = false;
+  bool compare_harvest_log = false;
 };
 
 // The targets of the issue, on loopback, and the seed's figure for comparison.
@@ -44,21 +47,25 @@ struct Latency {
   std::size_t samples = 0;
 };
 
+// The scripted operator taps twice at each fruit; with PINCH as the harvest gesture those taps
+// start no pick and the arm tracks the whole run. The harvest-log comparison keeps the taps, so
+// the log has picks to write.
 std::string OperatorConfig(const BenchOptions& o) {
   return fmt::format(
       "hand {{ source {{ scripted {{ frame_rate_hz: {} hand_loss_probability: 0 }} }}\n"
-      "       gestures {{ harvest_gesture: PINCH }} }}\n",
-      o.rate_hz);
+      "       gestures {{ harvest_gesture: {} }} }}\n",
+      o.rate_hz, o.compare_harvest_log ? "DOUBLE_TAP" : "PINCH");
 }
 
 // Runs robot_server + operator_station; the station's JSON summary.
-json RunPipeline(const BenchOptions& o, std::uint32_t domain) {
+json RunPipeline(const BenchOptions& o, std::uint32_t domain, bool harvest_log = true) {
   std::vector<std::string> robot_args;
+  if (!harvest_log) robot_args.push_back("--no-harvest-log");
   std::unique_ptr<ChildProcess> bus;
   if (o.hardware == "virtual-bus") {
     const auto link = TestDirectory() / "bench-dxl-link";
     bus = StartVirtualBus(link);
-    robot_args = {"--hardware", "dynamixel:" + link.string()};
+    robot_args.insert(robot_args.end(), {"--hardware", "dynamixel:" + link.string()});
   }
   auto robot = StartRobot(domain, "bench-arm", robot_args);
   const std::string config = WriteTestFile("operator-bench.pbtxt", OperatorConfig(o)).string();
@@ -141,6 +148,40 @@ void Report(const BenchOptions& o, const json& summary, const Latency& pipe, con
       kTargetP50Ms, kTargetP99Ms, kTargetAddedP50Ms, met ? "met" : "NOT met", kSeedMeanMs);
 }
 
+// Latency with the robot's harvest log off and on, alternately, so drift of a noisy machine
+// falls on both.
+int CompareHarvestLog(const BenchOptions& o) {
+  json runs = json::array();
+  double p50[2] = {0, 0}, p99[2] = {0, 0};
+  for (int round = 0; round < 4; ++round) {
+    const bool on = round % 2 == 1;
+    const json summary = RunPipeline(o, handpick::testing::TestDomain(round), on);
+    const Latency l = PipelineLatency(summary);
+    if (l.samples == 0) throw std::runtime_error("a run measured no latency");
+    p50[on] += l.p50_ms / 2;
+    p99[on] += l.p99_ms / 2;
+    runs.push_back({{"harvest_log", on},
+                    {"latency", ToJson(l)},
+                    {"fruits_picked", summary.at("fruits_picked")}});
+    if (!o.json) {
+      std::printf("harvest log %-3s  p50 %.3f ms  p99 %.3f ms  (%zu samples, %d picked)\n",
+                  on ? "on" : "off", l.p50_ms, l.p99_ms, l.samples,
+                  summary.at("fruits_picked").get<int>());
+    }
+  }
+  if (o.json) {
+    std::printf("%s\n", json({{"runs", runs},
+                              {"p50_ratio_on_off", p50[1] / p50[0]},
+                              {"p99_ratio_on_off", p99[1] / p99[0]}})
+                            .dump()
+                            .c_str());
+  } else {
+    std::printf("on / off: p50 x%.2f, p99 x%.2f (means of two runs each)\n", p50[1] / p50[0],
+                p99[1] / p99[0]);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,9 +197,12 @@ int main(int argc, char** argv) {
   app.add_option("--hardware", o.hardware, "Servo bus of robot_server")
       ->check(CLI::IsMember({"sim", "virtual-bus"}));
   app.add_flag("--json", o.json, "Print the report as one JSON line");
+  app.add_flag("--compare-harvest-log", o.compare_harvest_log,
+               "Latency with robot_server's harvest log off and on (twice each) instead");
   CLI11_PARSE(app, argc, argv);
   setenv("HANDPICK_SOURCE_DIR", HANDPICK_SOURCE_DIR_DEFAULT, 0);  // the loopback profile
   try {
+    if (o.compare_harvest_log) return CompareHarvestLog(o);
     const json summary = RunPipeline(o, handpick::testing::TestDomain(0));
     const json floor = RunFloor(o, handpick::testing::TestDomain(1));
     const Latency pipe = PipelineLatency(summary);

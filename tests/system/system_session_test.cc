@@ -3,6 +3,7 @@
 // an in-process observer. Timing bounds are generous safety limits for a loaded 2-core CI.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "shared/dds/text_field.h"
@@ -106,6 +107,14 @@ TEST(SystemSessionTest, AScriptedSessionPicksEveryFruitAndBothHarvestLogsKeepThe
   // The robot's log in its state folder and the monitor's, kept from the DDS events: three
   // completed picks each, with the grip and cut phases timed, in the session the station ran.
   const std::string session = std::to_string(summary["session_id"].get<std::uint64_t>());
+  // Where each pick was, from the joint goals at its start: the same in both logs.
+  const std::string targets_sql =
+      "SELECT group_concat(printf('%.4f %.4f %.4f', target_x_m, target_y_m, target_z_m), '; ') "
+      "FROM (SELECT * FROM picks WHERE target_x_m IS NOT NULL AND session_id = " +
+      session + " ORDER BY pick_number)";
+  const std::string robot_targets = Sql(state / "harvest-log-sys-pick.sqlite", targets_sql);
+  EXPECT_EQ(std::count(robot_targets.begin(), robot_targets.end(), ';'), 2) << robot_targets;
+  EXPECT_EQ(Sql(monitor_log, targets_sql), robot_targets);
   for (const auto& db : {state / "harvest-log-sys-pick.sqlite", monitor_log}) {
     SCOPED_TRACE(db.string());
     EXPECT_EQ(Sql(db, "PRAGMA integrity_check"), "ok");
