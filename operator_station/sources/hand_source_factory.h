@@ -25,7 +25,8 @@ ScriptedOperatorOptions ScriptedOptionsFromConfig(const config::HandSourceConfig
 // The configured source, ready to Next(). Throws config::ConfigError when the configuration
 // is unusable (unknown source, missing file, LeapC not in this build: the message says what
 // to do) and std::runtime_error when the device or file cannot be opened. A recording is a
-// RecordingSource and "scripted" a ScriptedOperator (dynamic_cast for gestures / truth).
+// RecordingSource and "scripted" a ScriptedOperator; the station needs only the interface
+// (SetRobotBusy, FruitsToPick), while tests dynamic_cast to read a scripted plan or its truth.
 std::unique_ptr<HandSourceInterface> MakeHandSource(const config::HandSourceConfig& config,
                                                     const config::InteractionBoxConfig& box);
 

@@ -57,6 +57,14 @@ class HandSourceInterface {
 
   // A one-line human description, e.g. "recording /data/wave.ndjson.gz (realtime, loop)".
   virtual std::string Describe() const = 0;
+
+  // The robot is (no longer) picking. A live hand or a recording goes on regardless; a
+  // closed-loop source (the scripted operator) waits. Call from the Next() thread.
+  virtual void SetRobotBusy(bool /*busy*/) {}
+
+  // How many fruits the source means to pick in one pass, for the session summary; 0 when it
+  // cannot know (a live hand, a recording).
+  virtual std::uint32_t FruitsToPick() const { return 0; }
 };
 
 // The status's name, e.g. "frame", "device lost".

@@ -36,11 +36,14 @@ class ScriptedOperator final : public HandSourceInterface {
   SourceHealth Health() const override { return health_; }
   std::string Describe() const override;
 
-  // While `waiting`, the operator holds still where the script is (sensor noise continues,
-  // script time stands still, timestamps go on): a closed-loop operator who waits for the
-  // robot to finish a pick before reaching for the next fruit. Call from the Next() thread.
-  void SetWaiting(bool waiting) { waiting_ = waiting; }
+  // While the robot is busy, the operator holds still where the script is (sensor noise
+  // continues, script time stands still, timestamps go on): a closed-loop operator who waits
+  // for the robot to finish a pick before reaching for the next fruit.
+  void SetRobotBusy(bool busy) override { waiting_ = busy; }
   bool waiting() const { return waiting_; }
+  std::uint32_t FruitsToPick() const override {
+    return static_cast<std::uint32_t>(plan_.fruits_mm().size());
+  }
 
   // Ground truth of the frame last delivered by Next().
   const ScriptedTruth& truth() const { return truth_; }

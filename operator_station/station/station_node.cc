@@ -7,19 +7,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 
 #include "operator_station/console/console_access.h"
 #include "operator_station/monitor/status_board.h"
 #include "operator_station/sources/hand_source_factory.h"
-#include "operator_station/sources/scripted_operator.h"
+#include "operator_station/station/station_wire.h"
 #include "shared/app/program.h"
 #include "shared/dds/session_history.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
-#include "shared/dds/wire_version.h"
 #include "shared/logging/logging.h"
 #include "shared/wire/wire_enum_names.h"
 
@@ -28,56 +26,21 @@ namespace {
 
 using sources::SteadyNowUs;
 
-constexpr std::int64_t kSecondUs = 1'000'000;
 enum RobotWake : dds::WaitToken { kWakeStatus = 1, kWakeJoints, kWakeHarvest, kWakeFault };
 
-// How long the robot must be idle after the source ended before the session counts as done.
-constexpr std::int64_t kDoneQuietUs = 2 * kSecondUs;
-// How often a start-up command the robot has not echoed yet goes again.
-constexpr std::int64_t kStartCommandResendUs = 2 * kSecondUs;
+StationCoreOptions CoreOptions(const StationOptions& options,
+                               const sources::HandSourceInterface& source) {
+  return {.robot_id = options.config.robot_id(),
+          .station_id = options.station_id,
+          .session_id = dds::NewSessionId(),
+          .script = options.script,
+          .auto_start = options.auto_start,
+          .exit_when_done = options.exit_when_done,
+          .duration_s = options.duration_s,
+          .fruits_to_pick = source.FruitsToPick()};
+}
 
 }  // namespace
-
-std::string SessionSummary::ToJson() const {
-  nlohmann::json j = {
-      {"fruits_total", fruits_total},
-      {"fruits_picked", fruits_picked},
-      {"picks_aborted", picks_aborted},
-      {"mean_pick_s", mean_pick_s},
-      {"time_per_fruit_s", time_per_fruit_s},
-      {"latency_ms",
-       {{"p50", latency_ms.p50},
-        {"p99", latency_ms.p99},
-        {"max", latency_ms.max},
-        {"samples", latency_ms.count},
-        {"method", latency_method}}},
-      {"link_round_trip_ms", link_round_trip_ms},
-      {"faults", faults},
-      {"frames", frames},
-      {"hand_frames", hand_frames},
-      {"harvest_gestures", harvest_gestures},
-      {"duration_s", duration_s},
-      {"robot_seen", robot_seen},
-      {"session_id", session_id},
-  };
-  return j.dump();
-}
-
-std::string SessionSummary::ToText() const {
-  char text[512];
-  std::snprintf(
-      text, sizeof text,
-      "session summary: %u of %u fruits picked (%u aborted) in %.1f s\n"
-      "  time per fruit %.2f s, automatic pick %.2f s on average\n"
-      "  latency hand frame -> servo goal: p50 %.3f ms, p99 %.3f ms, max %.3f ms "
-      "(%zu samples, %s)\n"
-      "  faults %llu, harvest gestures %llu, frames %llu (%llu with a hand)",
-      fruits_picked, fruits_total, picks_aborted, duration_s, time_per_fruit_s, mean_pick_s,
-      latency_ms.p50, latency_ms.p99, latency_ms.max, latency_ms.count, latency_method.c_str(),
-      static_cast<unsigned long long>(faults), static_cast<unsigned long long>(harvest_gestures),
-      static_cast<unsigned long long>(frames), static_cast<unsigned long long>(hand_frames));
-  return text;
-}
 
 StationNode::StationNode(StationOptions options)
     : options_(std::move(options)),
@@ -95,15 +58,12 @@ StationNode::StationNode(StationOptions options)
       fault_reader_(participant_, {.robot_id = options_.config.robot_id()}),
       robot_waitset_(participant_),
       source_(sources::MakeHandSource(options_.config.hand())),
+      core_(CoreOptions(options_, *source_), *this),
       pipeline_(options_.config.hand()) {
-  session_id_ = dds::NewSessionId();
   robot_waitset_.AttachData(status_reader_.handle(), kWakeStatus);
   robot_waitset_.AttachData(joint_reader_.handle(), kWakeJoints);
   robot_waitset_.AttachData(harvest_reader_.handle(), kWakeHarvest);
   robot_waitset_.AttachData(fault_reader_.handle(), kWakeFault);
-  if (const auto* scripted = dynamic_cast<const sources::ScriptedOperator*>(source_.get())) {
-    fruits_total_ = static_cast<std::uint32_t>(scripted->fruits_mm().size());
-  }
   logging::Get("station")->info("station '{}' for robot '{}' on domain {}: {}", options_.station_id,
                                 options_.config.robot_id(), options_.dds.domain_id,
                                 source_->Describe());
@@ -118,7 +78,6 @@ StationNode::~StationNode() {
 
 void StationNode::HandLoop() {
   auto log = logging::Get("station.hand");
-  auto* scripted = dynamic_cast<sources::ScriptedOperator*>(source_.get());
   hand::HandFrame frame;
   while (!hand_stop_) {
     if (!hand_started_ || source_ended_) {
@@ -127,7 +86,7 @@ void StationNode::HandLoop() {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       continue;
     }
-    if (scripted != nullptr) scripted->SetWaiting(robot_busy_.load(std::memory_order_relaxed));
+    source_->SetRobotBusy(robot_busy_.load(std::memory_order_relaxed));
     const sources::SourceStatus status = source_->Next(&frame, std::chrono::milliseconds(100));
     const auto health = source_->Health();
     {
@@ -159,53 +118,29 @@ void StationNode::StampTarget(std::int64_t capture_mono_us, handpick_TargetPose*
 void StationNode::PublishFrame(const hand::HandFrame& frame, std::int64_t capture_mono_us) {
   const std::int64_t capture_wall_us = dds::WallClockMicros();
   pipeline_.Process(frame, &output_);
-  handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
-  pose.session_id = session_id_;
-  pose.seq = ++target_seq_;
-  pose.source_time_us = frame.timestamp_us;
+  handpick_TargetPose pose = MakeTargetPose(core_.identity(), ++target_seq_, frame.timestamp_us);
   pose.capture_time_us = capture_wall_us;
-  pose.hand_frame_id = frame.frame_id;
-  pose.hand_present = output_.target.has_value();
-  if (output_.target) {
-    const Eigen::Vector3d& p = output_.target->position_m;
-    pose.position_m = {p.x(), p.y(), p.z()};
-    pose.clamped = output_.target->clamped.any();
-  }
+  FillHandTarget(frame, output_, &pose);
   StampTarget(capture_mono_us, &pose);
   NoteWrite(target_writer_.Write(pose));
   for (const hand::GestureEvent& event : output_.events) {
-    if (event.type == hand::GestureType::kHarvestTrigger) {
-      SendGesture(handpick_GESTURE_HARVEST, pose.send_time_us);
-    } else if (event.type == hand::GestureType::kDoubleTap) {
-      SendGesture(handpick_GESTURE_DOUBLE_TAP, pose.send_time_us);
-    }
+    const handpick_GestureKind kind = GestureToSend(event.type);
+    if (kind != handpick_GESTURE_NONE) SendGesture(kind, pose.send_time_us);
   }
   {
     std::lock_guard lock(shared_mutex_);
     hand_present_ = pose.hand_present;
     if (output_.target) last_target_m_ = output_.target->position_m;
   }
+  PublishHandSample(frame);
+}
+
+// For monitors, at hand_sample_rate_hz rather than the source's rate.
+void StationNode::PublishHandSample(const hand::HandFrame& frame) {
   const std::int64_t now = SteadyNowUs();
   if (now < next_hand_sample_us_) return;
   next_hand_sample_us_ = now + static_cast<std::int64_t>(1e6 / options_.hand_sample_rate_hz);
-  handpick_HandFrameSample sample =
-      dds::MakeSample<handpick_HandFrameSample>(options_.config.robot_id());
-  sample.frame_id = frame.frame_id;
-  sample.source_time_us = frame.timestamp_us;
-  sample.hand_present = frame.hand.has_value();
-  if (frame.hand) {
-    const hand::HandState& h = *frame.hand;
-    sample.palm_position_mm = {h.palm_position_mm.x(), h.palm_position_mm.y(),
-                               h.palm_position_mm.z()};
-    sample.palm_normal = {h.palm_normal.x(), h.palm_normal.y(), h.palm_normal.z()};
-    for (std::size_t f = 0; f < hand::kFingerCount; ++f) {
-      const Eigen::Vector3d& tip = h.fingers[f].tip_position_mm;
-      sample.fingertips_mm[f] = {tip.x(), tip.y(), tip.z()};
-    }
-    sample.grab_strength = h.grab_strength;
-    sample.pinch_strength = h.pinch_strength;
-  }
-  NoteWrite(hand_writer_.Write(sample));
+  NoteWrite(hand_writer_.Write(MakeHandFrameSample(options_.config.robot_id(), frame)));
 }
 
 void StationNode::NoteWrite(const dds::Status& written) {
@@ -218,31 +153,14 @@ void StationNode::NoteWrite(const dds::Status& written) {
 }
 
 void StationNode::PublishHeartbeat() {
-  handpick_TargetPose pose = dds::MakeSample<handpick_TargetPose>(options_.config.robot_id());
-  pose.session_id = session_id_;
-  pose.seq = ++target_seq_;
-  pose.source_time_us = last_source_time_us_;  // the source's clock, so it is never "stale"
+  // The source's clock, so it is never "stale".
+  handpick_TargetPose pose = MakeTargetPose(core_.identity(), ++target_seq_, last_source_time_us_);
   pose.capture_time_us = dds::WallClockMicros();
-  pose.hand_present = false;
   StampTarget(SteadyNowUs(), &pose);
   NoteWrite(target_writer_.Write(pose));
 }
 
-std::uint64_t StationNode::SendCommand(handpick_CommandKind kind, double value) {
-  handpick_OperatorCommand command =
-      dds::MakeSample<handpick_OperatorCommand>(options_.config.robot_id());
-  dds::SetText(command.station_id, options_.station_id);
-  command.session_id = session_id_;
-  command.seq = ++command_seq_;
-  command.kind = kind;
-  command.speed_fraction = value;
-  command.harvest_gesture = value > 0.5 ? handpick_GESTURE_PINCH : handpick_GESTURE_DOUBLE_TAP;
-  WriteCommand(command);
-  last_command_ = command;
-  return command.seq;
-}
-
-void StationNode::WriteCommand(handpick_OperatorCommand& command) {
+void StationNode::Write(handpick_OperatorCommand& command) {
   command.time_us = dds::WallClockMicros();
   const bool estop = command.kind == handpick_CMD_EMERGENCY_STOP;
   const dds::Status written = (estop ? estop_writer_ : command_writer_).Write(command);
@@ -255,13 +173,8 @@ void StationNode::WriteCommand(handpick_OperatorCommand& command) {
 }
 
 void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
-  handpick_GestureEvent gesture =
-      dds::MakeSample<handpick_GestureEvent>(options_.config.robot_id());
-  dds::SetText(gesture.station_id, options_.station_id);
-  gesture.session_id = session_id_;
-  gesture.seq = ++command_seq_;
-  gesture.kind = kind;
-  gesture.time_us = time_us;
+  const handpick_GestureEvent gesture =
+      MakeGesture(core_.identity(), core_.NextSeq(), kind, time_us);
   if (const dds::Status written = gesture_writer_.Write(gesture); !written.ok()) {
     logging::Get("station")->error("gesture not sent: {}", written.ToString());
   }
@@ -280,60 +193,28 @@ void StationNode::TakeJointStates() {
   const auto taken = joint_reader_.Take();
   if (!taken.ok()) return;
   const std::int64_t now = SteadyNowUs();
-  for (const handpick_JointState& state : taken->samples) {
-    joint_state_ = state;
-    joint_state_seen_ = true;
-    robot_clock_.AddExchange(state.echo_station_mono_us, state.echo_receive_mono_us, state.mono_us,
-                             now);
-    // One latency sample per target that reached the bus, measured by the robot across the
-    // two clocks (a difference of one machine's wall clock and the other's would be off by
-    // their offset).
-    if (state.applied_target_seq != 0 && state.applied_target_seq != last_latency_seq_ &&
-        state.applied_target_latency_us >= 0) {
-      last_latency_seq_ = state.applied_target_seq;
-      const double latency_ms = static_cast<double>(state.applied_target_latency_us) / 1000.0;
-      latency_ms_.Add(latency_ms);
-      recent_latency_ms_.Add(latency_ms);
-      latency_uncertainty_us_ = state.latency_uncertainty_us;
-    }
-  }
-  if (!taken->samples.empty() && joint_state_.mono_us != 0) {
+  for (const handpick_JointState& state : taken->samples) core_.OnJointState(state, now);
+  if (!taken->samples.empty() && core_.joint_state().mono_us != 0) {
     std::lock_guard lock(shared_mutex_);
-    echo_robot_mono_us_ = joint_state_.mono_us;
+    echo_robot_mono_us_ = core_.joint_state().mono_us;
     echo_receive_mono_us_ = now;
   }
 }
 
-std::string StationNode::LatencyMethod() const {
-  if (latency_uncertainty_us_ < 0) return "not measured: no clock exchange with the robot yet";
-  char text[96];
-  std::snprintf(text, sizeof text, "one-way, offset-corrected ±%.2f ms",
-                static_cast<double>(latency_uncertainty_us_) / 1000.0);
-  return text;
-}
-
 void StationNode::PollRobot() {
   if (const auto taken = status_reader_.Take(); taken.ok() && taken->latest()) {
-    robot_status_ = *taken->latest();
-    robot_seen_ = true;
+    core_.OnStatus(*taken->latest());
   }
   TakeJointStates();
   if (const auto taken = harvest_reader_.Take(); taken.ok()) {
     for (const handpick_HarvestEvent& event : taken->samples) {
-      if (event.session_id != session_id_) continue;  // history of other sessions
-      if (event.outcome == handpick_OUTCOME_COMPLETED) {
-        ++picks_completed_;
-        pick_s_.Add(static_cast<double>(event.duration_us) / 1e6);
-      } else if (event.outcome != handpick_OUTCOME_STARTED) {
-        ++picks_aborted_;
-      }
+      if (!core_.OnHarvestEvent(event)) continue;  // history of other sessions
       logging::Get("station.robot")->info("{}", dds::TextOf(event.reason));
     }
   }
   if (const auto taken = fault_reader_.Take(); taken.ok()) {
     for (const handpick_Fault& fault : taken->samples) {
-      if (fault.session_id != session_id_) continue;
-      if (fault.severity >= handpick_SEVERITY_ERROR) ++faults_;
+      if (!core_.OnFault(fault)) continue;
       auto log = logging::Get("station.robot");
       log->log(fault.severity >= handpick_SEVERITY_ERROR ? spdlog::level::err : spdlog::level::warn,
                "robot fault: {}", dds::TextOf(fault.text));
@@ -433,92 +314,50 @@ void StationNode::LogConsoleCounters() const {
 }
 
 void StationNode::DrainConsoleCommands() {
-  console_inbox_.Drain([this](const QueuedCommand& c) { SendCommand(c.kind, c.value); });
+  console_inbox_.Drain([this](const QueuedCommand& c) { core_.SendCommand(c.kind, c.value); });
 }
 
-// Its status and joints arrived, and its command reader is matched: a command written before
-// that match would reach no one.
-bool StationNode::RobotSeen() const {
+bool StationNode::CommandReaderMatched() const {
   const auto matched = command_writer_.Matched();
-  return robot_seen_ && joint_state_seen_ && matched.ok() && matched->current_count > 0;
+  return matched.ok() && matched->current_count > 0;
 }
 
-// The robot applied the ready command (its status echoes this session and the command's seq)
-// and its arm has stopped moving: status is published on every change, so this cannot be an
-// old sample.
-bool StationNode::RobotReadyAndSettled() const {
-  return robot_status_.mode == handpick_MODE_PICKING_READY && Applied(ready_command_seq_) &&
-         !robot_status_.arm_moving;
-}
-
-// Whether the robot's status says it applied this session's command `seq` (a seq of an earlier
-// session, this station's before a restart, says nothing about this one's).
-bool StationNode::Applied(std::uint64_t seq) const {
-  return robot_status_.last_command_session_id == session_id_ &&
-         robot_status_.last_command_seq >= seq;
-}
-
-bool StationNode::RobotTracking() const {
-  return robot_status_.tracking_on && Applied(last_command_.seq);
-}
-
-bool StationNode::WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
-                          bool (StationNode::*ready)() const, bool resend_last_command) {
-  const std::int64_t deadline = SteadyNowUs() + static_cast<std::int64_t>(timeout_s * 1e6);
-  std::int64_t next_resend = SteadyNowUs() + kStartCommandResendUs;
-  while (!stop && SteadyNowUs() < deadline) {
-    DrainConsoleCommands();  // an e-stop from the console must not wait for the start-up
-    WaitForRobot(std::chrono::milliseconds(20));
-    if ((this->*ready)()) return true;
-    // A reader that matched the command writer after a write never gets that sample (volatile),
-    // and over a lossy link discovery can take seconds: the same command (same seq, which the
-    // robot applies once) goes again until the robot's status echoes it.
-    if (resend_last_command && !Applied(last_command_.seq) && SteadyNowUs() >= next_resend) {
-      WriteCommand(last_command_);
-      next_resend = SteadyNowUs() + kStartCommandResendUs;
-    }
-  }
-  if (!stop) logging::Get("station")->error("gave up waiting {:.0f} s for {}", timeout_s, what);
-  return false;
+std::int64_t StationNode::Cycle() {
+  DrainConsoleCommands();  // an e-stop from the console must not wait for the start-up
+  WaitForRobot(std::chrono::milliseconds(20));  // a key waits at most this long too
+  const std::int64_t now = SteadyNowUs();
+  const bool waiting_for_robot = core_.phase() == SessionPhase::kWaitingForRobot;
+  core_.Tick({.now_us = now,
+              .source_ended = source_ended_,
+              .command_reader_matched = waiting_for_robot && CommandReaderMatched()});
+  robot_busy_.store(core_.robot_busy(), std::memory_order_relaxed);
+  return now;
 }
 
 bool StationNode::AutoStart(const std::atomic<bool>& stop) {
-  auto log = logging::Get("station");
-  log->info("waiting for robot '{}' on domain {}", options_.config.robot_id(),
-            options_.dds.domain_id);
-  if (!WaitFor(stop, 30,
-               "the robot (is robot_server running with the same --domain and --robot-id?)",
-               &StationNode::RobotSeen)) {
-    return false;
+  logging::Get("station")->info("waiting for robot '{}' on domain {}", options_.config.robot_id(),
+                                options_.dds.domain_id);
+  while (!stop && core_.starting()) Cycle();
+  if (core_.phase() == SessionPhase::kGaveUp) {
+    logging::Get("station")->error("gave up waiting {:.0f} s for {}", core_.StartupWaitTimeoutS(),
+                                   core_.StartupWaitWhat());
   }
-  ready_command_seq_ = SendCommand(handpick_CMD_PICKING_READY_MODE, 0);
-  if (!WaitFor(stop, 30, "the arm to reach the picking-ready pose",
-               &StationNode::RobotReadyAndSettled, /*resend_last_command=*/true)) {
-    return false;
-  }
-  SendCommand(handpick_CMD_TRACKING_ON, 0);
-  return WaitFor(stop, 10, "tracking to be switched on", &StationNode::RobotTracking,
-                 /*resend_last_command=*/true);
-}
-
-bool StationNode::WorkDone() const {
-  return source_ended_ && idle_since_us_ != 0 && SteadyNowUs() - idle_since_us_ >= kDoneQuietUs;
+  return core_.phase() == SessionPhase::kRunning;
 }
 
 void StationNode::HandleKey(char key) {
+  const handpick_RobotStatus& robot = core_.robot_status();
   if (key == 's') {
-    const double next = robot_status_.speed_fraction < 0.45  ? 0.6
-                        : robot_status_.speed_fraction < 0.9 ? 1.0
-                                                             : 0.3;
-    SendCommand(handpick_CMD_SET_SPEED, next);
+    const double next = robot.speed_fraction < 0.45 ? 0.6 : robot.speed_fraction < 0.9 ? 1.0 : 0.3;
+    core_.SendCommand(handpick_CMD_SET_SPEED, next);
     return;
   }
   if (key == 'g') {
-    SendCommand(handpick_CMD_SET_HARVEST_GESTURE,
-                robot_status_.harvest_gesture == handpick_GESTURE_PINCH ? 0.0 : 1.0);
+    core_.SendCommand(handpick_CMD_SET_HARVEST_GESTURE,
+                      robot.harvest_gesture == handpick_GESTURE_PINCH ? 0.0 : 1.0);
     return;
   }
-  if (const auto kind = CommandByKey(key, robot_status_.tracking_on)) SendCommand(*kind, 0);
+  if (const auto kind = CommandByKey(key, robot.tracking_on)) core_.SendCommand(*kind, 0);
 }
 
 void StationNode::ShowStatus(bool final_line) {
@@ -531,22 +370,23 @@ void StationNode::ShowStatus(bool final_line) {
     hand = hand_present_;
     target = last_target_m_;
   }
-  const stats::Summary latency = recent_latency_ms_.Summarize();
+  const handpick_RobotStatus& robot = core_.robot_status();
+  const stats::Summary latency = core_.RecentLatencyMs();
   const std::string mode =
-      robot_seen_ ? monitor::DisplayName(wire::RobotModeName(robot_status_.mode)) : "not seen";
-  const std::string phase =
-      monitor::DisplayName(wire::HarvestPhaseName(robot_status_.harvest_phase));
-  const std::string link = monitor::DisplayName(wire::LinkStateName(robot_status_.operator_link));
-  const std::int64_t round_trip_us = std::max<std::int64_t>(robot_clock_.latest_round_trip_us(), 0);
+      core_.robot_seen() ? monitor::DisplayName(wire::RobotModeName(robot.mode)) : "not seen";
+  const std::string phase = monitor::DisplayName(wire::HarvestPhaseName(robot.harvest_phase));
+  const std::string link = monitor::DisplayName(wire::LinkStateName(robot.operator_link));
+  const std::int64_t round_trip_us =
+      std::max<std::int64_t>(core_.robot_clock().latest_round_trip_us(), 0);
   char line[360];
   std::snprintf(line, sizeof line,
                 "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s rtt "
                 "%.1f ms | picked %u | latency (last 512) p50 %.2f ms p99 %.2f ms ±%.2f",
                 source_state.c_str(), hand ? "yes" : "no", target.x(), target.y(), target.z(),
-                mode.c_str(), robot_status_.estop_latched ? " E-STOP" : "", phase.c_str(),
-                robot_status_.tracking_on ? "tracking" : "-", link.c_str(),
-                static_cast<double>(round_trip_us) / 1000.0, robot_status_.fruit_count, latency.p50,
-                latency.p99, static_cast<double>(latency_uncertainty_us_) / 1000.0);
+                mode.c_str(), robot.estop_latched ? " E-STOP" : "", phase.c_str(),
+                robot.tracking_on ? "tracking" : "-", link.c_str(),
+                static_cast<double>(round_trip_us) / 1000.0, robot.fruit_count, latency.p50,
+                latency.p99, static_cast<double>(core_.latency_uncertainty_us()) / 1000.0);
   if (options_.interactive && !final_line) {
     std::fprintf(stderr, "\r%s\033[K", line);
   } else {
@@ -586,34 +426,14 @@ class RawTerminal {
 
 }  // namespace
 
-int StationNode::Run(const std::atomic<bool>& stop) {
-  start_us_ = SteadyNowUs();
-  hand_thread_ = std::thread(&StationNode::HandLoop, this);
-  if (options_.auto_start && !AutoStart(stop)) {
-    hand_stop_ = true;
-    return stop ? app::kExitOk : app::kExitFailure;
-  }
-  tracking_since_us_ = SteadyNowUs();
-  hand_started_ = true;
+void StationNode::RunSession(const std::atomic<bool>& stop) {
   RawTerminal terminal(options_.interactive);
   if (options_.interactive) std::fprintf(stderr, "%s\n", KeyHelp().c_str());
-  const std::int64_t status_period = options_.interactive ? 100'000 : 5 * kSecondUs;
+  const std::int64_t status_period = options_.interactive ? 100'000 : 5'000'000;
   std::int64_t next_status = 0;
-  const std::int64_t script_start = SteadyNowUs();
   while (!stop) {
-    DrainConsoleCommands();
-    WaitForRobot(std::chrono::milliseconds(20));  // a key waits at most this long too
-    const std::int64_t now = SteadyNowUs();
-    while (next_script_item_ < options_.script.size() &&
-           now - script_start >= options_.script[next_script_item_].at_s * 1e6) {
-      const TimedCommand& item = options_.script[next_script_item_++];
-      SendCommand(item.kind, item.value);
-    }
-    const bool harvesting = robot_status_.mode == handpick_MODE_HARVESTING;
-    robot_busy_.store(harvesting, std::memory_order_relaxed);
-    idle_since_us_ = (!source_ended_ || harvesting) ? 0 : (idle_since_us_ ? idle_since_us_ : now);
-    if (options_.exit_when_done && WorkDone()) break;
-    if (options_.duration_s > 0 && now - start_us_ >= options_.duration_s * 1e6) break;
+    const std::int64_t now = Cycle();
+    if (core_.phase() == SessionPhase::kDone) break;
     if (now >= next_status) {
       ShowStatus(false);
       next_status = now + status_period;
@@ -622,6 +442,17 @@ int StationNode::Run(const std::atomic<bool>& stop) {
     if (key == 'q') break;
     if (key != 0) HandleKey(key);
   }
+}
+
+int StationNode::Run(const std::atomic<bool>& stop) {
+  hand_thread_ = std::thread(&StationNode::HandLoop, this);
+  core_.Start(SteadyNowUs());
+  if (options_.auto_start && !AutoStart(stop)) {
+    hand_stop_ = true;
+    return stop ? app::kExitOk : app::kExitFailure;
+  }
+  hand_started_ = true;
+  RunSession(stop);
   hand_stop_ = true;
   if (hand_thread_.joinable()) hand_thread_.join();
   PollRobot();
@@ -632,29 +463,13 @@ int StationNode::Run(const std::atomic<bool>& stop) {
 }
 
 SessionSummary StationNode::Summary() const {
-  SessionSummary s;
-  s.frames = pipeline_.counters().frames;
-  s.hand_frames = pipeline_.counters().hand_frames;
+  HandCounts hand{.frames = pipeline_.counters().frames,
+                  .hand_frames = pipeline_.counters().hand_frames};
   {
     std::lock_guard lock(shared_mutex_);
-    s.harvest_gestures = harvest_gestures_;
+    hand.harvest_gestures = harvest_gestures_;
   }
-  s.fruits_total =
-      fruits_total_ != 0 ? fruits_total_ : static_cast<std::uint32_t>(s.harvest_gestures);
-  s.fruits_picked = picks_completed_;
-  s.picks_aborted = picks_aborted_;
-  s.mean_pick_s = pick_s_.Summarize().mean;
-  s.duration_s = static_cast<double>(SteadyNowUs() - start_us_) / 1e6;
-  const double tracked_s = static_cast<double>(SteadyNowUs() - tracking_since_us_) / 1e6;
-  s.time_per_fruit_s = picks_completed_ > 0 ? tracked_s / picks_completed_ : 0;
-  s.latency_ms = latency_ms_.Summarize();
-  s.latency_method = LatencyMethod();
-  const dds::LinkEstimate link = robot_clock_.Estimate(SteadyNowUs());
-  s.link_round_trip_ms = link.valid ? static_cast<double>(link.round_trip_us) / 1000.0 : -1;
-  s.faults = faults_;
-  s.robot_seen = robot_seen_;
-  s.session_id = session_id_;
-  return s;
+  return core_.Summarize(hand, SteadyNowUs());
 }
 
 }  // namespace handpick::station

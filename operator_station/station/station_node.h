@@ -21,14 +21,14 @@
 #include "operator_station/sources/hand_source_interface.h"
 #include "operator_station/station/console_command_inbox.h"
 #include "operator_station/station/operator_commands.h"
+#include "operator_station/station/session_summary.h"
+#include "operator_station/station/station_core.h"
 #include "shared/dds/dds_flags.h"
-#include "shared/dds/link_clock.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/wait_set.h"
 #include "shared/dds/writer.h"
 #include "shared/hand/hand_pipeline.h"
-#include "shared/stats/sample_stats.h"
 #include "shared/web/access_setup.h"
 
 namespace handpick::station {
@@ -50,33 +50,11 @@ struct StationOptions {
   std::string console_bind = "127.0.0.1";  // 0.0.0.0 for phones and laptops on the LAN
 };
 
-// What a session achieved, for the closing summary.
-struct SessionSummary {
-  std::uint64_t frames = 0;
-  std::uint64_t hand_frames = 0;
-  std::uint64_t harvest_gestures = 0;  // harvest triggers sent
-  std::uint32_t fruits_total = 0;      // fruits the scripted operator visits, else gestures
-  std::uint32_t fruits_picked = 0;
-  std::uint32_t picks_aborted = 0;
-  double mean_pick_s = 0;       // the automatic pick, gesture to return
-  double time_per_fruit_s = 0;  // session time from tracking on, per picked fruit
-  stats::Summary latency_ms;    // hand frame captured → goal written to the servo bus
-  // How the robot measured it across the two clocks, e.g. "one-way, offset-corrected ±0.2 ms".
-  std::string latency_method;
-  double link_round_trip_ms = -1;  // the best round trip of the last window; -1 not measured
-  std::uint64_t faults = 0;     // faults of severity error or worse
-  double duration_s = 0;
-  bool robot_seen = false;
-  std::uint64_t session_id = 0;  // this station run's (random) session
-
-  std::string ToJson() const;
-  std::string ToText() const;
-};
-
-class StationNode {
+// The DDS wiring, the hand thread and the terminal around the session logic of StationCore.
+class StationNode final : private CommandSink {
  public:
   explicit StationNode(StationOptions options);
-  ~StationNode();
+  ~StationNode() override;
 
   // Runs until `stop`, the duration, or (with exit_when_done) the end of the work.
   int Run(const std::atomic<bool>& stop);
@@ -84,46 +62,45 @@ class StationNode {
 
  private:
   void HandLoop();
-  void PublishFrame(const hand::HandFrame& frame, std::int64_t capture_wall_us);
+  void PublishFrame(const hand::HandFrame& frame, std::int64_t capture_mono_us);
+  void PublishHandSample(const hand::HandFrame& frame);
   void PublishHeartbeat();
   // Counts a failed best-effort write; logs the first and every thousandth.
   void NoteWrite(const dds::Status& written);
-  // Publishes a command; returns its sequence number.
-  std::uint64_t SendCommand(handpick_CommandKind kind, double value);
-  // Stamps the send time and writes (again, when resent) on the e-stop's or the commands' writer.
-  void WriteCommand(handpick_OperatorCommand& command);
+  // CommandSink: stamps the send time and writes (again, when resent) on the e-stop's or the
+  // commands' writer.
+  void Write(handpick_OperatorCommand& command) override;
   void SendGesture(handpick_GestureKind kind, std::int64_t time_us);
-  void PollRobot();
+  // Fills the monotonic stamps and the echo of a target about to be written.
+  void StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose);
+
+  // One pass of the main thread: the console's commands, the robot's samples, the core's
+  // decisions; returns the time the core ticked at.
+  std::int64_t Cycle();
+  // The auto-start: true once tracking is on; false when it gave up or `stop` came first.
   bool AutoStart(const std::atomic<bool>& stop);
-  // Waits for `ready`; with `resend_last_command`, the last command goes again every 2 s
-  // until the robot echoes its seq.
-  bool WaitFor(const std::atomic<bool>& stop, double timeout_s, const char* what,
-               bool (StationNode::*ready)() const, bool resend_last_command = false);
-  bool RobotSeen() const;
-  bool RobotReadyAndSettled() const;
-  bool Applied(std::uint64_t seq) const;
-  bool RobotTracking() const;
-  bool WorkDone() const;
+  // The session proper, with the terminal's keys and status line, until stop, 'q' or done.
+  void RunSession(const std::atomic<bool>& stop);
+  // Waits up to `timeout` for the robot's samples, then takes them (PollRobot): taking them on
+  // arrival keeps the echo stamps exact.
+  void WaitForRobot(std::chrono::milliseconds timeout);
+  void PollRobot();
+  void TakeJointStates();
+  bool CommandReaderMatched() const;
   void HandleKey(char key);
+  void ShowStatus(bool final_line);
+
   // Starts the browser console when a port is set (start-up; throws on an explicit busy port).
   void StartConsole();
-  // A page's command, on the web server's thread: checked by name and queued, never sent here.
   void OnConsoleStartFailed(const std::string& why);
   // Logs where to open the console (URLs with the token, the certificate's fingerprint) and
   // writes the URL to the state folder's console-url.
   void AnnounceConsole(const web::PreparedAccess& access);
+  // A page's command, on the web server's thread: checked by name and queued, never sent here.
   console::CommandReply OnConsoleCommand(const console::ConsoleCommand& command);
   // Sends the console's queued commands (main thread).
   void DrainConsoleCommands();
   void LogConsoleCounters() const;
-  void ShowStatus(bool final_line);
-  // Waits up to `timeout` for the robot's samples, then takes them (PollRobot): taking them on
-  // arrival keeps the echo stamps exact.
-  void WaitForRobot(std::chrono::milliseconds timeout);
-  void TakeJointStates();
-  // Fills the monotonic stamps and the echo of a target about to be written.
-  void StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose);
-  std::string LatencyMethod() const;
 
   StationOptions options_;
   dds::Participant participant_;
@@ -141,18 +118,18 @@ class StationNode {
   dds::WaitSet robot_waitset_;  // wakes the main thread when the robot published
 
   std::unique_ptr<sources::HandSourceInterface> source_;
+  // The session logic; the main thread's, except NextSeq() and identity() (fixed at start).
+  StationCore core_;
   hand::HandPipeline pipeline_;
   hand::HandPipelineOutput output_;
   std::thread hand_thread_;
   std::atomic<bool> hand_started_{false};
   std::atomic<bool> hand_stop_{false};
   std::atomic<bool> source_ended_{false};
-  std::atomic<std::uint64_t> command_seq_{0};
   std::atomic<std::uint64_t> write_failures_{0};
-  std::uint64_t session_id_ = 0;
   std::uint64_t target_seq_ = 0;
   std::int64_t last_source_time_us_ = 0;  // hand thread only
-  std::atomic<bool> robot_busy_{false};   // the robot is picking: a scripted operator waits
+  std::atomic<bool> robot_busy_{false};   // core_.robot_busy(), for the hand thread
   std::int64_t next_hand_sample_us_ = 0;
 
   // Shared between the hand thread and the main thread.
@@ -165,28 +142,6 @@ class StationNode {
   bool hand_present_ = false;
   Eigen::Vector3d last_target_m_ = Eigen::Vector3d::Zero();
   std::uint64_t harvest_gestures_ = 0;
-
-  // Main thread only.
-  handpick_RobotStatus robot_status_{};
-  handpick_JointState joint_state_{};
-  bool robot_seen_ = false;
-  bool joint_state_seen_ = false;
-  std::uint64_t ready_command_seq_ = 0;
-  handpick_OperatorCommand last_command_{};  // the last one sent, for a start-up resend
-  std::uint64_t last_latency_seq_ = 0;
-  std::int64_t latency_uncertainty_us_ = -1;  // of the newest latency sample
-  dds::LinkClock robot_clock_;  // this machine's view of the robot's clock, for the round trip
-  stats::SampleStats latency_ms_{1 << 18};       // the whole session, for the summary
-  stats::RecentSamples recent_latency_ms_{512};  // the status line
-  stats::SampleStats pick_s_{4096};
-  std::uint32_t picks_completed_ = 0;
-  std::uint32_t picks_aborted_ = 0;
-  std::uint64_t faults_ = 0;
-  std::int64_t start_us_ = 0;
-  std::int64_t tracking_since_us_ = 0;
-  std::int64_t idle_since_us_ = 0;
-  std::size_t next_script_item_ = 0;
-  std::uint32_t fruits_total_ = 0;
 
   // The browser console: its own thread and DDS readers; last, so it stops first.
   ConsoleCommandInbox console_inbox_;
