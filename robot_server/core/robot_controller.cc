@@ -155,8 +155,11 @@ TargetVerdict RobotController::OnTarget(const TargetSample& sample, std::int64_t
   if (status_.mode != RobotMode::kPickingReady || !status_.tracking || !decision.tracking_allowed) {
     return verdict;
   }
-  const kinematics::IkResult ik = ik_.Solve(
-      kinematics::IkTarget{sample.position_m, sample.approach_pitch_rad}, limiter_.position());
+  // The arm's configured approach is the reference: the station does not know the gripper, and
+  // sends an offset from it (0 = the configured approach, as the ready pose and self-check use).
+  const double pitch_rad = arm().default_approach_pitch_rad() + sample.approach_pitch_rad;
+  const kinematics::IkResult ik =
+      ik_.Solve(kinematics::IkTarget{sample.position_m, pitch_rad}, limiter_.position());
   if (ik.ok()) {
     tracking_goal_ = ik.joints_rad();
     status_.has_target = true;

@@ -32,7 +32,7 @@ struct TargetSample {
   // the robot's LinkClock; -1 when no estimate exists yet.
   std::int64_t age_us = -1;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // robot base frame
-  double approach_pitch_rad = 0;
+  double approach_pitch_rad = 0;  // offset from arm.default_approach_pitch_deg
   double wrist_twist_rad = 0;
   bool hand_present = false;
 };

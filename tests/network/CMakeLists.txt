@@ -27,7 +27,7 @@ handpick_test(held_packet_queue_test LABEL unit SANITIZE
   DEPS handpick_held_packet_queue)
 
 # The two-host tests mostly wait on links and timers: their cases run as parallel shards.
-handpick_test(network_fault_test LABEL fault COST 50 TIMEOUT 400 SHARDS 3
+handpick_test(network_fault_test LABEL fault COST 50 TIMEOUT 400 SHARDS 4
   SOURCES network_fault_test.cc
   DEPS handpick_network_test_support)
 add_dependencies(network_fault_test handpick-netem-delay robot_server operator_station

@@ -78,6 +78,14 @@ std::string StepMessage(const StepCheck& steps) {
          std::to_string(steps.allowed_rad);
 }
 
+// A lossy, delayed link between the two hosts, as named in the figure line.
+struct LossyLink {
+  const char* robot_id;
+  const char* name;  // for the figure line
+  double loss;       // each packet, each direction
+  DelaySpec delay;   // each direction
+};
+
 class NetworkFaultTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -96,6 +104,7 @@ class NetworkFaultTest : public ::testing::Test {
 
   // The two hosts for `test_case`, robot_server on the robot host with `config_text`, and the
   // monitors beside it; returns once a status reached them.
+  void RunLossySession(const LossyLink& link);
   void StartRobotHost(int test_case, const std::string& robot_id, const std::string& config_text) {
     net_ = std::make_unique<NamespacePair>(test_case);
     link_ = std::make_unique<LinkImpairment>(net_->robot_ns(), net_->robot_interface());
@@ -232,14 +241,16 @@ std::int64_t Percentile(std::vector<std::int64_t> values, double fraction) {
 }
 
 // What one lossy session showed, for the closing figure line.
-void PrintLossFigure(const json& summary, const json& delayed, std::uint64_t dropped,
-                     const std::vector<std::int64_t>& ages, std::uint64_t last_command_seq) {
+void PrintLossFigure(const char* link, const json& summary, const json& delayed,
+                     std::uint64_t dropped, const std::vector<std::int64_t>& ages,
+                     std::uint64_t last_command_seq) {
   const json& latency = summary["latency_ms"];
   std::printf(
-      "[figure] loss 20%% + delay 30±10 ms: end-to-end p50 %.1f ms p99 %.1f ms max %.1f ms "
+      "[figure] %s: end-to-end p50 %.1f ms p99 %.1f ms max %.1f ms "
       "(%llu samples); applied-target age p99 %.1f ms; %llu packets dropped, %llu delayed "
       "(mean %.1f ms, delay tool stall max %.1f ms); %llu picks; last_command_seq %llu\n",
-      latency["p50"].get<double>(), latency["p99"].get<double>(), latency["max"].get<double>(),
+      link, latency["p50"].get<double>(), latency["p99"].get<double>(),
+      latency["max"].get<double>(),
       static_cast<unsigned long long>(latency["samples"].get<std::uint64_t>()),
       static_cast<double>(Percentile(ages, 0.99)) / 1000.0,
       static_cast<unsigned long long>(dropped),
@@ -261,12 +272,15 @@ std::uint64_t RefusedPicks(const std::vector<json>& faults) {
   return refused;
 }
 
-TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCommandOnce) {
-  ASSERT_NO_FATAL_FAILURE(StartRobotHost(0, "net-lossy", system_testing::kQuickRobotConfig));
+// A scripted session over `link`: tracking never counts the link as lost, every command and
+// harvest gesture applies exactly once, the applied target never goes back or grows old, the
+// arm follows within its limits; prints the figure line.
+void NetworkFaultTest::RunLossySession(const LossyLink& link) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(0, link.robot_id, system_testing::kQuickRobotConfig));
   // Beside the station: the gestures as sent (its link to the station is not impaired).
   gestures_ = Monitor("gesture_event", /*on_operator_host=*/true);
-  link_->AddRandomLoss(0.2);
-  delay_ = link_->AddDelay(kDelayQueue, {.mean_ms = 30, .jitter_ms = 10, .seed = 6}, 150);
+  link_->AddRandomLoss(link.loss);
+  delay_ = link_->AddDelay(kDelayQueue, link.delay, 150);
   const std::int64_t start_us = dds::WallClockMicros();
   // Auto-start sends two commands (ready, tracking on), the script two more before the first
   // pick (the robot refuses speed changes during one); gestures share their sequence numbers.
@@ -282,12 +296,14 @@ TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCom
   delay_->Signal(SIGTERM);
   const std::optional<json> delayed = system_testing::ReadJsonLine(*delay_, 10s);
 
-  // The impairment was real: packets were dropped and held for 30 ± 10 ms.
+  // The impairment was real: packets were dropped and held as configured.
   const std::uint64_t dropped = link_->RandomlyDropped();
-  EXPECT_GT(dropped, 100u) << "the random-loss rules dropped almost nothing";
+  EXPECT_GT(static_cast<double>(dropped), 500 * link.loss)
+      << "the random-loss rules dropped almost nothing";
   ASSERT_TRUE(delayed.has_value()) << "handpick-netem-delay printed no summary";
   EXPECT_GT((*delayed)["held"].get<std::uint64_t>(), 1000u) << delayed->dump();
-  EXPECT_NEAR((*delayed)["mean_delay_ms"].get<double>(), 30.0, 2.0) << delayed->dump();
+  EXPECT_NEAR((*delayed)["mean_delay_ms"].get<double>(), link.delay.mean_ms, 2.0)
+      << delayed->dump();
 
   // Tracking continued: the link never counted as lost while the station ran.
   const auto tracking = WaitStatus(
@@ -296,7 +312,7 @@ TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCom
   const auto statuses = StatusesBetween(TimeOf(*tracking), end_us - 500 * kMsUs);
   for (const json& s : statuses) {
     EXPECT_TRUE(Link(s, "LINK_OK") && s["rearm_required"] == false)
-        << "the robot lost the operator under 20 % loss: " << s.dump();
+        << "the robot lost the operator (" << link.name << "): " << s.dump();
   }
 
   // Every harvest gesture had exactly one effect on the robot: one completed pick each, no
@@ -358,7 +374,20 @@ TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCom
   const json& latency = (*summary)["latency_ms"];
   EXPECT_GT(latency["samples"].get<std::uint64_t>(), 20u);
   EXPECT_LT(latency["p99"].get<double>(), 500.0) << "end-to-end p99 past any usable bound";
-  PrintLossFigure(*summary, *delayed, dropped, ages, last_seq);
+  PrintLossFigure(link.name, *summary, *delayed, dropped, ages, last_seq);
+}
+
+TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCommandOnce) {
+  RunLossySession(
+      {"net-lossy", "loss 20% + delay 30±10 ms", 0.2, {.mean_ms = 30, .jitter_ms = 10, .seed = 6}});
+}
+
+// A remote orchard over 4G: 60 ± 20 ms each way (a 120 ms round trip), 2 % loss.
+TEST_F(NetworkFaultTest, AFourGLinkKeepsTrackingAndDeliversEveryCommandOnce) {
+  RunLossySession({"net-4g",
+                   "4G: loss 2% + delay 60±20 ms each way",
+                   0.02,
+                   {.mean_ms = 60, .jitter_ms = 20, .seed = 8}});
 }
 
 TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm) {

@@ -36,6 +36,7 @@ class RobotControllerTest : public ::testing::Test {
     s.source_time_us = now_;
     s.capture_mono_us = s.send_mono_us = now_ + 1;
     s.position_m = p;
+    s.approach_pitch_rad = pitch_offset_rad_;
     s.hand_present = true;
     return s;
   }
@@ -90,6 +91,7 @@ class RobotControllerTest : public ::testing::Test {
   std::unique_ptr<RobotController> controller_;
   std::int64_t now_ = 1'000'000;
   std::uint64_t sequence_ = 0;
+  double pitch_offset_rad_ = 0;
   ControlOutput last_;
   const Eigen::Vector3d fruit_{0.05, 0.36, 0.12};
 };
@@ -120,6 +122,23 @@ TEST_F(RobotControllerTest, TrackingFollowsTheHandsTarget) {
   Run(3.0, &fruit_);
   EXPECT_LT((Gripper() - fruit_).norm(), 1e-6);
   EXPECT_EQ(controller_->status().last_target_sequence, sequence_);
+}
+
+// The target's approach pitch is an offset from the arm's configured one (issue 12: the station
+// sent 0 and tracking ignored arm.default_approach_pitch_deg).
+TEST_F(RobotControllerTest, TrackingApproachesAtTheConfiguredPitchPlusTheTargetsOffset) {
+  config_.mutable_arm()->set_default_approach_pitch_deg(-20);
+  Make();
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  EXPECT_LT((Gripper() - fruit_).norm(), 1e-6);
+  EXPECT_NEAR(controller_->arm().ForwardPose(last_.setpoint).approach_pitch_rad, -20 * M_PI / 180,
+              1e-9);
+  pitch_offset_rad_ = 10 * M_PI / 180;
+  Run(3.0, &fruit_);
+  EXPECT_LT((Gripper() - fruit_).norm(), 1e-6);
+  EXPECT_NEAR(controller_->arm().ForwardPose(last_.setpoint).approach_pitch_rad, -10 * M_PI / 180,
+              1e-9);
 }
 
 TEST_F(RobotControllerTest, TargetsAreNotFollowedWithTrackingOff) {

@@ -97,7 +97,7 @@ TEST_F(StationCoreTest, AutoStartSendsReadyThenTrackingAsEachIsEchoed) {
   RobotAppears();
   EXPECT_EQ(TickAt(now_ + 20'000), SessionPhase::kWaitingForReady);
   ASSERT_EQ(Kinds(), std::vector{handpick_CMD_PICKING_READY_MODE});
-  const handpick_OperatorCommand& ready = sink_.written[0];
+  const handpick_OperatorCommand ready = sink_.written[0];  // a copy: the sink grows
   EXPECT_EQ(ready.session_id, kSession);
   EXPECT_STREQ(ready.station_id, "bench");
   EXPECT_STREQ(ready.robot_id, "arm1");
