@@ -1,7 +1,6 @@
 # Hand sources of the operator station: recording replay, scripted operator, LeapC device
-# (when the Ultraleap SDK is installed), the recorder, and the factory choosing among them.
-# tests/sources/ compiles leapc_source.cc against a LeapC test double, so it builds everywhere.
-find_package(LeapSDK 5 QUIET)
+# (libLeapC.so opened at run time: every build has it, the SDK is not needed to build), the
+# recorder, and the factory choosing among them.
 
 set(HAND_SOURCE_FILES
   frame_pacer.cc
@@ -14,20 +13,10 @@ set(HAND_SOURCE_FILES
   hand_recorder.cc
   mcap_source.cc
   hand_source_factory.cc
+  leapc_library.cc
+  leapc_source.cc
 )
 set(HAND_SOURCE_DEPS handpick_config handpick_logging Eigen3::Eigen nlohmann_json::nlohmann_json
-    ZLIB::ZLIB Threads::Threads handpick_mcap handpick_telemetry_proto)
-if(LeapSDK_FOUND)
-  # The device adapter alone, so tests can link the same source against the LeapC double.
-  handpick_library(handpick_leapc_device SOURCES leapc_source.cc
-    DEPS handpick_logging Eigen3::Eigen LeapSDK::LeapC)
-  list(APPEND HAND_SOURCE_DEPS handpick_leapc_device)
-  message(STATUS "handpick: LeapC SDK found, building the Leap device source")
-endif()
+    ZLIB::ZLIB Threads::Threads handpick_mcap handpick_telemetry_proto ${CMAKE_DL_LIBS})
 
 handpick_library(handpick_hand_sources SOURCES ${HAND_SOURCE_FILES} DEPS ${HAND_SOURCE_DEPS})
-if(LeapSDK_FOUND)
-  target_compile_definitions(handpick_hand_sources PUBLIC HANDPICK_HAVE_LEAPC=1)
-endif()
-# The adapter's source, for the test build against the LeapC double.
-set(HANDPICK_LEAPC_SOURCE_FILE ${CMAKE_CURRENT_SOURCE_DIR}/leapc_source.cc CACHE INTERNAL "")

@@ -3,12 +3,10 @@
 #include <filesystem>
 #include <system_error>
 
+#include "operator_station/sources/leapc_source.h"
 #include "operator_station/sources/mcap_source.h"
 #include "operator_station/sources/recording_source.h"
 #include "operator_station/sources/scripted_operator.h"
-#ifdef HANDPICK_HAVE_LEAPC
-#include "operator_station/sources/leapc_source.h"
-#endif
 
 namespace handpick::sources {
 namespace {
@@ -35,14 +33,7 @@ config::ConfigIssue Issue(const std::string& field, const std::string& reason) {
 }
 
 std::optional<config::ConfigIssue> CheckSourceName(const std::string& source) {
-  if (source == "scripted") return std::nullopt;
-  if (source == "leapc") {
-    if (LeapCAvailable()) return std::nullopt;
-    return Issue(kSourceField,
-                 "\"leapc\" needs the Ultraleap LeapC SDK, which this build does not contain: "
-                 "install the Ultraleap Gemini SDK, configure with -DLeapSDK_DIR=<sdk>/lib/cmake/"
-                 "LeapSDK and rebuild, or use \"scripted\" or a recording file");
-  }
+  if (source == "scripted" || source == "leapc") return std::nullopt;
   std::error_code error;
   if (std::filesystem::is_regular_file(source, error)) return std::nullopt;
   return Issue(kSourceField, "\"" + source +
@@ -55,14 +46,6 @@ Eigen::Vector3d FruitOf(const config::FruitPositionConfig& fruit) {
 }
 
 }  // namespace
-
-bool LeapCAvailable() {
-#ifdef HANDPICK_HAVE_LEAPC
-  return true;
-#else
-  return false;
-#endif
-}
 
 std::vector<config::ConfigIssue> CheckHandSourceConfig(const config::HandSourceConfig& config) {
   std::vector<config::ConfigIssue> issues;
@@ -116,11 +99,10 @@ std::unique_ptr<HandSourceInterface> MakeHandSource(const config::HandSourceConf
   if (config.source() == "scripted") {
     return std::make_unique<ScriptedOperator>(ScriptedOptionsFromConfig(config, box));
   }
-#ifdef HANDPICK_HAVE_LEAPC
   if (config.source() == "leapc") {
-    return std::make_unique<LeapCSource>(LeapCSourceOptions{PreferenceOf(config)});
+    return std::make_unique<LeapCSource>(
+        LeapCSourceOptions{PreferenceOf(config), config.leapc_library()});
   }
-#endif
   if (std::filesystem::path(config.source()).extension() == ".mcap") {
     return std::make_unique<McapSource>(McapSourceOptions{
         config.source(),

@@ -11,9 +11,6 @@
 
 namespace handpick::sources {
 
-// True when this build contains the real LeapC adapter (the Ultraleap SDK was found).
-bool LeapCAvailable();
-
 // Checks what the schema cannot: the source name or file, the hand preference. Empty = fine.
 std::vector<config::ConfigIssue> CheckHandSourceConfig(const config::HandSourceConfig& config);
 
@@ -23,8 +20,9 @@ ScriptedOperatorOptions ScriptedOptionsFromConfig(const config::HandSourceConfig
                                                   const config::InteractionBoxConfig& box);
 
 // The configured source, ready to Next(). Throws config::ConfigError when the configuration
-// is unusable (unknown source, missing file, LeapC not in this build: the message says what
-// to do) and std::runtime_error when the device or file cannot be opened. A recording is a
+// is unusable (unknown source, missing file: the message says what to do), LeapCLibraryError
+// when libLeapC.so cannot be found, and std::runtime_error when the device or file cannot be
+// opened. A recording is a
 // RecordingSource and "scripted" a ScriptedOperator; the station needs only the interface
 // (SetRobotBusy, FruitsToPick), while tests dynamic_cast to read a scripted plan or its truth.
 std::unique_ptr<HandSourceInterface> MakeHandSource(const config::HandSourceConfig& config,

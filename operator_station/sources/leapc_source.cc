@@ -1,13 +1,12 @@
 #include "operator_station/sources/leapc_source.h"
 
-#include <LeapC.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
 
+#include "operator_station/sources/leapc_library.h"
 #include "shared/logging/logging.h"
 
 namespace handpick::sources {
@@ -29,6 +28,7 @@ hand::HandSide SideOf(const LEAP_HAND& hand) {
 
 // Owns the LeapC connection and the fingertip history used to estimate tip velocities.
 struct LeapCSource::Connection {
+  std::shared_ptr<const LeapCLibrary> library;
   LEAP_CONNECTION handle = nullptr;
   HandPreference preference = HandPreference::kPreferRight;
   std::uint32_t previous_hand_id = 0;
@@ -163,27 +163,32 @@ void LeapCSource::Connection::ConvertHand(const LEAP_HAND& in, std::int64_t time
 }
 
 LeapCSource::LeapCSource(LeapCSourceOptions options) : connection_(std::make_unique<Connection>()) {
+  connection_->library = LeapCLibrary::Open(options.library_path);
   connection_->preference = options.hand_preference;
-  const eLeapRS created = LeapCreateConnection(nullptr, &connection_->handle);
+  const LeapCFunctions& api = connection_->library->api();
+  logging::Get("sources.leapc")->info("LeapC from {}", connection_->library->path());
+  const eLeapRS created = api.create_connection(nullptr, &connection_->handle);
   if (created != eLeapRS_Success || connection_->handle == nullptr) {
     throw std::runtime_error("LeapCreateConnection failed (" + ResultText(created) +
                              "): is the Ultraleap tracking software installed?");
   }
-  const eLeapRS opened = LeapOpenConnection(connection_->handle);
+  const eLeapRS opened = api.open_connection(connection_->handle);
   if (opened != eLeapRS_Success) {
-    LeapDestroyConnection(connection_->handle);
+    api.destroy_connection(connection_->handle);
     throw std::runtime_error("LeapOpenConnection failed (" + ResultText(opened) +
                              "): start the Ultraleap tracking service and retry");
   }
 }
 
 LeapCSource::~LeapCSource() {
-  LeapCloseConnection(connection_->handle);
-  LeapDestroyConnection(connection_->handle);
+  const LeapCFunctions& api = connection_->library->api();
+  api.close_connection(connection_->handle);
+  api.destroy_connection(connection_->handle);
 }
 
 std::string LeapCSource::Describe() const {
-  return "LeapC device (Ultraleap tracking service), " + std::string(ToString(health_.state));
+  return "LeapC device (Ultraleap tracking service, " + connection_->library->path() + "), " +
+         std::string(ToString(health_.state));
 }
 
 SourceStatus LeapCSource::Next(hand::HandFrame* out, std::chrono::microseconds timeout) {
@@ -193,7 +198,7 @@ SourceStatus LeapCSource::Next(hand::HandFrame* out, std::chrono::microseconds t
     const auto left =
         std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     LEAP_CONNECTION_MESSAGE message{};
-    const eLeapRS result = LeapPollConnection(
+    const eLeapRS result = connection_->library->api().poll_connection(
         connection_->handle, static_cast<std::uint32_t>(std::max<std::int64_t>(left.count(), 0)),
         &message);
     if (result == eLeapRS_Timeout) return SourceStatus::kNoFrame;

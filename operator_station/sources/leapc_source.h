@@ -1,6 +1,6 @@
-// Hand frames from an Ultraleap device through the LeapC API (Gemini / v5 tracking service).
-// Built against the real SDK when CMake finds it, and in CI against the test double in
-// tests/sources/leapc_fake/. LeapC's own types stay inside leapc_source.cc.
+// Hand frames from an Ultraleap device through the LeapC API (Gemini 5 / 6 tracking service),
+// from the libLeapC.so found at run time (leapc_library.h); in tests the double in
+// tests/sources/leapc_fake/, opened the same way. LeapC's own types stay inside the .cc.
 #pragma once
 
 #include <memory>
@@ -13,6 +13,7 @@ namespace handpick::sources {
 
 struct LeapCSourceOptions {
   HandPreference hand_preference = HandPreference::kPreferRight;
+  std::string library_path;  // empty: LeapCLibraryCandidates()
 };
 
 // Polls one LeapC connection. Device and service loss are reported once as kDeviceLost and
@@ -20,7 +21,8 @@ struct LeapCSourceOptions {
 // LeapC gives no fingertip velocity, so it is differenced from consecutive tip positions.
 class LeapCSource final : public HandSourceInterface {
  public:
-  // Creates and opens the connection; throws std::runtime_error if LeapC refuses.
+  // Opens the library, creates and opens the connection; throws LeapCLibraryError when the
+  // library is missing, std::runtime_error when LeapC refuses.
   explicit LeapCSource(LeapCSourceOptions options);
   ~LeapCSource() override;
   LeapCSource(const LeapCSource&) = delete;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "operator_station/sources/leapc_library.h"
 #include "operator_station/sources/recording_source.h"
 #include "operator_station/sources/scripted_operator.h"
 #include "tests/sources/leap_test_data.h"
@@ -75,17 +76,35 @@ TEST(HandSourceFactoryTest, MissingFileIsAConfigErrorNamingFieldAndPath) {
   EXPECT_NE(error.find("scripted"), std::string::npos) << error;
 }
 
-TEST(HandSourceFactoryTest, LeapcIsAcceptedOnlyWithTheSdkAndOtherwiseSaysHowToGetIt) {
+TEST(HandSourceFactoryTest, LeapcIsInEveryBuildAndAMissingLibrarySaysWhereToGetIt) {
   config::HandPipelineConfig config = Defaults();
   config.mutable_source()->set_source("leapc");
-  const auto issues = CheckHandSourceConfig(config.source());
-  if (LeapCAvailable()) {
-    EXPECT_TRUE(issues.empty()) << issues.front().reason;
-    return;
+  EXPECT_TRUE(CheckHandSourceConfig(config.source()).empty());
+  config.mutable_source()->set_leapc_library("/nonexistent/libLeapC.so");
+  try {
+    MakeHandSource(config);
+    FAIL() << "expected LeapCLibraryError";
+  } catch (const LeapCLibraryError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/libLeapC.so"), std::string::npos)
+        << e.what();
   }
-  const std::string error = ErrorOf(config);
-  EXPECT_NE(error.find("LeapC SDK"), std::string::npos) << error;
-  EXPECT_NE(error.find("LeapSDK_DIR"), std::string::npos) << error;
+}
+
+// This test program does not load the LeapC double, so the search is the one a station makes.
+TEST(HandSourceFactoryTest, WithoutALeapcLibraryPathEveryUsualPlaceIsTried) {
+  config::HandPipelineConfig config = Defaults();
+  config.mutable_source()->set_source("leapc");
+  try {
+    const auto source = MakeHandSource(config);
+    GTEST_SKIP() << "this machine has LeapC installed: " << source->Describe();
+  } catch (const LeapCLibraryError& e) {
+    const std::string what = e.what();
+    for (const std::string& candidate : LeapCLibraryCandidates()) {
+      EXPECT_NE(what.find(candidate), std::string::npos) << candidate << " not tried: " << what;
+    }
+  } catch (const std::runtime_error& e) {
+    GTEST_SKIP() << "a LeapC library is installed but its service refused: " << e.what();
+  }
 }
 
 TEST(HandSourceFactoryTest, UnspecifiedHandPreferenceIsRefused) {

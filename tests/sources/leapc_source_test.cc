@@ -1,20 +1,30 @@
-// The LeapC adapter against the scripted LeapC double: conversion of tracking events (mm,
-// µs), hand choice, no-hand frames, device and service loss, poll failures, lifecycle.
+// The LeapC adapter against the scripted LeapC double, a shared library opened at run time by
+// the same loading code as the real libLeapC.so: conversion of tracking events (mm, µs), hand
+// choice, no-hand frames, device and service loss, poll failures, lifecycle; and the loader's
+// refusals (missing library, a library that is not LeapC).
 #include "operator_station/sources/leapc_source.h"
 
 #include <gtest/gtest.h>
 
+#include "operator_station/sources/leapc_library.h"
 #include "tests/sources/leapc_fake/leapc_fake_control.h"
+#include "tests/support/built_program.h"
 
 namespace handpick::sources {
 namespace {
 
 constexpr auto kWait = std::chrono::milliseconds(5);
 
+// The double, as the station would find a real one (its control API is linked into this test;
+// dlopen of the same file returns the same loaded library).
+LeapCSourceOptions FakeOptions(HandPreference preference = HandPreference::kPreferRight) {
+  return {preference, testing::BuiltProgram(HANDPICK_LEAPC_FAKE_LIBRARY)};
+}
+
 class LeapCSourceTest : public ::testing::Test {
  protected:
   void SetUp() override { leapc_fake::Reset(); }
-  LeapCSource source_{LeapCSourceOptions{HandPreference::kPreferRight}};
+  LeapCSource source_{FakeOptions()};
   hand::HandFrame frame_;
 };
 
@@ -156,7 +166,7 @@ TEST_F(LeapCSourceTest, EmptyQueueTimesOutWithNoFrameAndLeavesTheFrameAlone) {
 TEST(LeapCSourceLifecycleTest, OpensOnConstructionAndClosesOnDestruction) {
   leapc_fake::Reset();
   {
-    LeapCSource source(LeapCSourceOptions{});
+    LeapCSource source(FakeOptions());
     EXPECT_EQ(leapc_fake::connections_created(), 1);
     EXPECT_EQ(leapc_fake::connections_opened(), 1);
     EXPECT_EQ(leapc_fake::connections_closed(), 0);
@@ -168,11 +178,41 @@ TEST(LeapCSourceLifecycleTest, OpensOnConstructionAndClosesOnDestruction) {
 TEST(LeapCSourceLifecycleTest, RefusedConnectionThrowsSayingWhatToDo) {
   leapc_fake::Reset(eLeapRS_NotAvailable);
   try {
-    LeapCSource source(LeapCSourceOptions{});
+    LeapCSource source(FakeOptions());
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("LeapCreateConnection"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("Ultraleap"), std::string::npos);
+  }
+}
+
+TEST(LeapCLibraryTest, TheDoubleIsOpenedByPathAndNamedInTheDescription) {
+  leapc_fake::Reset();
+  LeapCSource source(FakeOptions());
+  EXPECT_NE(source.Describe().find(testing::BuiltProgram(HANDPICK_LEAPC_FAKE_LIBRARY)),
+            std::string::npos)
+      << source.Describe();
+}
+
+TEST(LeapCLibraryTest, AMissingLibraryNamesWhatWasTriedAndWhereToGetIt) {
+  try {
+    LeapCLibrary::Open("/nonexistent/libLeapC.so");
+    FAIL() << "expected LeapCLibraryError";
+  } catch (const LeapCLibraryError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/nonexistent/libLeapC.so"), std::string::npos) << what;
+    EXPECT_NE(what.find("ultraleap-hand-tracking-service"), std::string::npos) << what;
+    EXPECT_NE(what.find("hand.source.leapc_library"), std::string::npos) << what;
+  }
+}
+
+TEST(LeapCLibraryTest, ALibraryThatIsNotLeapCIsRefusedNamingTheMissingFunction) {
+  try {
+    LeapCLibrary::Open("libz.so.1");  // a library every Debian has, without LeapC's functions
+    FAIL() << "expected LeapCLibraryError";
+  } catch (const LeapCLibraryError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no LeapCreateConnection"), std::string::npos)
+        << e.what();
   }
 }
 
