@@ -17,5 +17,5 @@ handpick_library(handpick_console
     joint_history.cc
     session_tally.cc
     ${console_page_source}
-  DEPS handpick_web handpick_monitor_core handpick_harvest_report handpick_dds handpick_stats handpick_config handpick_app
+  DEPS handpick_web handpick_wire handpick_harvest_report handpick_dds handpick_stats handpick_config handpick_app
        handpick_logging nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "operator_station/monitor/sample_json.h"
+#include "shared/wire/sample_json.h"
 
 namespace handpick::console {
 namespace {
@@ -47,7 +47,7 @@ std::variant<ConsoleCommand, std::string> ParseConsoleCommand(std::string_view t
 }
 
 std::string ReplyJson(std::uint64_t id, const CommandReply& reply) {
-  return monitor::ToJsonLine(
+  return wire::ToJsonLine(
       {{"type", "reply"}, {"id", id}, {"accepted", reply.accepted}, {"text", reply.text}});
 }
 

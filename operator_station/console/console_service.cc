@@ -5,9 +5,9 @@
 #include <cstdint>
 
 #include "operator_station/console/console_page.h"
-#include "operator_station/monitor/sample_json.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/logging/logging.h"
+#include "shared/wire/sample_json.h"
 
 namespace handpick::console {
 namespace {
@@ -114,7 +114,7 @@ void ConsoleService::Broadcast(std::int64_t now_us) {
       std::lock_guard clients(clients_mutex_);
       if (clients_.empty()) return;  // keep the model current, build nothing
     }
-    text = monitor::ToJsonLine(state_.Snapshot(now_us, state_.newest_plot_us() - kPlotOverlapUs));
+    text = wire::ToJsonLine(state_.Snapshot(now_us, state_.newest_plot_us() - kPlotOverlapUs));
   }
   ++snapshots_;
   std::lock_guard lock(clients_mutex_);
@@ -137,7 +137,7 @@ std::string ConsoleService::HelloJson() {
                 {"geometry", ToJson(options_.geometry)}};
   std::lock_guard lock(state_mutex_);
   hello["plot"] = state_.PlotHistory();
-  return monitor::ToJsonLine(hello);
+  return wire::ToJsonLine(hello);
 }
 
 void ConsoleService::OnOpen(const web::ClientPtr& client) {
@@ -193,7 +193,7 @@ web::HttpResponse ConsoleService::ServeState() {
   response.content_type = "application/json";
   std::lock_guard lock(state_mutex_);
   // No plot points: their times are the robot's clock, which may be hours off this one's.
-  response.body = monitor::ToJsonLine(state_.Snapshot(now_us, INT64_MAX));
+  response.body = wire::ToJsonLine(state_.Snapshot(now_us, INT64_MAX));
   return response;
 }
 

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "operator_station/console/hand_reading.h"
-#include "operator_station/monitor/sample_json.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/sample_json.h"
 #include "shared/wire/wire_enum_names.h"
 
 namespace handpick::console {
@@ -188,9 +188,9 @@ json ConsoleState::JointsJson() const {
   json joints = {{"arm", json::array()}, {"tools", json::array()}};
   if (!joints_) return joints;
   for (const handpick_ServoState& servo : joints_->joints)
-    joints["arm"].push_back(monitor::ToJson(servo));
+    joints["arm"].push_back(wire::ToJson(servo));
   for (const handpick_ServoState& servo : joints_->tools)
-    joints["tools"].push_back(monitor::ToJson(servo));
+    joints["tools"].push_back(wire::ToJson(servo));
   joints["cutter_on"] = joints_->cutter_on;
   return joints;
 }

@@ -1,16 +1,15 @@
 # handpick-monitor: the read-only DDS monitor (status, echo, stats, log, ...).
-# handpick_monitor_core holds the pure parts other tools reuse (sample -> JSON,
-# topic names, status lines, latency and pick statistics); handpick_monitor the DDS commands.
+# handpick_monitor_core holds the pure parts other tools reuse (status lines, latency and pick
+# statistics; samples as JSON and topic names are in shared/wire); handpick_monitor the DDS
+# commands.
 handpick_library(handpick_monitor_core
   SOURCES
     human_text.cc
     rate_meter.cc
-    sample_json.cc
     stats_collector.cc
     stats_report.cc
     status_board.cc
     target_latency_tracker.cc
-    topic_catalog.cc
   DEPS handpick_idl handpick_wire handpick_dds handpick_stats nlohmann_json::nlohmann_json fmt::fmt)
 
 handpick_library(handpick_monitor

@@ -6,14 +6,14 @@
 
 #include "operator_station/monitor/human_text.h"
 #include "operator_station/monitor/monitor_qos.h"
-#include "operator_station/monitor/sample_json.h"
 #include "operator_station/monitor/stop_signal.h"
-#include "operator_station/monitor/topic_dispatch.h"
 #include "shared/app/program.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/wait_set.h"
 #include "shared/dds/wire_version.h"
 #include "shared/logging/logging.h"
+#include "shared/wire/sample_json.h"
+#include "shared/wire/topic_dispatch.h"
 
 namespace handpick::monitor {
 namespace {
@@ -26,10 +26,11 @@ constexpr auto kStopPollPeriod = 100ms;
 // One JSON line, or a readable block titled "joint_state arm1".
 template <class T>
 std::string Render(const T& sample, const EchoOptions& options) {
-  const nlohmann::json fields = ToJson(sample);
-  if (options.json) return ToJsonLine(fields) + "\n";
+  const nlohmann::json fields = wire::ToJson(sample);
+  if (options.json) return wire::ToJsonLine(fields) + "\n";
   return FormatHuman(
-      fmt::format("{} {}", ShortTopicName(options.topic), dds::TextOf(sample.robot_id)), fields);
+      fmt::format("{} {}", wire::ShortTopicName(options.topic), dds::TextOf(sample.robot_id)),
+      fields);
 }
 
 // Samples of another contract version are still printed (that is what a monitor is for),
@@ -74,7 +75,7 @@ int EchoSamples(const dds::Participant& participant, const EchoOptions& options,
 }  // namespace
 
 int RunEcho(const dds::Participant& participant, const EchoOptions& options, std::ostream& out) {
-  return VisitTopicType(options.topic, [&]<class T>(std::type_identity<T>) {
+  return wire::VisitTopicType(options.topic, [&]<class T>(std::type_identity<T>) {
     return EchoSamples<T>(participant, options, out);
   });
 }

@@ -5,13 +5,13 @@
 #include <ostream>
 #include <string>
 
-#include "operator_station/monitor/topic_catalog.h"
 #include "shared/dds/participant.h"
+#include "shared/wire/topic_catalog.h"
 
 namespace handpick::monitor {
 
 struct EchoOptions {
-  TopicId topic = TopicId::kRobotStatus;
+  wire::TopicId topic = wire::TopicId::kRobotStatus;
   bool json = false;        // one JSON object per line instead of readable blocks
   std::uint64_t count = 0;  // stop after this many samples; 0 = until SIGINT/SIGTERM
   std::string robot_id;     // only this robot; "" = every robot

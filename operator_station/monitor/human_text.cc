@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-#include "operator_station/monitor/sample_json.h"
+#include "shared/wire/sample_json.h"
 
 namespace handpick::monitor {
 namespace {
@@ -46,7 +46,7 @@ std::string InlineText(const nlohmann::json& value) {
     }
     return text + "]";
   }
-  return ToJsonLine(value);
+  return wire::ToJsonLine(value);
 }
 
 std::string FormatHuman(std::string_view title, const nlohmann::json& fields) {

@@ -17,11 +17,11 @@
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
 #include "operator_station/monitor/stop_signal.h"
-#include "operator_station/monitor/topic_catalog.h"
 #include "operator_station/recording/recording_cli.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
+#include "shared/wire/topic_catalog.h"
 
 namespace handpick::monitor {
 namespace {
@@ -53,8 +53,8 @@ void AddMonitorDdsFlags(CLI::App& command, dds::DdsFlags& flags) {
 }
 
 std::string ValidateTopic(const std::string& name) {
-  if (ParseTopicName(name)) return {};
-  return "unknown topic '" + name + "'; topics: " + TopicNameList() +
+  if (wire::ParseTopicName(name)) return {};
+  return "unknown topic '" + name + "'; topics: " + wire::TopicNameList() +
          " (or their DDS names handpick_<topic>)";
 }
 
@@ -79,7 +79,7 @@ CLI::App* AddStatusCommand(CLI::App& app, MonitorFlags& flags) {
 
 CLI::App* AddEchoCommand(CLI::App& app, MonitorFlags& flags) {
   CLI::App* echo = app.add_subcommand("echo", "Print the samples of one topic as they arrive");
-  echo->add_option("TOPIC", flags.echo_topic, "Topic: " + TopicNameList())
+  echo->add_option("TOPIC", flags.echo_topic, "Topic: " + wire::TopicNameList())
       ->required()
       ->check(CLI::Validator(ValidateTopic, "TOPIC"));
   echo->add_flag("--json", flags.echo.json,
@@ -150,7 +150,7 @@ int RunCommand(CLI::App* status, CLI::App* echo, CLI::App* stats, MonitorFlags& 
   }
   if (echo->parsed()) {
     flags.echo.robot_id = RobotFilter(*echo, flags.dds);
-    flags.echo.topic = *ParseTopicName(flags.echo_topic);
+    flags.echo.topic = *wire::ParseTopicName(flags.echo_topic);
     return RunEcho(participant, flags.echo, std::cout);
   }
   flags.stats.robot_id = RobotFilter(*stats, flags.dds);

@@ -4,13 +4,13 @@
 #include <chrono>
 
 #include "operator_station/monitor/monitor_qos.h"
-#include "operator_station/monitor/sample_json.h"
 #include "operator_station/monitor/stats_collector.h"
 #include "operator_station/monitor/stop_signal.h"
 #include "shared/app/program.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/wait_set.h"
 #include "shared/logging/logging.h"
+#include "shared/wire/sample_json.h"
 
 namespace handpick::monitor {
 namespace {
@@ -93,7 +93,8 @@ int RunStats(const dds::Participant& participant, const StatsOptions& options, s
   }
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   const StatsReport report = collector.Report(std::min(elapsed_s, options.seconds));
-  out << (options.json ? ToJsonLine(ToJson(report)) + "\n" : FormatStatsText(report)) << std::flush;
+  out << (options.json ? wire::ToJsonLine(ToJson(report)) + "\n" : FormatStatsText(report))
+      << std::flush;
   if (!report.robots.empty()) return app::kExitOk;
   logging::Get("monitor")->error(
       "nothing received on domain {} in {:.1f} s; are robot_server and operator_station running "

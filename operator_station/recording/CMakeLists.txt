@@ -7,5 +7,5 @@ handpick_library(handpick_recording NO_UNITY
     recording_cli.cc
     replay_command.cc
     telemetry_publisher.cc
-  DEPS handpick_telemetry handpick_mcap handpick_monitor_core handpick_dds handpick_app
+  DEPS handpick_telemetry handpick_mcap handpick_wire handpick_dds handpick_app
        handpick_config handpick_kinematics handpick_logging CLI11::CLI11 fmt::fmt)

@@ -22,8 +22,8 @@ struct ReplayCounts {
   std::uint64_t failed = 0;
 };
 
-std::vector<monitor::TopicId> ReplayedTopics(bool with_commands) {
-  using monitor::TopicId;
+std::vector<wire::TopicId> ReplayedTopics(bool with_commands) {
+  using wire::TopicId;
   std::vector<TopicId> topics = {TopicId::kHandFrame, TopicId::kJointState, TopicId::kRobotStatus,
                                  TopicId::kHarvestEvent, TopicId::kFault};
   if (with_commands) {
@@ -75,7 +75,7 @@ bool ReplayOnce(mcap::McapReader& reader, const ReplayOptions& options,
 int RunReplay(const dds::Participant& participant, const ReplayOptions& options,
               const std::function<bool()>& stop_requested) {
   const auto log = logging::Get("replay");
-  const std::vector<monitor::TopicId> topics = ReplayedTopics(options.with_commands);
+  const std::vector<wire::TopicId> topics = ReplayedTopics(options.with_commands);
   TelemetryPublisher publisher(participant, topics);
   if (options.with_commands) {
     log->warn(

@@ -1,50 +1,10 @@
 #include "operator_station/recording/telemetry_publisher.h"
 
-#include "operator_station/monitor/topic_dispatch.h"
 #include "shared/dds/writer.h"
 #include "shared/telemetry/telemetry_convert.h"
+#include "shared/wire/topic_dispatch.h"
 
 namespace handpick::recording {
-namespace {
-
-// The protobuf mirror of each wire type, for the generic writer below.
-template <class T>
-struct MirrorOf;
-template <>
-struct MirrorOf<handpick_TargetPose> {
-  using type = telemetry::TargetPose;
-};
-template <>
-struct MirrorOf<handpick_GestureEvent> {
-  using type = telemetry::GestureEvent;
-};
-template <>
-struct MirrorOf<handpick_OperatorCommand> {
-  using type = telemetry::OperatorCommand;
-};
-template <>
-struct MirrorOf<handpick_HandFrameSample> {
-  using type = telemetry::HandFrameSample;
-};
-template <>
-struct MirrorOf<handpick_JointState> {
-  using type = telemetry::JointState;
-};
-template <>
-struct MirrorOf<handpick_RobotStatus> {
-  using type = telemetry::RobotStatus;
-};
-template <>
-struct MirrorOf<handpick_HarvestEvent> {
-  using type = telemetry::HarvestEvent;
-};
-template <>
-struct MirrorOf<handpick_Fault> {
-  using type = telemetry::Fault;
-};
-
-}  // namespace
-
 class TelemetryPublisher::TopicWriter {
  public:
   virtual ~TopicWriter() = default;
@@ -71,17 +31,17 @@ class TypedWriter final : public TelemetryPublisher::TopicWriter {
 
  private:
   dds::Writer<T> writer_;
-  typename MirrorOf<T>::type message_;
+  telemetry::ProtoMirrorOf<T> message_;
   T sample_{};
 };
 
 }  // namespace
 
 TelemetryPublisher::TelemetryPublisher(const dds::Participant& participant,
-                                       std::span<const monitor::TopicId> topics) {
-  for (monitor::TopicId topic : topics) {
+                                       std::span<const wire::TopicId> topics) {
+  for (wire::TopicId topic : topics) {
     writers_[static_cast<std::size_t>(topic)] =
-        monitor::VisitTopicType(topic, [&]<class T>(std::type_identity<T>) {
+        wire::VisitTopicType(topic, [&]<class T>(std::type_identity<T>) {
           return std::unique_ptr<TopicWriter>(std::make_unique<TypedWriter<T>>(participant));
         });
   }
@@ -89,11 +49,11 @@ TelemetryPublisher::TelemetryPublisher(const dds::Participant& participant,
 
 TelemetryPublisher::~TelemetryPublisher() = default;
 
-bool TelemetryPublisher::Publishes(monitor::TopicId topic) const {
+bool TelemetryPublisher::Publishes(wire::TopicId topic) const {
   return writers_[static_cast<std::size_t>(topic)] != nullptr;
 }
 
-PublishResult TelemetryPublisher::Publish(monitor::TopicId topic, std::string_view data) {
+PublishResult TelemetryPublisher::Publish(wire::TopicId topic, std::string_view data) {
   TopicWriter* writer = writers_[static_cast<std::size_t>(topic)].get();
   if (writer == nullptr) return PublishResult::kWriteFailed;
   return writer->Publish(data, last_error_);

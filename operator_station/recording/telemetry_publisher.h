@@ -7,9 +7,9 @@
 #include <span>
 #include <string_view>
 
-#include "operator_station/monitor/topic_catalog.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/status.h"
+#include "shared/wire/topic_catalog.h"
 
 namespace handpick::recording {
 
@@ -22,15 +22,15 @@ enum class PublishResult {
 class TelemetryPublisher {
  public:
   // Creates a writer for each of `topics` (start-up; throws dds::DdsError).
-  TelemetryPublisher(const dds::Participant& participant, std::span<const monitor::TopicId> topics);
+  TelemetryPublisher(const dds::Participant& participant, std::span<const wire::TopicId> topics);
   ~TelemetryPublisher();
   TelemetryPublisher(const TelemetryPublisher&) = delete;
   TelemetryPublisher& operator=(const TelemetryPublisher&) = delete;
 
   // True when `topic` has a writer here.
-  bool Publishes(monitor::TopicId topic) const;
+  bool Publishes(wire::TopicId topic) const;
   // Decodes `data` as `topic`'s protobuf mirror and writes it.
-  PublishResult Publish(monitor::TopicId topic, std::string_view data);
+  PublishResult Publish(wire::TopicId topic, std::string_view data);
   // The status of the last failed write.
   const dds::Status& last_error() const { return last_error_; }
 
@@ -38,7 +38,7 @@ class TelemetryPublisher {
   class TopicWriter;
 
  private:
-  std::array<std::unique_ptr<TopicWriter>, monitor::kAllTopics.size()> writers_;
+  std::array<std::unique_ptr<TopicWriter>, wire::kAllTopics.size()> writers_;
   dds::Status last_error_;
 };
 

@@ -17,4 +17,4 @@ handpick_library(handpick_dds
     status.cc
     wait_set.cc
     wire_version.cc
-  DEPS handpick_idl handpick_logging CycloneDDS::ddsc CLI11::CLI11 fmt::fmt OpenSSL::Crypto)
+  DEPS handpick_idl handpick_wire_topics handpick_logging CycloneDDS::ddsc CLI11::CLI11 fmt::fmt OpenSSL::Crypto)

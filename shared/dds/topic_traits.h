@@ -1,4 +1,5 @@
-// Maps each generated C type of the wire contract to its topic name, descriptor and role.
+// Maps each generated C type of the wire contract to its topic name, descriptor and role,
+// expanded from the topic table in shared/wire/wire_topics.h.
 // Topic names use only [A-Za-z0-9_] so every DDS implementation and tool accepts them.
 #pragma once
 
@@ -7,6 +8,7 @@
 
 #include "handpick.h"
 #include "shared/dds/qos.h"
+#include "shared/wire/wire_topics.h"
 
 namespace handpick::dds {
 
@@ -14,23 +16,15 @@ namespace handpick::dds {
 template <class T>
 struct TopicTraits;
 
-#define HANDPICK_DDS_TOPIC(type, topic_name, topic_role)                       \
-  template <>                                                                  \
-  struct TopicTraits<type> {                                                   \
-    static constexpr const char* kName = topic_name;                           \
-    static constexpr Role kRole = topic_role;                                  \
-    static const dds_topic_descriptor_t* Descriptor() { return &type##_desc; } \
-  }
-
-HANDPICK_DDS_TOPIC(handpick_TargetPose, "handpick_target_pose", Role::kTarget);
-HANDPICK_DDS_TOPIC(handpick_GestureEvent, "handpick_gesture_event", Role::kCommand);
-HANDPICK_DDS_TOPIC(handpick_OperatorCommand, "handpick_operator_command", Role::kCommand);
-HANDPICK_DDS_TOPIC(handpick_HandFrameSample, "handpick_hand_frame", Role::kTelemetry);
-HANDPICK_DDS_TOPIC(handpick_JointState, "handpick_joint_state", Role::kTelemetry);
-HANDPICK_DDS_TOPIC(handpick_RobotStatus, "handpick_robot_status", Role::kStatus);
-HANDPICK_DDS_TOPIC(handpick_HarvestEvent, "handpick_harvest_event", Role::kEvent);
-HANDPICK_DDS_TOPIC(handpick_Fault, "handpick_fault", Role::kEvent);
-
+// One specialisation per row of the wire contract's topic table.
+#define HANDPICK_DDS_TOPIC(id, c_type, dds_name, role, mirror)                   \
+  template <>                                                                    \
+  struct TopicTraits<c_type> {                                                   \
+    static constexpr const char* kName = dds_name;                               \
+    static constexpr Role kRole = Role::role;                                    \
+    static const dds_topic_descriptor_t* Descriptor() { return &c_type##_desc; } \
+  };
+HANDPICK_WIRE_TOPICS(HANDPICK_DDS_TOPIC)
 #undef HANDPICK_DDS_TOPIC
 
 // A wire-contract topic type: keyed by a fixed-size robot_id and carrying wire_version.

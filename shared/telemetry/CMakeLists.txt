@@ -1,5 +1,5 @@
 # Telemetry as protobuf: schemas mirroring the DDS wire contract plus Foxglove's well-known
-# schemas, conversions, link transforms from FK, the topic catalog and the DDS tap that
+# schemas, conversions, link transforms from FK, the channel catalog and the DDS tap that
 # recorders (MCAP) and the Foxglove bridge share.
 set(TELEMETRY_PROTO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/proto)
 set(TELEMETRY_GEN_ROOT ${CMAKE_CURRENT_BINARY_DIR}/gen)
@@ -29,5 +29,5 @@ handpick_library(handpick_telemetry NO_UNITY
     telemetry_convert.cc
     telemetry_channels.cc
     telemetry_tap.cc
-  DEPS handpick_telemetry_proto handpick_kinematics handpick_monitor_core handpick_dds
+  DEPS handpick_telemetry_proto handpick_kinematics handpick_dds
        handpick_idl handpick_wire)

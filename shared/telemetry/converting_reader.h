@@ -13,7 +13,7 @@ namespace handpick::telemetry {
 template <class T, class P>
 class ConvertingReader final : public TopicReader {
  public:
-  ConvertingReader(monitor::TopicId topic, const dds::Participant& participant,
+  ConvertingReader(wire::TopicId topic, const dds::Participant& participant,
                    const TopicReaderOptions& options)
       : topic_(topic),
         max_samples_per_take_(options.max_samples_per_take),
@@ -21,7 +21,7 @@ class ConvertingReader final : public TopicReader {
                               .max_samples_per_take = options.max_samples_per_take,
                               .qos = options.qos}) {}
 
-  monitor::TopicId topic() const override { return topic_; }
+  wire::TopicId topic() const override { return topic_; }
   dds_entity_t handle() const override { return reader_.handle(); }
 
   dds::Status Drain(const SampleSink& sink) override {
@@ -40,14 +40,14 @@ class ConvertingReader final : public TopicReader {
   }
 
  private:
-  monitor::TopicId topic_;
+  wire::TopicId topic_;
   std::size_t max_samples_per_take_;
   dds::Reader<T> reader_;
   P message_;
 };
 
 template <class T, class P>
-std::unique_ptr<TopicReader> MakeConvertingReader(monitor::TopicId topic,
+std::unique_ptr<TopicReader> MakeConvertingReader(wire::TopicId topic,
                                                   const dds::Participant& participant,
                                                   const TopicReaderOptions& options) {
   return std::make_unique<ConvertingReader<T, P>>(topic, participant, options);

@@ -10,13 +10,14 @@
 namespace handpick::telemetry {
 namespace {
 
-using monitor::TopicId;
+using wire::TopicId;
 
-// The catalog entry of wire type T mirrored by protobuf type P on `topic`.
-template <class T, class P, TopicId kTopic>
+// The catalog entry of wire type T on `kTopic`, schema its protobuf mirror.
+template <class T, TopicId kTopic>
 ChannelSpec TopicSpec() {
+  using P = ProtoMirrorOf<T>;
   return ChannelSpec{
-      .suffix = monitor::ShortTopicName(kTopic),
+      .suffix = wire::ShortTopicName(kTopic),
       .schema_name = P::descriptor()->full_name(),
       .descriptor = P::descriptor(),
       .topic = kTopic,
@@ -29,14 +30,9 @@ ChannelSpec TopicSpec() {
 
 std::vector<ChannelSpec> BuildSpecs() {
   std::vector<ChannelSpec> specs = {
-      TopicSpec<handpick_TargetPose, TargetPose, TopicId::kTargetPose>(),
-      TopicSpec<handpick_GestureEvent, GestureEvent, TopicId::kGestureEvent>(),
-      TopicSpec<handpick_OperatorCommand, OperatorCommand, TopicId::kOperatorCommand>(),
-      TopicSpec<handpick_HandFrameSample, HandFrameSample, TopicId::kHandFrame>(),
-      TopicSpec<handpick_JointState, JointState, TopicId::kJointState>(),
-      TopicSpec<handpick_RobotStatus, RobotStatus, TopicId::kRobotStatus>(),
-      TopicSpec<handpick_HarvestEvent, HarvestEvent, TopicId::kHarvestEvent>(),
-      TopicSpec<handpick_Fault, Fault, TopicId::kFault>(),
+#define HANDPICK_TOPIC_CHANNEL(id, c_type, dds_name, role, mirror) TopicSpec<c_type, TopicId::id>(),
+      HANDPICK_WIRE_TOPICS(HANDPICK_TOPIC_CHANNEL)
+#undef HANDPICK_TOPIC_CHANNEL
   };
   specs.push_back(ChannelSpec{"tf", foxglove::FrameTransforms::descriptor()->full_name(),
                               foxglove::FrameTransforms::descriptor(), std::nullopt,
@@ -56,13 +52,11 @@ const std::vector<ChannelSpec>& Specs() {
 
 std::span<const ChannelSpec> AllChannelSpecs() { return Specs(); }
 
-const ChannelSpec& SpecOf(monitor::TopicId topic) {
-  return Specs()[static_cast<std::size_t>(topic)];
-}
+const ChannelSpec& SpecOf(wire::TopicId topic) { return Specs()[static_cast<std::size_t>(topic)]; }
 
-const ChannelSpec& TransformsSpec() { return Specs()[monitor::kAllTopics.size()]; }
+const ChannelSpec& TransformsSpec() { return Specs()[wire::kAllTopics.size()]; }
 
-const ChannelSpec& LogSpec() { return Specs()[monitor::kAllTopics.size() + 1]; }
+const ChannelSpec& LogSpec() { return Specs()[wire::kAllTopics.size() + 1]; }
 
 std::string ChannelName(std::string_view robot_id, const ChannelSpec& spec) {
   std::string name;

@@ -11,10 +11,10 @@
 #include <string>
 #include <string_view>
 
-#include "operator_station/monitor/topic_catalog.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/qos.h"
 #include "shared/telemetry/topic_reader.h"
+#include "shared/wire/topic_catalog.h"
 
 namespace handpick::telemetry {
 
@@ -22,7 +22,7 @@ struct ChannelSpec {
   std::string_view suffix;                         // "joint_state", "tf", "log"
   std::string_view schema_name;                    // "handpick.telemetry.JointState"
   const google::protobuf::Descriptor* descriptor;  // the schema's message type
-  std::optional<monitor::TopicId> topic;           // the DDS topic; none for tf and log
+  std::optional<wire::TopicId> topic;              // the DDS topic; none for tf and log
   dds::Role role;                                  // QoS role of the topic (tf: telemetry)
   // Makes the converting reader of `topic` (nullptr for tf and log). Start-up only; throws
   // dds::DdsError.
@@ -30,9 +30,9 @@ struct ChannelSpec {
                                               const TopicReaderOptions& options);
 };
 
-// Every channel kind: the eight topics in monitor::kAllTopics order, then tf, then log.
+// Every channel kind: the eight topics in wire::kAllTopics order, then tf, then log.
 std::span<const ChannelSpec> AllChannelSpecs();
-const ChannelSpec& SpecOf(monitor::TopicId topic);
+const ChannelSpec& SpecOf(wire::TopicId topic);
 // foxglove.FrameTransforms of the arm links, computed from joint state: "/<robot>/tf".
 const ChannelSpec& TransformsSpec();
 // foxglove.Log for faults: "/<robot>/log".

@@ -197,20 +197,13 @@ void ToProtoInto(const handpick_Fault& in, Fault* out) {
   out->set_session_id(in.session_id);
 }
 
-#define HANDPICK_TO_PROTO_VALUE(wire, proto) \
-  proto ToProto(const wire& in) {            \
-    proto out;                               \
-    ToProtoInto(in, &out);                   \
-    return out;                              \
+#define HANDPICK_TO_PROTO_VALUE(id, c_type, dds_name, role, mirror) \
+  mirror ToProto(const c_type& in) {                                \
+    mirror out;                                                     \
+    ToProtoInto(in, &out);                                          \
+    return out;                                                     \
   }
-HANDPICK_TO_PROTO_VALUE(handpick_TargetPose, TargetPose)
-HANDPICK_TO_PROTO_VALUE(handpick_GestureEvent, GestureEvent)
-HANDPICK_TO_PROTO_VALUE(handpick_OperatorCommand, OperatorCommand)
-HANDPICK_TO_PROTO_VALUE(handpick_HandFrameSample, HandFrameSample)
-HANDPICK_TO_PROTO_VALUE(handpick_JointState, JointState)
-HANDPICK_TO_PROTO_VALUE(handpick_RobotStatus, RobotStatus)
-HANDPICK_TO_PROTO_VALUE(handpick_HarvestEvent, HarvestEvent)
-HANDPICK_TO_PROTO_VALUE(handpick_Fault, Fault)
+HANDPICK_WIRE_TOPICS(HANDPICK_TO_PROTO_VALUE)
 #undef HANDPICK_TO_PROTO_VALUE
 
 void FromProto(const TargetPose& in, handpick_TargetPose* out) {

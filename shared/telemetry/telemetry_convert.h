@@ -8,39 +8,34 @@
 #include "handpick/telemetry/robot.pb.h"
 #include "handpick_operator.h"
 #include "handpick_robot.h"
+#include "shared/wire/wire_topics.h"
 
 namespace handpick::telemetry {
 
-// DDS -> protobuf, into an existing message (cleared first).
-void ToProtoInto(const handpick_TargetPose& in, TargetPose* out);
-void ToProtoInto(const handpick_GestureEvent& in, GestureEvent* out);
-void ToProtoInto(const handpick_OperatorCommand& in, OperatorCommand* out);
-void ToProtoInto(const handpick_HandFrameSample& in, HandFrameSample* out);
-void ToProtoInto(const handpick_JointState& in, JointState* out);
-void ToProtoInto(const handpick_RobotStatus& in, RobotStatus* out);
-void ToProtoInto(const handpick_HarvestEvent& in, HarvestEvent* out);
-void ToProtoInto(const handpick_Fault& in, Fault* out);
+// The protobuf mirror of each wire type: ProtoMirrorOf<handpick_JointState> is JointState.
+template <class WireSample>
+struct ProtoMirror;
+template <class WireSample>
+using ProtoMirrorOf = typename ProtoMirror<WireSample>::type;
 
-// DDS -> protobuf as a new message.
-TargetPose ToProto(const handpick_TargetPose& in);
-GestureEvent ToProto(const handpick_GestureEvent& in);
-OperatorCommand ToProto(const handpick_OperatorCommand& in);
-HandFrameSample ToProto(const handpick_HandFrameSample& in);
-JointState ToProto(const handpick_JointState& in);
-RobotStatus ToProto(const handpick_RobotStatus& in);
-HarvestEvent ToProto(const handpick_HarvestEvent& in);
-Fault ToProto(const handpick_Fault& in);
-
-// protobuf -> DDS (replay). Strings longer than the wire bound are truncated; missing array
-// entries are zero. `out` is overwritten entirely.
-void FromProto(const TargetPose& in, handpick_TargetPose* out);
-void FromProto(const GestureEvent& in, handpick_GestureEvent* out);
-void FromProto(const OperatorCommand& in, handpick_OperatorCommand* out);
-void FromProto(const HandFrameSample& in, handpick_HandFrameSample* out);
-void FromProto(const JointState& in, handpick_JointState* out);
-void FromProto(const RobotStatus& in, handpick_RobotStatus* out);
-void FromProto(const HarvestEvent& in, handpick_HarvestEvent* out);
-void FromProto(const Fault& in, handpick_Fault* out);
+// For every row of the topic table (shared/wire/wire_topics.h), with `mirror` its message:
+//   void ToProtoInto(const c_type& in, mirror* out);  DDS -> protobuf into an existing message
+//                                                     (cleared first)
+//   mirror ToProto(const c_type& in);                 DDS -> protobuf as a new message
+//   void FromProto(const mirror& in, c_type* out);    protobuf -> DDS (replay): strings longer
+//                                                     than the wire bound are truncated, missing
+//                                                     array entries are zero, `out` is
+//                                                     overwritten entirely
+#define HANDPICK_TELEMETRY_CONVERSIONS(id, c_type, dds_name, role, mirror) \
+  template <>                                                              \
+  struct ProtoMirror<c_type> {                                             \
+    using type = mirror;                                                   \
+  };                                                                       \
+  void ToProtoInto(const c_type& in, mirror* out);                         \
+  mirror ToProto(const c_type& in);                                        \
+  void FromProto(const mirror& in, c_type* out);
+HANDPICK_WIRE_TOPICS(HANDPICK_TELEMETRY_CONVERSIONS)
+#undef HANDPICK_TELEMETRY_CONVERSIONS
 
 // A fault as a Foxglove log line: level from the severity (CRITICAL -> FATAL), message
 // "FAULT_SERVO_TIMEOUT raised (joint 2): <text>" or "... cleared", name "robot_server/<robot>".

@@ -24,9 +24,9 @@ TelemetryTap::TelemetryTap(const dds::Participant& participant, TapOptions optio
                            TapCallback callback)
     : options_(std::move(options)),
       callback_(std::move(callback)),
-      waitset_(participant, monitor::kAllTopics.size()),
+      waitset_(participant, wire::kAllTopics.size()),
       sink_([this](const TakenSample& sample) { OnSample(sample); }) {
-  for (monitor::TopicId topic : monitor::kAllTopics) {
+  for (wire::TopicId topic : wire::kAllTopics) {
     const ChannelSpec& spec = SpecOf(topic);
     TopicReaderOptions reader_options{
         .robot_id = options_.robot_id,
@@ -60,12 +60,12 @@ void TelemetryTap::OnSample(const TakenSample& sample) {
 
 // The link transforms of a joint state and the log line of a fault, on their own channels.
 void TelemetryTap::EmitDerived(const TakenSample& sample, std::int64_t log_time_ns) {
-  if (sample.topic == monitor::TopicId::kJointState && options_.arm) {
+  if (sample.topic == wire::TopicId::kJointState && options_.arm) {
     const auto& state = *static_cast<const handpick_JointState*>(sample.wire_sample);
     FillLinkTransforms(*options_.arm, JointAnglesOf(state), state.time_us * 1000,
                        ChannelsOf(sample.robot_id).frame_prefix, &transforms_);
     Emit(TransformsSpec(), sample.robot_id, log_time_ns, sample.source_time_ns, transforms_);
-  } else if (sample.topic == monitor::TopicId::kFault && options_.fault_logs) {
+  } else if (sample.topic == wire::TopicId::kFault && options_.fault_logs) {
     FaultLogInto(*static_cast<const handpick_Fault*>(sample.wire_sample), &log_);
     Emit(LogSpec(), sample.robot_id, log_time_ns, sample.source_time_ns, log_);
   }

@@ -11,15 +11,15 @@
 #include <string>
 #include <string_view>
 
-#include "operator_station/monitor/topic_catalog.h"
 #include "shared/dds/qos.h"
 #include "shared/dds/status.h"
+#include "shared/wire/topic_catalog.h"
 
 namespace handpick::telemetry {
 
 // One sample as a converted message; everything is valid only during the sink call.
 struct TakenSample {
-  monitor::TopicId topic;
+  wire::TopicId topic;
   std::string_view robot_id;
   std::int64_t source_time_ns;               // the writer's DDS source timestamp
   const google::protobuf::Message& message;  // the protobuf mirror of the sample
@@ -37,7 +37,7 @@ struct TopicReaderOptions {
 class TopicReader {
  public:
   virtual ~TopicReader() = default;
-  virtual monitor::TopicId topic() const = 0;
+  virtual wire::TopicId topic() const = 0;
   // The DDS reader, for a WaitSet.
   virtual dds_entity_t handle() const = 0;
   // Takes everything that has arrived and calls `sink` once per sample, in order.

@@ -1,4 +1,14 @@
-# The wire contract's helpers both sides share: the names of its enum values.
+# The wire contract's helpers both sides share, above idl/*.idl.
+# handpick_wire_topics: the one topic table (wire_topics.h), header-only and include-free, so
+# that handpick_dds can expand its topic traits from it without depending on anything above.
+add_library(handpick_wire_topics INTERFACE)
+target_include_directories(handpick_wire_topics INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(handpick_wire_topics INTERFACE handpick_idl)
+
+# handpick_wire: the topic catalog and type dispatch, the enum names and samples as JSON.
 handpick_library(handpick_wire
-  SOURCES wire_enum_names.cc
-  DEPS handpick_idl)
+  SOURCES
+    sample_json.cc
+    topic_catalog.cc
+    wire_enum_names.cc
+  DEPS handpick_wire_topics handpick_idl handpick_dds nlohmann_json::nlohmann_json)

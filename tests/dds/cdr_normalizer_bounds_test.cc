@@ -13,6 +13,7 @@
 
 #include "handpick_operator.h"
 #include "handpick_robot.h"
+#include "shared/wire/wire_topics.h"
 #include "tests/fuzz/cdr_sample.h"
 
 namespace {
@@ -75,15 +76,11 @@ struct Topic {
 };
 
 TEST(CdrNormalizerBoundsTest, WritesNoFurtherPastTheDataThanTheReaderSlack) {
+  // Every row of the topic table, so a new topic is covered without an edit here.
   const Topic topics[] = {
-      {"TargetPose", &handpick_TargetPose_desc},
-      {"GestureEvent", &handpick_GestureEvent_desc},
-      {"OperatorCommand", &handpick_OperatorCommand_desc},
-      {"HandFrameSample", &handpick_HandFrameSample_desc},
-      {"JointState", &handpick_JointState_desc},
-      {"RobotStatus", &handpick_RobotStatus_desc},
-      {"HarvestEvent", &handpick_HarvestEvent_desc},
-      {"Fault", &handpick_Fault_desc},
+#define HANDPICK_TOPIC_DESCRIPTOR(id, c_type, dds_name, role, mirror) {#c_type, &c_type##_desc},
+      HANDPICK_WIRE_TOPICS(HANDPICK_TOPIC_DESCRIPTOR)
+#undef HANDPICK_TOPIC_DESCRIPTOR
   };
   std::mt19937 rng(20261218);
   std::size_t worst = 0;

@@ -9,8 +9,8 @@
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 #include "operator_station/monitor/human_text.h"
-#include "operator_station/monitor/sample_json.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/sample_json.h"
 #include "tests/fuzz/cdr_sample.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tests/fuzz/fuzz_input.h"
@@ -25,8 +25,8 @@ void Convert(FuzzInput& input, const dds_topic_descriptor_t& type) {
   const auto encoding = handpick::fuzz::TakeCdrEncoding(input);
   Sample sample;
   if (!DecodeCdr(input.TakeRest(), encoding, type, &sample)) return;
-  const nlohmann::json fields = handpick::monitor::ToJson(sample);
-  const std::string line = handpick::monitor::ToJsonLine(fields);
+  const nlohmann::json fields = handpick::wire::ToJson(sample);
+  const std::string line = handpick::wire::ToJsonLine(fields);
   HANDPICK_FUZZ_CHECK(line.find('\n') == std::string::npos, "one line per sample");
   const auto parsed = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
   HANDPICK_FUZZ_CHECK(parsed.is_object(), "the line is a JSON object");

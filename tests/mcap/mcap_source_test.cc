@@ -20,8 +20,8 @@ using namespace std::chrono_literals;
 std::filesystem::path RecordHandFrames(const std::string& name, int count) {
   const auto path = std::filesystem::path(::testing::TempDir()) / (name + ".mcap");
   recording::McapRecorder recorder(path, {.compression = mcap::Compression::kLz4});
-  const telemetry::ChannelSpec& hand_spec = telemetry::SpecOf(monitor::TopicId::kHandFrame);
-  const telemetry::ChannelSpec& joint_spec = telemetry::SpecOf(monitor::TopicId::kJointState);
+  const telemetry::ChannelSpec& hand_spec = telemetry::SpecOf(wire::TopicId::kHandFrame);
+  const telemetry::ChannelSpec& joint_spec = telemetry::SpecOf(wire::TopicId::kJointState);
   const telemetry::JointState joint;
   const std::string joint_bytes = joint.SerializeAsString();
   for (int i = 0; i < count; ++i) {

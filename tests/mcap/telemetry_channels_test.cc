@@ -13,30 +13,30 @@ namespace handpick::telemetry {
 namespace {
 
 TEST(TelemetryChannels, EveryTopicHasAChannelSchemaAndReaderFactory) {
-  ASSERT_EQ(AllChannelSpecs().size(), monitor::kAllTopics.size() + 2);
+  ASSERT_EQ(AllChannelSpecs().size(), wire::kAllTopics.size() + 2);
   std::set<std::string_view> suffixes;
-  for (monitor::TopicId topic : monitor::kAllTopics) {
+  for (wire::TopicId topic : wire::kAllTopics) {
     const ChannelSpec& spec = SpecOf(topic);
     EXPECT_EQ(spec.topic, topic);
-    EXPECT_EQ(spec.suffix, monitor::ShortTopicName(topic));
+    EXPECT_EQ(spec.suffix, wire::ShortTopicName(topic));
     EXPECT_EQ(spec.schema_name, spec.descriptor->full_name());
     EXPECT_EQ(spec.schema_name.substr(0, 19), "handpick.telemetry.");
     EXPECT_NE(spec.make_reader, nullptr);
     suffixes.insert(spec.suffix);
   }
-  EXPECT_EQ(suffixes.size(), monitor::kAllTopics.size());
-  EXPECT_EQ(SpecOf(monitor::TopicId::kJointState).schema_name, "handpick.telemetry.JointState");
+  EXPECT_EQ(suffixes.size(), wire::kAllTopics.size());
+  EXPECT_EQ(SpecOf(wire::TopicId::kJointState).schema_name, "handpick.telemetry.JointState");
   EXPECT_EQ(TransformsSpec().schema_name, "foxglove.FrameTransforms");
   EXPECT_EQ(LogSpec().schema_name, "foxglove.Log");
 }
 
 TEST(TelemetryChannels, ChannelNamesParseBack) {
-  EXPECT_EQ(ChannelName("arm1", SpecOf(monitor::TopicId::kJointState)), "/arm1/joint_state");
+  EXPECT_EQ(ChannelName("arm1", SpecOf(wire::TopicId::kJointState)), "/arm1/joint_state");
   EXPECT_EQ(ChannelName("orchard-3-left", TransformsSpec()), "/orchard-3-left/tf");
   const auto parsed = ParseChannelName("/orchard-3-left/hand_frame");
   ASSERT_TRUE(parsed.has_value());
   EXPECT_EQ(parsed->robot_id, "orchard-3-left");
-  EXPECT_EQ(parsed->spec, &SpecOf(monitor::TopicId::kHandFrame));
+  EXPECT_EQ(parsed->spec, &SpecOf(wire::TopicId::kHandFrame));
   EXPECT_FALSE(ParseChannelName("/arm1/unknown").has_value());
   EXPECT_FALSE(ParseChannelName("//joint_state").has_value());
   EXPECT_FALSE(ParseChannelName("arm1/joint_state").has_value());

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_topics.h"
 #include "tests/hardening/wire_numeric_fields.h"
 
 namespace handpick::telemetry {
@@ -64,17 +65,12 @@ void ExpectEveryNumberMirrored(const dds_topic_descriptor_t& type, const char* n
   }
 }
 
+// Every row of the topic table, so a new topic is checked without an edit here.
 TEST(TelemetryConvert, EveryNumericFieldOfEveryTopicSurvivesTheMirror) {
-  ExpectEveryNumberMirrored<handpick_TargetPose>(handpick_TargetPose_desc, "TargetPose");
-  ExpectEveryNumberMirrored<handpick_GestureEvent>(handpick_GestureEvent_desc, "GestureEvent");
-  ExpectEveryNumberMirrored<handpick_OperatorCommand>(handpick_OperatorCommand_desc,
-                                                      "OperatorCommand");
-  ExpectEveryNumberMirrored<handpick_HandFrameSample>(handpick_HandFrameSample_desc,
-                                                      "HandFrameSample");
-  ExpectEveryNumberMirrored<handpick_JointState>(handpick_JointState_desc, "JointState");
-  ExpectEveryNumberMirrored<handpick_RobotStatus>(handpick_RobotStatus_desc, "RobotStatus");
-  ExpectEveryNumberMirrored<handpick_HarvestEvent>(handpick_HarvestEvent_desc, "HarvestEvent");
-  ExpectEveryNumberMirrored<handpick_Fault>(handpick_Fault_desc, "Fault");
+#define HANDPICK_EXPECT_MIRRORED(id, c_type, dds_name, role, mirror) \
+  ExpectEveryNumberMirrored<c_type>(c_type##_desc, #mirror);
+  HANDPICK_WIRE_TOPICS(HANDPICK_EXPECT_MIRRORED)
+#undef HANDPICK_EXPECT_MIRRORED
 }
 
 TEST(TelemetryConvert, JointStateKeepsEveryServoField) {

@@ -6,11 +6,9 @@ handpick_test(monitor_unit_test LABEL unit
     human_text_test.cc
     monitor_cli_test.cc
     monitor_qos_test.cc
-    sample_json_test.cc
     stats_collector_test.cc
     status_board_test.cc
     target_latency_tracker_test.cc
-    topic_catalog_test.cc
   DEPS handpick_monitor)
 
 handpick_light_command_line_files(monitor_test_publisher.cc)

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "operator_station/monitor/sample_json.h"
 #include "shared/dds/text_field.h"
+#include "shared/wire/sample_json.h"
 
 namespace handpick::monitor {
 namespace {
@@ -13,7 +13,7 @@ TEST(HumanText, OneLinePerFieldAndOnePerArrayElement) {
   dds::SetText(s.robot_id, "arm1");
   s.seq = 5;
   s.joints[1].position_rad = 0.5;
-  const std::string text = FormatHuman("joint_state arm1", ToJson(s));
+  const std::string text = FormatHuman("joint_state arm1", wire::ToJson(s));
   EXPECT_EQ(text.rfind("joint_state arm1\n", 0), 0u) << text;
   EXPECT_NE(text.find("\n  seq: 5\n"), std::string::npos) << text;
   EXPECT_NE(text.find("\n  joints:\n    [0] {"), std::string::npos) << text;

@@ -1,4 +1,7 @@
-# Tests of shared/wire: the wire contract's enum names.
+# Tests of shared/wire: the topic catalog, the enum names and samples as JSON.
 handpick_test(wire_unit_test LABEL unit
-  SOURCES wire_enum_names_test.cc
+  SOURCES
+    sample_json_test.cc
+    topic_catalog_test.cc
+    wire_enum_names_test.cc
   DEPS handpick_wire)

@@ -9,7 +9,7 @@
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 
-namespace handpick::monitor {
+namespace handpick::wire {
 
 nlohmann::json ToJson(const handpick_Vec3& v);
 nlohmann::json ToJson(const handpick_ServoState& servo);
@@ -29,4 +29,4 @@ nlohmann::json ToJson(const handpick_Fault& sample);
 // (U+FFFD) instead of throwing.
 std::string ToJsonLine(const nlohmann::json& value);
 
-}  // namespace handpick::monitor
+}  // namespace handpick::wire

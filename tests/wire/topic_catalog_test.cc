@@ -1,11 +1,16 @@
-#include "operator_station/monitor/topic_catalog.h"
+#include "shared/wire/topic_catalog.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 #include <string>
+#include <string_view>
+#include <type_traits>
 
-namespace handpick::monitor {
+#include "shared/dds/topic_traits.h"
+#include "shared/wire/topic_dispatch.h"
+
+namespace handpick::wire {
 namespace {
 
 TEST(TopicCatalog, ShortNamesAreTheDdsNamesWithoutTheProjectPrefix) {
@@ -19,6 +24,16 @@ TEST(TopicCatalog, ShortNamesAreTheDdsNamesWithoutTheProjectPrefix) {
   EXPECT_EQ(ShortTopicName(TopicId::kFault), "fault");
   for (TopicId topic : kAllTopics) {
     EXPECT_EQ(std::string(DdsTopicName(topic)), "handpick_" + std::string(ShortTopicName(topic)));
+  }
+}
+
+TEST(TopicCatalog, EachTopicDispatchesToTheTypeWithItsDdsName) {
+  for (TopicId topic : kAllTopics) {
+    const std::string_view traits_name =
+        VisitTopicType(topic, []<class T>(std::type_identity<T>) -> std::string_view {
+          return dds::TopicTraits<T>::kName;
+        });
+    EXPECT_EQ(traits_name, DdsTopicName(topic));
   }
 }
 
@@ -49,4 +64,4 @@ TEST(TopicCatalog, NameListHasEveryShortName) {
 }
 
 }  // namespace
-}  // namespace handpick::monitor
+}  // namespace handpick::wire

@@ -1,4 +1,4 @@
-#include "operator_station/monitor/sample_json.h"
+#include "shared/wire/sample_json.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include "shared/dds/text_field.h"
 #include "shared/wire/wire_enum_names.h"
 
-namespace handpick::monitor {
+namespace handpick::wire {
 namespace {
 
 using nlohmann::json;
@@ -177,4 +177,4 @@ std::string ToJsonLine(const json& value) {
   return value.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-}  // namespace handpick::monitor
+}  // namespace handpick::wire

@@ -1,5 +1,5 @@
 // Samples -> JSON: every field under its IDL name with its value, enums by name, arrays nested.
-#include "operator_station/monitor/sample_json.h"
+#include "shared/wire/sample_json.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "shared/dds/text_field.h"
 
-namespace handpick::monitor {
+namespace handpick::wire {
 namespace {
 
 using nlohmann::json;
@@ -237,4 +237,4 @@ TEST(SampleJson, InvalidUtf8FromAPeerIsReplacedNotThrown) {
 }
 
 }  // namespace
-}  // namespace handpick::monitor
+}  // namespace handpick::wire
