@@ -49,6 +49,8 @@ nlohmann::json ToJson(const PickRow& p) {
   }
   return {{"robot_id", View(p.robot_id)},
           {"session_id", p.session_id},
+          {"station_id", View(p.station_id)},
+          {"operator_name", View(p.operator_name)},
           {"pick_number", p.pick_number},
           {"start_us", p.start_us},
           {"end_us", p.end_us},

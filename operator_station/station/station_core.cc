@@ -34,7 +34,8 @@ const StartupStep& StepOf(SessionPhase phase) {
 
 StationCore::StationCore(StationCoreOptions options, CommandSink& sink)
     : options_(std::move(options)),
-      identity_{options_.robot_id, options_.station_id, options_.session_id},
+      identity_{options_.robot_id, options_.station_id, options_.session_id,
+                options_.operator_name},
       sink_(sink) {}
 
 void StationCore::Start(std::int64_t now_us) {

@@ -31,6 +31,7 @@ struct StationCoreOptions {
   std::string robot_id;
   std::string station_id;
   std::uint64_t session_id = 0;      // this station run's, never 0
+  std::string operator_name;         // sent with gestures and commands; may be empty
   std::vector<TimedCommand> script;  // timed commands, from the start of the session
   bool auto_start = false;           // picking-ready + tracking on before the session
   bool exit_when_done = false;       // done when the source ended and the robot is idle again

@@ -64,6 +64,7 @@ handpick_GestureEvent MakeGesture(const StationIdentity& who, std::uint64_t seq,
                                   handpick_GestureKind kind, std::int64_t time_us) {
   auto gesture = dds::MakeSample<handpick_GestureEvent>(who.robot_id);
   dds::SetText(gesture.station_id, who.station_id);
+  dds::SetText(gesture.operator_name, who.operator_name);
   gesture.session_id = who.session_id;
   gesture.seq = seq;
   gesture.kind = kind;
@@ -75,6 +76,7 @@ handpick_OperatorCommand MakeCommand(const StationIdentity& who, std::uint64_t s
                                      handpick_CommandKind kind, double value) {
   auto command = dds::MakeSample<handpick_OperatorCommand>(who.robot_id);
   dds::SetText(command.station_id, who.station_id);
+  dds::SetText(command.operator_name, who.operator_name);
   command.session_id = who.session_id;
   command.seq = seq;
   command.kind = kind;

@@ -18,6 +18,7 @@ struct StationIdentity {
   std::string_view robot_id;
   std::string_view station_id;
   std::uint64_t session_id = 0;
+  std::string_view operator_name;  // empty when not configured
 };
 
 // A target numbered `seq` without a hand: the heartbeat, and the base of a hand's target.

@@ -164,6 +164,7 @@ void RobotNode::PublishInterruptedPick(const PickRecord& record, JournalRead rea
   harvest_.duration_us = 0;
   harvest_.time_us = dds::WallClockMicros();
   harvest_.session_id = record.session_id;  // the interrupted session's, for its station
+  NoteOperator("", "");                     // the journal does not keep them
   dds::SetText(harvest_.reason, what);
   Send(harvest_writer_, harvest_);
   fault_.seq = ++fault_seq_;
@@ -253,6 +254,7 @@ void RobotNode::TakeTargets(std::int64_t now_us) {
     if (IsPlausible(sample)) sample.age_us = link_timing_.AgeOf(pose, now_us);
     const TargetVerdict verdict = controller_.OnTarget(sample, now_us);
     if (verdict == TargetVerdict::kAccept || verdict == TargetVerdict::kNoHand) {
+      if (pose.session_id != served_session_id_) NoteOperator("", "");  // not known yet
       served_session_id_ = pose.session_id;
       // A new station's clock: the applied target's stamps no longer convert.
       if (link_timing_.Learn(pose, now_us)) applied_capture_mono_us_ = 0;
@@ -284,6 +286,7 @@ void RobotNode::TakeCommands(std::int64_t now_us) {
       continue;
     }
     NoteApplied(command.session_id, command.seq);
+    NoteOperator(command.station_id, command.operator_name);
     if (command.kind == handpick_CMD_SET_HARVEST_GESTURE) {
       harvest_gesture_ = command.harvest_gesture;
       continue;
@@ -295,6 +298,13 @@ void RobotNode::TakeCommands(std::int64_t now_us) {
               dds::TextOf(command.station_id),
               result.applied ? "applied" : "refused: ", result.reason);
   }
+}
+
+// The station and operator of the session served, from its last applied command or gesture:
+// the harvest events name them, so each pick in a harvest log has its operator.
+void RobotNode::NoteOperator(const char* station_id, const char* operator_name) {
+  dds::SetText(harvest_.station_id, station_id);
+  dds::SetText(harvest_.operator_name, operator_name);
 }
 
 // Commands, gestures and stops come on three streams, so their sequence numbers can arrive out
@@ -378,6 +388,7 @@ void RobotNode::TakeGestures(std::int64_t now_us) {
       continue;
     }
     NoteApplied(gesture.session_id, gesture.seq);
+    NoteOperator(gesture.station_id, gesture.operator_name);
     if (gesture.kind != handpick_GESTURE_HARVEST) continue;
     const CommandResult result = controller_.OnHarvestGesture(now_us);
     logging::Get("robot.commands")

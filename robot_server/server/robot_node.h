@@ -74,6 +74,7 @@ class RobotNode {
   bool Admissible(const handpick_OperatorCommand& command);
   void ApplyEmergencyStop(const handpick_OperatorCommand& command, std::int64_t now_us);
   void NoteApplied(std::uint64_t session_id, std::uint64_t seq);
+  void NoteOperator(const char* station_id, const char* operator_name);
   // Counts and logs (throttled) a command or gesture whose stamp no real station produces.
   void RefuseImplausible(const char* what, std::uint64_t session_id, std::uint64_t seq,
                          std::int64_t time_us);

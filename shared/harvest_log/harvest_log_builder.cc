@@ -128,6 +128,8 @@ void HarvestLogBuilder::OpenPick(const handpick_HarvestEvent& event, std::int64_
   pick_ = PickRow{};
   SetText(pick_.robot_id, event.robot_id);
   pick_.session_id = event.session_id;
+  SetText(pick_.station_id, event.station_id);
+  SetText(pick_.operator_name, event.operator_name);
   pick_.pick_number = event.pick_number;
   pick_.start_us = start_us;
   if (phase == handpick_PHASE_GRIP) RecordTarget();

@@ -49,6 +49,8 @@ ALTER TABLE picks ADD COLUMN joint_goals_rad TEXT;  -- JSON array: waist, should
 ALTER TABLE picks ADD COLUMN target_x_m REAL;
 ALTER TABLE picks ADD COLUMN target_y_m REAL;
 ALTER TABLE picks ADD COLUMN target_z_m REAL;
+ALTER TABLE picks ADD COLUMN station_id TEXT NOT NULL DEFAULT '';
+ALTER TABLE picks ADD COLUMN operator_name TEXT NOT NULL DEFAULT '';
 )sql",
 };
 static_assert(static_cast<int>(std::size(kMigrations)) == kSchemaVersion);
@@ -164,7 +166,8 @@ constexpr const char* kInsertPick =
     "INSERT OR IGNORE INTO picks (robot_id, session_id, pick_number, start_us, end_us, outcome, "
     "reason, grip_ms, cut_ms, twist_ms, retreat_ms, to_basket_ms, release_ms, return_ms, "
     "cutter_on_ms, peak_load, peak_temperature_c, faults, joint_goals_rad, target_x_m, "
-    "target_y_m, target_z_m) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
+    "target_y_m, target_z_m, station_id, operator_name) "
+    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
 constexpr const char* kUpsertSession =
     "INSERT OR REPLACE INTO sessions (robot_id, session_id, start_us, end_us, picks, aborted, "
     "tracking_s, picking_s, targets_rejected, targets_late, longest_link_gap_ms, faults) "
@@ -198,6 +201,7 @@ void BindPick(Statement& s, const PickRow& p) {
       s.BindNull(20 + axis);
     }
   }
+  s.Bind(23, View(p.station_id)).Bind(24, View(p.operator_name));
 }
 
 void BindSession(Statement& s, const SessionRow& r) {
@@ -411,7 +415,7 @@ std::vector<PickRow> HarvestLogDb::Picks(const RowFilter& filter) const {
                 "SELECT robot_id, session_id, pick_number, start_us, end_us, outcome, reason, "
                 "grip_ms, cut_ms, twist_ms, retreat_ms, to_basket_ms, release_ms, return_ms, "
                 "cutter_on_ms, peak_load, peak_temperature_c, faults, joint_goals_rad, target_x_m, "
-                "target_y_m, target_z_m FROM picks" +
+                "target_y_m, target_z_m, station_id, operator_name FROM picks" +
                     where.sql + " ORDER BY end_us, id");
     where.BindTo(s);
     while (s.Step()) {
@@ -432,6 +436,8 @@ std::vector<PickRow> HarvestLogDb::Picks(const RowFilter& filter) const {
       ParseJsonArray(s.Text(18), p.joint_goals_rad);
       p.target_known = !s.IsNull(19) && !s.IsNull(20) && !s.IsNull(21);
       if (p.target_known) p.target_m = {s.Real(19), s.Real(20), s.Real(21)};
+      CopyText(p.station_id, s.Text(22));
+      CopyText(p.operator_name, s.Text(23));
     }
   } catch (const std::runtime_error&) {
     Fail("reading picks");

@@ -21,7 +21,7 @@
 
 namespace handpick::harvest_log {
 
-// 2: the target point and the joint goals of each pick.
+// 2: the target point, the joint goals, the station and the operator of each pick.
 inline constexpr int kSchemaVersion = 2;
 
 // Why a log cannot be opened or written: names the file and what to do.

@@ -28,6 +28,8 @@ inline std::string_view View(const Text96& t) { return t.data(); }
 struct PickRow {
   Text32 robot_id{};
   std::uint64_t session_id = 0;  // the station session served, 0 for none
+  Text32 station_id{};           // that session's station and operator; empty when unknown
+  Text32 operator_name{};
   std::uint32_t pick_number = 0;
   std::int64_t start_us = 0;  // robot wall clock
   std::int64_t end_us = 0;

@@ -76,6 +76,7 @@ void ToProtoInto(const handpick_GestureEvent& in, GestureEvent* out) {
   out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
   out->set_wire_version(in.wire_version);
   out->mutable_station_id()->assign(dds::TextOf(in.station_id));
+  out->mutable_operator_name()->assign(dds::TextOf(in.operator_name));
   out->set_session_id(in.session_id);
   out->set_seq(in.seq);
   out->set_kind(static_cast<GestureKind>(in.kind));
@@ -88,6 +89,7 @@ void ToProtoInto(const handpick_OperatorCommand& in, OperatorCommand* out) {
   out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
   out->set_wire_version(in.wire_version);
   out->mutable_station_id()->assign(dds::TextOf(in.station_id));
+  out->mutable_operator_name()->assign(dds::TextOf(in.operator_name));
   out->set_session_id(in.session_id);
   out->set_seq(in.seq);
   out->set_kind(static_cast<CommandKind>(in.kind));
@@ -180,6 +182,8 @@ void ToProtoInto(const handpick_HarvestEvent& in, HarvestEvent* out) {
   out->set_duration_us(in.duration_us);
   out->set_time_us(in.time_us);
   out->mutable_reason()->assign(dds::TextOf(in.reason));
+  out->mutable_station_id()->assign(dds::TextOf(in.station_id));
+  out->mutable_operator_name()->assign(dds::TextOf(in.operator_name));
   out->set_session_id(in.session_id);
 }
 
@@ -232,6 +236,7 @@ void FromProto(const GestureEvent& in, handpick_GestureEvent* out) {
   dds::SetText(out->robot_id, in.robot_id());
   out->wire_version = in.wire_version();
   dds::SetText(out->station_id, in.station_id());
+  dds::SetText(out->operator_name, in.operator_name());
   out->session_id = in.session_id();
   out->seq = in.seq();
   out->kind = static_cast<handpick_GestureKind>(in.kind());
@@ -244,6 +249,7 @@ void FromProto(const OperatorCommand& in, handpick_OperatorCommand* out) {
   dds::SetText(out->robot_id, in.robot_id());
   out->wire_version = in.wire_version();
   dds::SetText(out->station_id, in.station_id());
+  dds::SetText(out->operator_name, in.operator_name());
   out->session_id = in.session_id();
   out->seq = in.seq();
   out->kind = static_cast<handpick_CommandKind>(in.kind());
@@ -338,6 +344,8 @@ void FromProto(const HarvestEvent& in, handpick_HarvestEvent* out) {
   out->duration_us = in.duration_us();
   out->time_us = in.time_us();
   dds::SetText(out->reason, in.reason());
+  dds::SetText(out->station_id, in.station_id());
+  dds::SetText(out->operator_name, in.operator_name());
   out->session_id = in.session_id();
 }
 

@@ -67,6 +67,7 @@ json ToJson(const handpick_GestureEvent& s) {
   return {{"robot_id", Text(s.robot_id)},
           {"wire_version", s.wire_version},
           {"station_id", Text(s.station_id)},
+          {"operator_name", Text(s.operator_name)},
           {"session_id", s.session_id},
           {"seq", s.seq},
           {"kind", Name(wire::GestureKindName(s.kind))},
@@ -78,6 +79,7 @@ json ToJson(const handpick_OperatorCommand& s) {
   return {{"robot_id", Text(s.robot_id)},
           {"wire_version", s.wire_version},
           {"station_id", Text(s.station_id)},
+          {"operator_name", Text(s.operator_name)},
           {"session_id", s.session_id},
           {"seq", s.seq},
           {"kind", Name(wire::CommandKindName(s.kind))},
@@ -157,6 +159,8 @@ json ToJson(const handpick_HarvestEvent& s) {
           {"duration_us", s.duration_us},
           {"time_us", s.time_us},
           {"reason", Text(s.reason)},
+          {"station_id", Text(s.station_id)},
+          {"operator_name", Text(s.operator_name)},
           {"session_id", s.session_id}};
 }
 

@@ -64,6 +64,8 @@ class RobotScript {
     event_.time_us = kT0 + t_ms * 1000;
     event_.session_id = kSession;
     event_.pick_number = pick;
+    dds::SetText(event_.station_id, "bench-1");
+    dds::SetText(event_.operator_name, "Ana");
     event_.outcome = outcome;
     event_.duration_us = duration_ms * 1000;
     dds::SetText(event_.reason, reason);
@@ -121,6 +123,8 @@ TEST(HarvestLogBuilderTest, APickRowHasItsPhasesCutterTimePeaksAndFaults) {
   EXPECT_EQ(View(pick.outcome), "OUTCOME_COMPLETED");
   EXPECT_EQ(View(pick.reason), "");
   EXPECT_EQ(pick.session_id, kSession);
+  EXPECT_EQ(View(pick.station_id), "bench-1");
+  EXPECT_EQ(View(pick.operator_name), "Ana");
   EXPECT_EQ(pick.start_us, kT0 + 1'000'000);
   EXPECT_EQ(pick.end_us, kT0 + 3'000'000);
   EXPECT_DOUBLE_EQ(pick.phase_ms[0], 400);    // grip

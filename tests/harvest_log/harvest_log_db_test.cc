@@ -97,13 +97,15 @@ TEST_F(HarvestLogDbTest, RowsReadBackAsWrittenAndAPickIsKeptOnce) {
   EXPECT_EQ(db.IntegrityCheck(), "ok");
 }
 
-TEST_F(HarvestLogDbTest, APickKeepsItsTargetAndJointGoalsOrThatTheyAreUnknown) {
+TEST_F(HarvestLogDbTest, APickKeepsItsOperatorTargetAndJointGoalsOrThatTheyAreUnknown) {
   HarvestLogDb db(File());
   PickRow known = Pick(1, 10'000'000);
   known.joints_known = true;
   known.joint_goals_rad = {0.1, 0.7, -1.2, 0.3};
   known.target_known = true;
   known.target_m = {0.25, -0.05, 0.18};
+  Set(known.station_id, "bench-1");
+  Set(known.operator_name, "Ana Pereira");
   const LogRow rows[] = {known, Pick(2, 20'000'000)};
   db.Write(rows);
   const auto picks = db.Picks({});
@@ -112,6 +114,8 @@ TEST_F(HarvestLogDbTest, APickKeepsItsTargetAndJointGoalsOrThatTheyAreUnknown) {
   EXPECT_EQ(picks[0].joint_goals_rad, known.joint_goals_rad);
   EXPECT_TRUE(picks[0].target_known);
   EXPECT_EQ(picks[0].target_m, known.target_m);
+  EXPECT_EQ(View(picks[0].station_id), "bench-1");
+  EXPECT_EQ(View(picks[0].operator_name), "Ana Pereira");
   EXPECT_FALSE(picks[1].joints_known) << "stored as NULL, not as zeros";
   EXPECT_FALSE(picks[1].target_known);
 }

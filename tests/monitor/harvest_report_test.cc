@@ -100,6 +100,7 @@ TEST_F(HarvestReportTest, TheFiguresEqualThoseComputedFromTheFileWithSql) {
   EXPECT_EQ(f["completed"],
             Number(db, std::string("SELECT count(*) FROM picks WHERE ") + kCompleted));
   EXPECT_EQ(f["robots"], nlohmann::json({"arm1", "arm2"}));
+  EXPECT_EQ(f["operators"], nlohmann::json({"Ana", "Ben"}));
 
   std::map<std::int64_t, std::pair<int, int>> hours;  // hour -> completed, failed
   for (const auto& row : Query(db,

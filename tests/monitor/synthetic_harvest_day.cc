@@ -87,6 +87,8 @@ class DayWriter {
                std::int64_t start_us) {
     PickRow p;
     Set(p.robot_id, robot);
+    Set(p.station_id, "laptop-" + robot);
+    Set(p.operator_name, robot == "arm1" ? "Ana" : "Ben");
     p.session_id = session_id;
     p.pick_number = number;
     p.start_us = start_us;

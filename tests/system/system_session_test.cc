@@ -35,10 +35,13 @@ constexpr auto kSessionLimit = 180s;
 std::string QuickConfig() { return QuickRobotConfigFile().string(); }
 
 // Runs a scripted session to its end and returns the station's JSON summary.
-json RunSession(std::uint32_t domain, const std::string& robot_id, int fruits) {
-  auto station = StartStation(domain, robot_id,
-                              {"--fruits", std::to_string(fruits), "--auto-start",
-                               "--exit-when-done", "--json", "--duration", "170"});
+json RunSession(std::uint32_t domain, const std::string& robot_id, int fruits,
+                std::vector<std::string> extra = {}) {
+  std::vector<std::string> args = {
+      "--fruits", std::to_string(fruits), "--auto-start", "--exit-when-done",
+      "--json",   "--duration",           "170"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto station = StartStation(domain, robot_id, args);
   const std::optional<json> summary = ReadJsonLine(*station, kSessionLimit);
   EXPECT_EQ(station->WaitForExit(30s), 0) << "operator_station did not end cleanly";
   return summary.value_or(json::object());
@@ -94,7 +97,10 @@ TEST(SystemSessionTest, AScriptedSessionPicksEveryFruitAndBothHarvestLogsKeepThe
   ASSERT_TRUE(observer.WaitForStatus(
       "sys-pick", [](const auto&) { return true; }, kRobotUp))
       << "robot_server never published a status";
-  const json summary = RunSession(domain, "sys-pick", 3);
+  const std::string station_config =
+      WriteTestFile("sys-pick-operator.pbtxt", "operator_name: \"Ana Pereira\"\n").string();
+  const json summary =
+      RunSession(domain, "sys-pick", 3, {"--config", station_config, "--station-id", "bench-1"});
   ExpectEveryFruitPicked(summary, 3);
   // The robot counts the same picks as the station.
   const auto status = observer.WaitForStatus(
@@ -118,6 +124,12 @@ TEST(SystemSessionTest, AScriptedSessionPicksEveryFruitAndBothHarvestLogsKeepThe
   for (const auto& db : {state / "harvest-log-sys-pick.sqlite", monitor_log}) {
     SCOPED_TRACE(db.string());
     EXPECT_EQ(Sql(db, "PRAGMA integrity_check"), "ok");
+    EXPECT_EQ(Sql(db,
+                  "SELECT group_concat(DISTINCT station_id || '/' || operator_name) FROM "
+                  "picks WHERE session_id = " +
+                      session),
+              "bench-1/Ana Pereira")
+        << "each pick names the station and operator of its session";
     EXPECT_EQ(Sql(db,
                   "SELECT count(*) FROM picks WHERE outcome = 'OUTCOME_COMPLETED' AND "
                   "session_id = " +

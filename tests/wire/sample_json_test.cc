@@ -60,8 +60,8 @@ TEST(SampleJson, GestureEventAndCommandNameTheirEnums) {
   g.time_us = 5;
   const json gj = ToJson(g);
   EXPECT_EQ(KeysOf(gj),
-            (std::set<std::string>{"robot_id", "wire_version", "station_id", "session_id", "seq",
-                                   "kind", "time_us", "position_m"}));
+            (std::set<std::string>{"robot_id", "wire_version", "station_id", "operator_name",
+                                   "session_id", "seq", "kind", "time_us", "position_m"}));
   EXPECT_EQ(gj["kind"], "GESTURE_DOUBLE_TAP");
   EXPECT_EQ(gj["station_id"], "station-a");
 
@@ -70,9 +70,9 @@ TEST(SampleJson, GestureEventAndCommandNameTheirEnums) {
   c.speed_fraction = 0.75;
   c.harvest_gesture = handpick_GESTURE_PINCH;
   const json cj = ToJson(c);
-  EXPECT_EQ(KeysOf(cj),
-            (std::set<std::string>{"robot_id", "wire_version", "station_id", "session_id", "seq",
-                                   "kind", "speed_fraction", "harvest_gesture", "time_us"}));
+  EXPECT_EQ(KeysOf(cj), (std::set<std::string>{"robot_id", "wire_version", "station_id",
+                                               "operator_name", "session_id", "seq", "kind",
+                                               "speed_fraction", "harvest_gesture", "time_us"}));
   EXPECT_EQ(cj["kind"], "CMD_SET_SPEED");
   EXPECT_EQ(cj["speed_fraction"], 0.75);
   EXPECT_EQ(cj["harvest_gesture"], "GESTURE_PINCH");
@@ -193,9 +193,9 @@ TEST(SampleJson, HarvestEventAndFault) {
   h.duration_us = 2500000;
   dds::SetText(h.reason, "cutter stalled");
   const json hj = ToJson(h);
-  EXPECT_EQ(KeysOf(hj),
-            (std::set<std::string>{"robot_id", "wire_version", "pick_number", "phase", "outcome",
-                                   "duration_us", "time_us", "reason", "session_id"}));
+  EXPECT_EQ(KeysOf(hj), (std::set<std::string>{"robot_id", "wire_version", "pick_number", "phase",
+                                               "outcome", "duration_us", "time_us", "reason",
+                                               "session_id", "station_id", "operator_name"}));
   EXPECT_EQ(hj["outcome"], "OUTCOME_TIMEOUT");
   EXPECT_EQ(hj["reason"], "cutter stalled");
 

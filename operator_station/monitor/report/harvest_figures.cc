@@ -65,9 +65,11 @@ std::int64_t HourOf(std::int64_t us) { return us >= 0 ? us / kHourUs * kHourUs :
 void CountOutcomes(const std::vector<PickRow>& picks, HarvestFigures& f) {
   std::map<std::pair<std::string, std::string>, std::uint32_t> reasons;
   std::set<std::string> robots;
+  std::set<std::string> operators;
   f.first_us = picks.empty() ? 0 : picks.front().start_us;
   for (const PickRow& p : picks) {
     robots.emplace(View(p.robot_id));
+    if (!View(p.operator_name).empty()) operators.emplace(View(p.operator_name));
     f.first_us = std::min(f.first_us, p.start_us);
     f.last_us = std::max(f.last_us, p.end_us);
     ++f.picks;
@@ -79,6 +81,7 @@ void CountOutcomes(const std::vector<PickRow>& picks, HarvestFigures& f) {
     }
   }
   f.robots.assign(robots.begin(), robots.end());
+  f.operators.assign(operators.begin(), operators.end());
   f.success_rate = f.picks > 0 ? static_cast<double>(f.completed) / f.picks : 0;
   for (const auto& [key, count] : reasons)
     f.failure_reasons.push_back({key.first, key.second, count});

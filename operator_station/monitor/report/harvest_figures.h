@@ -88,6 +88,7 @@ struct HarvestFigures {
   std::int64_t first_us = 0;  // the earliest pick start, 0 without picks
   std::int64_t last_us = 0;   // the latest pick end
   std::vector<std::string> robots;
+  std::vector<std::string> operators;  // named on the picks (station configs' operator_name)
   std::uint32_t picks = 0;
   std::uint32_t completed = 0;
   std::uint32_t failed = 0;

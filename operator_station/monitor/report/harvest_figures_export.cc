@@ -62,6 +62,7 @@ nlohmann::json FiguresToJson(const HarvestFigures& f) {
   return {{"first_us", f.first_us},
           {"last_us", f.last_us},
           {"robots", f.robots},
+          {"operators", f.operators},
           {"picks", f.picks},
           {"completed", f.completed},
           {"failed", f.failed},

@@ -264,6 +264,8 @@ std::string SessionsAndFaults(const HarvestFigures& f) {
 std::string ReportPage(const HarvestFigures& f, const ReportHeading& heading) {
   std::string robots;
   for (const std::string& r : f.robots) robots += (robots.empty() ? "" : ", ") + r;
+  std::string operators;
+  for (const std::string& o : f.operators) operators += (operators.empty() ? "" : ", ") + o;
   const std::string span =
       f.picks > 0 ? LocalTime(f.first_us) + " – " + LocalTime(f.last_us) : "no picks";
   return "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
