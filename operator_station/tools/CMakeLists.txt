@@ -11,7 +11,9 @@ handpick_library(handpick_hand_eval
     captured_stream.cc
     hand_replay.cc
     evaluation_windows.cc
+    lwlr_centered.cc
     seed_centred_real_time.cc
+    filter_metrics.cc
     filter_evaluation.cc
     gesture_evaluation.cc
     target_steps.cc

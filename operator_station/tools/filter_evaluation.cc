@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "operator_station/tools/filter_metrics.h"
 #include "operator_station/tools/hand_replay.h"
-#include "shared/hand/filter_metrics.h"
-#include "shared/hand/lwlr_centered.h"
+#include "operator_station/tools/lwlr_centered.h"
 
 namespace handpick::tools {
 namespace {
@@ -69,8 +69,8 @@ void AddStill(const EvaluationCase& c, std::span<const Eigen::Vector3d> filtered
       const IndexRange r = FramesWithin(c.timestamps_us, track, still);
       if (r.size() < kMinStillSamples) continue;
       const auto samples = filtered.subspan(r.begin, r.size());
-      const double local = *hand::RmsDeviationFromLocalMeanMm(samples, half);
-      const double step = *hand::RmsStepMm(samples);
+      const double local = *RmsDeviationFromLocalMeanMm(samples, half);
+      const double step = *RmsStepMm(samples);
       sums->local_sq += local * local * static_cast<double>(r.size());
       sums->local_n += r.size();
       sums->step_sq += step * step * static_cast<double>(r.size() - 1);
@@ -88,8 +88,8 @@ void AddLag(const EvaluationCase& c, std::span<const Eigen::Vector3d> filtered,
       const IndexRange r = FramesWithin(t, track, moving);
       if (r.size() < kMinLagSamples) continue;
       const auto lag =
-          hand::EstimateLagMs(t.subspan(r.begin, r.size()), reference.subspan(r.begin, r.size()),
-                              filtered.subspan(r.begin, r.size()));
+          EstimateLagMs(t.subspan(r.begin, r.size()), reference.subspan(r.begin, r.size()),
+                        filtered.subspan(r.begin, r.size()));
       if (!lag) continue;
       const double weight_s = static_cast<double>(t[r.end - 1] - t[r.begin]) * 1e-6;
       sums->lag_weighted_ms_s += *lag * weight_s;
@@ -109,7 +109,7 @@ void AddOvershoot(const EvaluationCase& c, std::span<const Eigen::Vector3d> filt
         continue;
       }
       const auto overshoot =
-          hand::OvershootMm(filtered.subspan(r.begin, r.size()), reach.from_mm, reach.to_mm);
+          OvershootMm(filtered.subspan(r.begin, r.size()), reach.from_mm, reach.to_mm);
       if (overshoot) sums->overshoots_mm.push_back(*overshoot);
     }
   }
@@ -190,9 +190,8 @@ EvaluationCase RecordingCase(const CapturedStream& stream, const config::HandPip
   c.reference_mm.assign(stream.frames.size(), Eigen::Vector3d::Zero());
   const std::vector<IndexRange> tracks = RawHandTracks(base, stream);
   for (const IndexRange& track : tracks) {
-    hand::SmoothLwlrCentered(RawPalmSamples(stream, track), reference.tau_ms,
-                             reference.half_window_ms,
-                             std::span(c.reference_mm).subspan(track.begin, track.size()));
+    SmoothLwlrCentered(RawPalmSamples(stream, track), reference.tau_ms, reference.half_window_ms,
+                       std::span(c.reference_mm).subspan(track.begin, track.size()));
   }
   c.windows = DetectWindows(c.timestamps_us, c.reference_mm, tracks, detection);
   return c;
@@ -220,7 +219,7 @@ PalmEstimator SeedCentredEstimator(const config::HandPipelineConfig& base,
       if (options.real_time) {
         SeedCentredRealTime(samples, options, out);
       } else {
-        hand::SmoothLwlrCentered(samples, options.tau_ms, options.half_window_ms, out);
+        SmoothLwlrCentered(samples, options.tau_ms, options.half_window_ms, out);
       }
     }
     return estimated;

@@ -1,5 +1,6 @@
-# Pure hand processing: palm filters, workspace mapping, gestures, the per-frame pipeline and
-# the filter evaluation metrics (no clocks, files or threads; time comes from frame stamps).
+# Pure hand processing: palm filters, workspace mapping, gestures and the per-frame pipeline
+# (no clocks, files or threads; time comes from frame stamps). The offline evaluation code (filter
+# metrics, the centred LWLR reference) is in operator_station/tools.
 handpick_library(handpick_hand
   SOURCES
     position_filter.cc
@@ -7,11 +8,9 @@ handpick_library(handpick_hand
     speed_gate_filter.cc
     weighted_line_fit.cc
     lwlr_filter.cc
-    lwlr_centered.cc
     one_euro_filter.cc
     filter_chain.cc
     filter_chain_config.cc
-    filter_metrics.cc
     workspace_mapping.cc
     gesture_detector.cc
     hand_pipeline.cc

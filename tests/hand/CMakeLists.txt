@@ -1,6 +1,5 @@
 # Unit tests and benchmark of the hand pipeline (shared/hand).
 handpick_test(hand_filters_test LABEL unit SANITIZE SOURCES hand_filters_test.cc DEPS handpick_hand)
-handpick_test(filter_metrics_test LABEL unit SOURCES filter_metrics_test.cc DEPS handpick_hand)
 handpick_test(workspace_mapping_test LABEL unit SANITIZE SOURCES workspace_mapping_test.cc DEPS handpick_hand)
 handpick_test(gesture_detector_test LABEL unit SANITIZE SOURCES gesture_detector_test.cc DEPS handpick_hand)
 handpick_test(hand_pipeline_test LABEL unit SANITIZE SOURCES hand_pipeline_test.cc DEPS handpick_hand)

@@ -1,3 +1,8 @@
+# The offline evaluation code (operator_station/tools): filter metrics, the centred LWLR reference
+# and the filters measured with them.
+handpick_test(filter_metrics_test LABEL unit SOURCES filter_metrics_test.cc DEPS handpick_hand_eval)
+handpick_test(hand_eval_filters_test LABEL unit SANITIZE SOURCES hand_filters_eval_test.cc
+  DEPS handpick_hand_eval)
 # The hand pipeline's evaluation targets with the shipped defaults (scripted double taps, no
 # false double taps on real recordings, filter lag/jitter, target steps) and the handpick-hand
 # program run as a binary.

@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include "shared/hand/filter_metrics.h"
-#include "shared/hand/lwlr_centered.h"
+#include "operator_station/tools/filter_metrics.h"
+#include "operator_station/tools/lwlr_centered.h"
 
 namespace handpick::tools {
 namespace {
@@ -62,8 +62,8 @@ TEST(SeedCentredRealTimeTest, LagsASlowMovementByTheHalfWindow) {
   }
   for (const double half_window_ms : {30.0, 45.0, 60.0}) {
     const std::vector<Vec> out = Delayed(samples, {30, half_window_ms});
-    const auto lag_ms = hand::EstimateLagMs(std::span(t).subspan(20), std::span(truth).subspan(20),
-                                            std::span(out).subspan(20));
+    const auto lag_ms = EstimateLagMs(std::span(t).subspan(20), std::span(truth).subspan(20),
+                                      std::span(out).subspan(20));
     ASSERT_TRUE(lag_ms.has_value());
     EXPECT_NEAR(*lag_ms, half_window_ms, 2.0);
   }
@@ -91,7 +91,7 @@ TEST(SeedCentredRealTimeTest, MatchesTheOfflineSmootherDelayedWhereTheCentreIsAS
   }
   const std::vector<Vec> delayed = Delayed(samples, {30, 40});
   std::vector<Vec> offline(samples.size());
-  ASSERT_TRUE(hand::SmoothLwlrCentered(samples, 30, 40, offline));
+  ASSERT_TRUE(SmoothLwlrCentered(samples, 30, 40, offline));
   for (std::size_t i = 4; i < samples.size(); ++i) {
     EXPECT_TRUE(delayed[i].isApprox(offline[i - 4], 1e-9)) << i;
   }

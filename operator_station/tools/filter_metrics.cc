@@ -1,9 +1,9 @@
-#include "shared/hand/filter_metrics.h"
+#include "operator_station/tools/filter_metrics.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace handpick::hand {
+namespace handpick::tools {
 namespace {
 
 bool StrictlyIncreasing(std::span<const std::int64_t> timestamps_us) {
@@ -112,4 +112,4 @@ std::optional<double> OvershootMm(std::span<const Eigen::Vector3d> response_mm,
   return overshoot_mm;
 }
 
-}  // namespace handpick::hand
+}  // namespace handpick::tools

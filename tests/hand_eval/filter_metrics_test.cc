@@ -1,5 +1,5 @@
 // Filter evaluation metrics on synthetic signals with known answers.
-#include "shared/hand/filter_metrics.h"
+#include "operator_station/tools/filter_metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "shared/hand/one_euro_filter.h"
 
-namespace handpick::hand {
+namespace handpick::tools {
 namespace {
 
 using Vec = Eigen::Vector3d;
@@ -71,7 +71,7 @@ TEST_F(LagTest, DelayBetweenSamplesIsFoundThroughInterpolation) {
 TEST_F(LagTest, AFirstOrderLowPassLagsByItsTimeConstant) {
   Sample(5'000, 0);
   // Slow motion compared with the cutoff: the low-pass acts as a delay of its time constant.
-  OneEuroFilter low_pass(OneEuroParams{4.0, 0.0, 1.0});
+  hand::OneEuroFilter low_pass(hand::OneEuroParams{4.0, 0.0, 1.0});
   std::vector<Vec> filtered;
   for (std::size_t i = 0; i < times_.size(); ++i) {
     filtered.push_back(*low_pass.Filter(times_[i], reference_[i]).position_mm);
@@ -102,4 +102,4 @@ TEST(OvershootTest, MeasuresHowFarAStepResponsePassesItsTarget) {
 }
 
 }  // namespace
-}  // namespace handpick::hand
+}  // namespace handpick::tools

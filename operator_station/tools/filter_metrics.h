@@ -9,7 +9,7 @@
 #include <optional>
 #include <span>
 
-namespace handpick::hand {
+namespace handpick::tools {
 
 // Jitter as the RMS of the frame-to-frame displacement length, mm; empty below 2 samples.
 std::optional<double> RmsStepMm(std::span<const Eigen::Vector3d> positions_mm);
@@ -40,4 +40,4 @@ std::optional<double> EstimateLagMs(std::span<const std::int64_t> timestamps_us,
 std::optional<double> OvershootMm(std::span<const Eigen::Vector3d> response_mm,
                                   const Eigen::Vector3d& start_mm, const Eigen::Vector3d& end_mm);
 
-}  // namespace handpick::hand
+}  // namespace handpick::tools

@@ -8,12 +8,12 @@
 
 #include "shared/hand/lwlr_filter.h"
 
-namespace handpick::hand {
+namespace handpick::tools {
 
 // Smooths `samples` (timestamps increasing) into `smoothed_mm` (same size): each output is the
 // fit over the samples within `half_window_ms` of it, kernel width `tau_ms`. Returns false,
 // leaving `smoothed_mm` unspecified, when the sizes differ or the timestamps do not increase.
-bool SmoothLwlrCentered(std::span<const TimedPosition> samples, double tau_ms,
+bool SmoothLwlrCentered(std::span<const hand::TimedPosition> samples, double tau_ms,
                         double half_window_ms, std::span<Eigen::Vector3d> smoothed_mm);
 
-}  // namespace handpick::hand
+}  // namespace handpick::tools
