@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "tests/dds/dds_test_env.h"
 #include "tests/support/built_program.h"
@@ -59,7 +60,10 @@ std::string OperatorConfig(const BenchOptions& o) {
 
 // Runs robot_server + operator_station; the station's JSON summary.
 json RunPipeline(const BenchOptions& o, std::uint32_t domain, bool harvest_log = true) {
-  std::vector<std::string> robot_args;
+  // A state folder of this run: a pick the last run's stop interrupted would hold the arm.
+  const auto state = TestDirectory() / ("bench-state-" + std::to_string(domain));
+  std::filesystem::remove_all(state);
+  std::vector<std::string> robot_args = {"--state-dir", state.string()};
   if (!harvest_log) robot_args.push_back("--no-harvest-log");
   std::unique_ptr<ChildProcess> bus;
   if (o.hardware == "virtual-bus") {
