@@ -1,4 +1,6 @@
-# handpick-monitor: the read-only DDS monitor (status, echo, stats, log, ...).
+# handpick-monitor: the read-only DDS monitor (status, echo, stats, log, report, record, replay,
+# foxglove, dashboard). It depends on the wire contract (shared/), never on the station; its
+# MCAP recording and Foxglove bridge live beneath it.
 # handpick_monitor_core holds the pure parts other tools reuse (status lines, latency and pick
 # statistics; samples as JSON and topic names are in shared/wire); handpick_monitor the DDS
 # commands.
@@ -11,6 +13,9 @@ handpick_library(handpick_monitor_core
     status_board.cc
     target_latency_tracker.cc
   DEPS handpick_idl handpick_wire handpick_dds handpick_stats nlohmann_json::nlohmann_json fmt::fmt)
+
+add_subdirectory(recording)
+add_subdirectory(foxglove)
 
 handpick_library(handpick_monitor
   SOURCES

@@ -9,7 +9,7 @@
 
 #include "operator_station/console/console_access.h"
 #include "operator_station/console/dashboard_command.h"
-#include "operator_station/foxglove/foxglove_cli.h"
+#include "operator_station/monitor/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/echo_command.h"
 #include "operator_station/monitor/harvest_log_command.h"
 #include "operator_station/monitor/monitor_qos.h"
@@ -17,7 +17,7 @@
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
 #include "operator_station/monitor/stop_signal.h"
-#include "operator_station/recording/recording_cli.h"
+#include "operator_station/monitor/recording/recording_cli.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "operator_station/recording/mcap_recorder.h"
+#include "operator_station/monitor/recording/mcap_recorder.h"
 #include "shared/dds/text_field.h"
 #include "shared/telemetry/telemetry_convert.h"
 

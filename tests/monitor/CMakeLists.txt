@@ -41,3 +41,6 @@ handpick_benchmark(harvest_report_bench
   SOURCES harvest_report_bench.cc synthetic_harvest_day.cc
   DEPS handpick_harvest_report CLI11::CLI11 fmt::fmt
   SMOKE_ARGS --hours 1 --rows 2000)
+
+# The Foxglove bridge of handpick-monitor (operator_station/monitor/foxglove).
+add_subdirectory(foxglove)

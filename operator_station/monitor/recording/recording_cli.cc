@@ -1,9 +1,9 @@
-#include "operator_station/recording/recording_cli.h"
+#include "operator_station/monitor/recording/recording_cli.h"
 
 #include <CLI/CLI.hpp>
 #include <optional>
 
-#include "operator_station/recording/record_command.h"
+#include "operator_station/monitor/recording/record_command.h"
 #include "shared/config/config_loader.h"
 #include "shared/kinematics/arm_model.h"
 

@@ -1,11 +1,11 @@
-#include "operator_station/recording/record_command.h"
+#include "operator_station/monitor/recording/record_command.h"
 
 #include <fmt/format.h>
 
 #include <cstring>
 #include <iostream>
 
-#include "operator_station/recording/mcap_recorder.h"
+#include "operator_station/monitor/recording/mcap_recorder.h"
 #include "shared/app/program.h"
 #include "shared/logging/logging.h"
 #include "shared/telemetry/telemetry_tap.h"

@@ -1,7 +1,7 @@
 // FoxgloveBridge with recording fake clients: what a client is sent on connect, on a new
 // channel, after subscribing and unsubscribing, for parameters, bad requests and silent robots,
 // and that a client that refuses messages does not stop the others.
-#include "operator_station/foxglove/foxglove_bridge.h"
+#include "operator_station/monitor/foxglove/foxglove_bridge.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "handpick/telemetry/robot.pb.h"
 #include "shared/config/config_loader.h"
-#include "tests/foxglove/fake_client.h"
+#include "tests/monitor/foxglove/fake_client.h"
 
 namespace handpick::foxglove_bridge {
 namespace {

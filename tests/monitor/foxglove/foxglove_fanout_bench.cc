@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "handpick/telemetry/robot.pb.h"
-#include "operator_station/foxglove/foxglove_bridge.h"
+#include "operator_station/monitor/foxglove/foxglove_bridge.h"
 #include "shared/web/web_server.h"
 #include "tests/web/web_test_client.h"
 

@@ -1,14 +1,14 @@
 // The pure foxglove.websocket.v1 pieces: JSON messages, the binary frame, request parsing,
 // base64, the channel registry and a client's subscriptions.
-#include "operator_station/foxglove/foxglove_protocol.h"
+#include "operator_station/monitor/foxglove/foxglove_protocol.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "operator_station/foxglove/base64.h"
-#include "operator_station/foxglove/channel_registry.h"
-#include "operator_station/foxglove/client_subscriptions.h"
+#include "operator_station/monitor/foxglove/base64.h"
+#include "operator_station/monitor/foxglove/channel_registry.h"
+#include "operator_station/monitor/foxglove/client_subscriptions.h"
 
 namespace handpick::foxglove_bridge {
 namespace {

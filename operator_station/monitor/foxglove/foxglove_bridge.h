@@ -16,9 +16,9 @@
 #include <string_view>
 #include <vector>
 
-#include "operator_station/foxglove/channel_registry.h"
-#include "operator_station/foxglove/client_subscriptions.h"
-#include "operator_station/foxglove/foxglove_protocol.h"
+#include "operator_station/monitor/foxglove/channel_registry.h"
+#include "operator_station/monitor/foxglove/client_subscriptions.h"
+#include "operator_station/monitor/foxglove/foxglove_protocol.h"
 #include "shared/kinematics/arm_model.h"
 #include "shared/web/web_server.h"
 

@@ -1,4 +1,4 @@
-#include "operator_station/foxglove/foxglove_protocol.h"
+#include "operator_station/monitor/foxglove/foxglove_protocol.h"
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "operator_station/foxglove/foxglove_cli.h"
+#include "operator_station/monitor/foxglove/foxglove_cli.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
-#include "operator_station/foxglove/base64.h"
+#include "operator_station/monitor/foxglove/base64.h"
 
 #include <cstdint>
 

@@ -1,4 +1,4 @@
-#include "operator_station/recording/telemetry_publisher.h"
+#include "operator_station/monitor/recording/telemetry_publisher.h"
 
 #include "shared/dds/writer.h"
 #include "shared/telemetry/telemetry_convert.h"

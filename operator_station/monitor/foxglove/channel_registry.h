@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "operator_station/foxglove/foxglove_protocol.h"
+#include "operator_station/monitor/foxglove/foxglove_protocol.h"
 
 namespace handpick::foxglove_bridge {
 

@@ -1,4 +1,4 @@
-#include "operator_station/foxglove/client_subscriptions.h"
+#include "operator_station/monitor/foxglove/client_subscriptions.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "operator_station/recording/mcap_recorder.h"
+#include "operator_station/monitor/recording/mcap_recorder.h"
 
 #include <utility>
 

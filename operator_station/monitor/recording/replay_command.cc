@@ -1,10 +1,10 @@
-#include "operator_station/recording/replay_command.h"
+#include "operator_station/monitor/recording/replay_command.h"
 
 #include <chrono>
 #include <thread>
 #include <vector>
 
-#include "operator_station/recording/telemetry_publisher.h"
+#include "operator_station/monitor/recording/telemetry_publisher.h"
 #include "shared/app/program.h"
 #include "shared/logging/logging.h"
 #include "shared/mcap/mcap_reader.h"

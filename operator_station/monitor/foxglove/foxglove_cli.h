@@ -1,7 +1,7 @@
 // The `foxglove` subcommand's options on a CLI11 app (handpick-monitor registers it).
 #pragma once
 
-#include "operator_station/foxglove/foxglove_command.h"
+#include "operator_station/monitor/foxglove/foxglove_command.h"
 #include "shared/app/cli_fwd.h"
 
 namespace handpick::foxglove_bridge {

@@ -1,10 +1,10 @@
-#include "operator_station/foxglove/foxglove_bridge.h"
+#include "operator_station/monitor/foxglove/foxglove_bridge.h"
 
 #include <algorithm>
 #include <chrono>
 
-#include "operator_station/foxglove/base64.h"
-#include "operator_station/foxglove/robot_description.h"
+#include "operator_station/monitor/foxglove/base64.h"
+#include "operator_station/monitor/foxglove/robot_description.h"
 #include "shared/logging/logging.h"
 #include "shared/telemetry/descriptor_set.h"
 

@@ -1,4 +1,4 @@
-#include "operator_station/foxglove/channel_registry.h"
+#include "operator_station/monitor/foxglove/channel_registry.h"
 
 namespace handpick::foxglove_bridge {
 

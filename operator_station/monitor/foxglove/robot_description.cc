@@ -1,4 +1,4 @@
-#include "operator_station/foxglove/robot_description.h"
+#include "operator_station/monitor/foxglove/robot_description.h"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 // The URDF of the arm: frame names match the tf channel, and the fixed joints compose to the
 // forward kinematics of the zero pose.
-#include "operator_station/foxglove/robot_description.h"
+#include "operator_station/monitor/foxglove/robot_description.h"
 
 #include <gtest/gtest.h>
 

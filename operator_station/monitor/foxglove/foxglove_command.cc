@@ -1,8 +1,8 @@
-#include "operator_station/foxglove/foxglove_command.h"
+#include "operator_station/monitor/foxglove/foxglove_command.h"
 
 #include <chrono>
 
-#include "operator_station/foxglove/foxglove_bridge.h"
+#include "operator_station/monitor/foxglove/foxglove_bridge.h"
 #include "shared/config/config_loader.h"
 #include "shared/logging/logging.h"
 #include "shared/telemetry/telemetry_tap.h"

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "operator_station/recording/replay_command.h"
+#include "operator_station/monitor/recording/replay_command.h"
 #include "shared/app/cli_fwd.h"
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/qos.h"
