@@ -1,8 +1,8 @@
-# Fault tests (label fault): the pick journal and the servo-fault policy in-process, and real
+# Fault tests (label fault): the servo-fault policy in-process, and real
 # processes (robot_server on handpick-virtual-bus over a pty, operator_station, handpick-monitor)
 # killed, restarted and fed servo faults through the virtual bus's control socket.
 handpick_test(faults_unit_test LABEL fault SANITIZE
-  SOURCES pick_journal_test.cc servo_fault_policy_test.cc
+  SOURCES servo_fault_policy_test.cc
   DEPS handpick_robot_node)
 
 handpick_library(handpick_fault_test_support

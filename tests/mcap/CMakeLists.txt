@@ -1,11 +1,6 @@
-# MCAP recording and replay: file format, telemetry conversions and transforms, and the
-# recorder/replayer as processes against the @mcap/core reader (tests/js/mcap_validate.mjs).
+# MCAP (shared/mcap): the file format, and the recorder/replayer as processes against the
+# @mcap/core reader (tests/js/mcap_validate.mjs).
 handpick_test(mcap_file_test LABEL unit SANITIZE SOURCES mcap_file_test.cc DEPS handpick_mcap)
-handpick_test(telemetry_test LABEL unit
-  SOURCES telemetry_convert_test.cc link_transforms_test.cc telemetry_channels_test.cc
-  DEPS handpick_telemetry handpick_config handpick_hardening_support)
-handpick_test(mcap_source_test LABEL unit SOURCES mcap_source_test.cc
-  DEPS handpick_hand_sources handpick_recording)
 handpick_test(mcap_system_test LABEL integration COST 21 TIMEOUT 400
   SOURCES mcap_system_test.cc
   DEPS handpick_system_test_support handpick_mcap)

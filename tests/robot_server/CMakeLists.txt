@@ -3,3 +3,7 @@
 handpick_test(robot_server_unit_test LABEL unit SANITIZE
   SOURCES operator_link_timing_test.cc
   DEPS handpick_robot_node)
+# The crash-safe pick journal, kill -9 at any moment included.
+handpick_test(pick_journal_test LABEL fault SANITIZE
+  SOURCES pick_journal_test.cc
+  DEPS handpick_robot_node)

@@ -16,3 +16,7 @@ handpick_test(leapc_source_test LABEL unit SANITIZE SOURCES leapc_source_test.cc
   DEPS handpick_hand_sources handpick_leapc_fake)
 handpick_built_program_paths(leapc_source_test PRIVATE
   HANDPICK_LEAPC_FAKE_LIBRARY handpick_leapc_fake)
+
+# The MCAP hand source against recordings made by handpick-monitor's recorder.
+handpick_test(mcap_source_test LABEL unit SOURCES mcap_source_test.cc
+  DEPS handpick_hand_sources handpick_recording)
