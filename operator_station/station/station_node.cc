@@ -163,14 +163,43 @@ void StationNode::PublishHeartbeat() {
 
 void StationNode::Write(handpick_OperatorCommand& command) {
   command.time_us = dds::WallClockMicros();
+  if (command.kind == handpick_CMD_EMERGENCY_STOP) {  // its own writer: it never waits here
+    SendNow(command, false);
+    return;
+  }
+  RetryUnsent();
+  if (unsent_count_ == 0 && SendNow(command, false)) return;
+  HoldUnsent(command);
+}
+
+bool StationNode::SendNow(const handpick_OperatorCommand& command, bool retry) {
   const bool estop = command.kind == handpick_CMD_EMERGENCY_STOP;
   const dds::Status written = (estop ? estop_writer_ : command_writer_).Write(command);
   auto log = logging::Get("station");
-  if (!written.ok()) {
-    log->error("command {} not sent: {}", CommandName(command.kind), written.ToString());
-  } else {
-    log->info("sent {} (#{})", CommandName(command.kind), command.seq);
+  if (written.ok()) {
+    log->info("sent {} (#{}){}", CommandName(command.kind), command.seq, retry ? " on retry" : "");
+  } else if (!retry) {
+    log->warn("command {} (#{}) not sent yet: {}; {}", CommandName(command.kind), command.seq,
+              written.ToString(), estop ? "press again" : "retried each cycle, in order");
   }
+  return written.ok();
+}
+
+void StationNode::HoldUnsent(const handpick_OperatorCommand& command) {
+  if (unsent_count_ == kUnsentCapacity) {
+    logging::Get("station")->error(
+        "command {} (#{}) dropped: {} commands wait for the link already",
+        CommandName(command.kind), command.seq, kUnsentCapacity);
+    return;
+  }
+  unsent_[unsent_count_++] = command;
+}
+
+void StationNode::RetryUnsent() {
+  std::size_t sent = 0;
+  while (sent < unsent_count_ && SendNow(unsent_[sent], true)) ++sent;
+  std::move(unsent_.begin() + sent, unsent_.begin() + unsent_count_, unsent_.begin());
+  unsent_count_ -= sent;
 }
 
 void StationNode::SendGesture(handpick_GestureKind kind, std::int64_t time_us) {
@@ -324,6 +353,7 @@ bool StationNode::CommandReaderMatched() const {
 }
 
 std::int64_t StationNode::Cycle() {
+  RetryUnsent();
   DrainConsoleCommands();  // an e-stop from the console must not wait for the start-up
   WaitForRobot(std::chrono::milliseconds(20));  // a key waits at most this long too
   const std::int64_t now = SteadyNowUs();

@@ -3,6 +3,7 @@
 // live view of the robot. The hand runs on its own thread so the terminal never delays it.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -70,6 +71,10 @@ class StationNode final : private CommandSink {
   // CommandSink: stamps the send time and writes (again, when resent) on the e-stop's or the
   // commands' writer.
   void Write(handpick_OperatorCommand& command) override;
+  // One write of a command; false (logged the first time) when the writer stayed full.
+  bool SendNow(const handpick_OperatorCommand& command, bool retry);
+  void HoldUnsent(const handpick_OperatorCommand& command);
+  void RetryUnsent();
   void SendGesture(handpick_GestureKind kind, std::int64_t time_us);
   // Fills the monotonic stamps and the echo of a target about to be written.
   void StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose);
@@ -120,6 +125,12 @@ class StationNode final : private CommandSink {
   std::unique_ptr<sources::HandSourceInterface> source_;
   // The session logic; the main thread's, except NextSeq() and identity() (fixed at start).
   StationCore core_;
+  // Commands whose write timed out (the reliable writer stayed full past its blocking time on
+  // a lossy link), in order, retried each cycle before any later one: the robot's sequence
+  // gate refuses a number below one it applied, so a later command must not overtake them.
+  static constexpr std::size_t kUnsentCapacity = 64;
+  std::array<handpick_OperatorCommand, kUnsentCapacity> unsent_{};
+  std::size_t unsent_count_ = 0;
   hand::HandPipeline pipeline_;
   hand::HandPipelineOutput output_;
   std::thread hand_thread_;
