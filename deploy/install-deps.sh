@@ -17,6 +17,11 @@ packages=(
   libzstd-dev liblz4-dev libgpiod-dev
   libboost1.81-dev libssl-dev
   libsqlite3-dev  # the harvest log (shared/harvest_log)
+  # the camera's live video over WebRTC (robot_server/camera): webrtcbin (-bad), libnice's
+  # ICE elements, rtph264pay (-good), x264enc (-ugly)
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev libgstreamer-plugins-bad1.0-dev
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-bad
+  gstreamer1.0-plugins-ugly gstreamer1.0-nice
 )
 # The tests, the benchmarks and the CI jobs.
 test_packages=(

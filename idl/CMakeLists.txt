@@ -2,7 +2,7 @@
 # compiled once into the static library handpick_idl. Consumers include "handpick.h" (every
 # type) or one of "handpick_operator.h" / "handpick_robot.h".
 find_program(HANDPICK_IDLC idlc REQUIRED)
-set(stems handpick_common handpick_operator handpick_robot handpick)
+set(stems handpick_common handpick_operator handpick_robot handpick_camera_signal handpick)
 list(TRANSFORM stems APPEND .idl OUTPUT_VARIABLE idl_files)
 list(TRANSFORM idl_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(idl_sources "")

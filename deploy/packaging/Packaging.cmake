@@ -89,7 +89,9 @@ set(CPACK_COMPONENT_COMMON_DESCRIPTION
 
 set(handpick_common_depends "handpick-common (= ${PROJECT_VERSION})")
 set(CPACK_DEBIAN_ROBOT_PACKAGE_NAME handpick-robot)
-set(CPACK_DEBIAN_ROBOT_PACKAGE_DEPENDS "${handpick_common_depends}, passwd")
+# The camera's WebRTC video loads these GStreamer plugins at run time (no shared-library link).
+set(CPACK_DEBIAN_ROBOT_PACKAGE_DEPENDS
+    "${handpick_common_depends}, passwd, gstreamer1.0-plugins-good, gstreamer1.0-plugins-bad, gstreamer1.0-plugins-ugly, gstreamer1.0-nice")
 set(CPACK_DEBIAN_ROBOT_PACKAGE_RECOMMENDS "udev, systemd")
 set(CPACK_COMPONENT_ROBOT_DESCRIPTION
     "handpick robot server: drives the harvesting arm from the operator's hand\n"

@@ -16,6 +16,8 @@ handpick_library(handpick_console
     hand_reading.cc
     joint_history.cc
     session_tally.cc
+    video_message.cc
+    video_relay.cc
     ${console_page_source}
   DEPS handpick_web handpick_wire handpick_harvest_report handpick_dds handpick_stats handpick_config handpick_app
        handpick_logging nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)

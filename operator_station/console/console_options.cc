@@ -26,4 +26,15 @@ nlohmann::json ToJson(const ConsoleGeometry& geometry) {
       {"base_height_m", geometry.base_height_m},   {"link_lengths_m", geometry.link_lengths_m}};
 }
 
+nlohmann::json IceServersJson(const config::WebRtcConfig& webrtc) {
+  nlohmann::json servers = nlohmann::json::array();
+  if (!webrtc.stun_url().empty()) servers.push_back({{"urls", webrtc.stun_url()}});
+  if (webrtc.has_turn()) {
+    servers.push_back({{"urls", webrtc.turn().url()},
+                       {"username", webrtc.turn().username()},
+                       {"credential", webrtc.turn().credential()}});
+  }
+  return servers;
+}
+
 }  // namespace handpick::console

@@ -37,6 +37,10 @@ struct ConsoleGeometry {
 ConsoleGeometry GeometryFrom(const config::OperatorConfig& config);
 nlohmann::json ToJson(const ConsoleGeometry& geometry);
 
+// The configured STUN and TURN servers as a page's RTCPeerConnection iceServers ([] = host
+// candidates only).
+nlohmann::json IceServersJson(const config::WebRtcConfig& webrtc);
+
 struct ConsoleOptions {
   std::string bind_address = "127.0.0.1";    // "0.0.0.0" for phones and laptops on the LAN
   std::uint16_t port = kDefaultConsolePort;  // 0 = any free port
@@ -45,6 +49,7 @@ struct ConsoleOptions {
   double push_rate_hz = 20;  // snapshots per second to every page
   std::string title = "handpick console";
   ConsoleGeometry geometry;
+  nlohmann::json ice_servers = nlohmann::json::array();  // for the camera video (IceServersJson)
   web::AccessPolicy access;          // Origin, Host and token rules (shared/web/access_setup.h)
   std::optional<web::TlsFiles> tls;  // HTTPS/WSS only when set
 };

@@ -36,6 +36,12 @@ ConsoleService::ConsoleService(const dds::Participant& participant, ConsoleOptio
       page_(ConsolePage(options_.read_only)),
       server_(ServerOptions(options_)),
       feed_(participant, options_.robot_id) {
+  try {
+    video_ = std::make_unique<VideoRelay>(participant, options_.robot_id);
+  } catch (const std::exception& e) {
+    // A monitor identity under DDS Security may not publish: the pages get no video, not no page.
+    logging::Get("console")->warn("camera video off: {}", e.what());
+  }
   server_.HandleHttp("/", [this](const web::HttpRequest&) { return ServePage(); });
   server_.HandleHttp(
       "/state", [this](const web::HttpRequest&) { return ServeState(); },
@@ -134,7 +140,8 @@ std::string ConsoleService::HelloJson() {
                 {"title", options_.title},
                 {"robot_id", options_.robot_id},
                 {"push_rate_hz", options_.push_rate_hz},
-                {"geometry", ToJson(options_.geometry)}};
+                {"geometry", ToJson(options_.geometry)},
+                {"video", {{"ice_servers", options_.ice_servers}}}};
   std::lock_guard lock(state_mutex_);
   hello["plot"] = state_.PlotHistory();
   return wire::ToJsonLine(hello);
@@ -147,11 +154,23 @@ void ConsoleService::OnOpen(const web::ClientPtr& client) {
 }
 
 void ConsoleService::OnClose(const web::ClientPtr& client) {
+  if (video_) video_->OnPageClosed(client);
   std::lock_guard lock(clients_mutex_);
   std::erase(clients_, client);
 }
 
 void ConsoleService::OnText(const web::ClientPtr& client, std::string_view text) {
+  if (auto video = ParseVideoMessage(text)) {
+    if (auto* error = std::get_if<std::string>(&*video)) {
+      client->SendText(
+          VideoJsonForPage(handpick_SIGNAL_LEAVE, "video message refused: " + *error, 0));
+    } else if (!video_) {
+      client->SendText(VideoJsonForPage(handpick_SIGNAL_LEAVE, "this server has no video", 0));
+    } else {
+      video_->OnPageMessage(client, std::get<VideoMessage>(*video));
+    }
+    return;
+  }
   auto parsed = ParseConsoleCommand(text);
   if (auto* error = std::get_if<std::string>(&parsed)) {
     ++commands_refused_;

@@ -1,6 +1,8 @@
 // The console served over HTTP(S) and a WebSocket: GET / is the page (public: it holds no data),
 // GET /state one snapshot as JSON, /ws streams "hello" (geometry, the last minute of plots) and
-// then a "state" snapshot push_rate_hz times a second, and takes "command" messages. /state and
+// then a "state" snapshot push_rate_hz times a second, and takes "command" messages and the
+// camera video's "video" signalling (relayed to the camera over DDS by VideoRelay, on the
+// read-only dashboard too: the video is send-only, watching it commands nothing). /state and
 // /ws follow options.access (Origin, Host, token). Its own thread reads DDS and builds one
 // snapshot for every page; the web server's thread only queues and parses.
 #pragma once
@@ -18,6 +20,7 @@
 #include "operator_station/console/console_feed.h"
 #include "operator_station/console/console_options.h"
 #include "operator_station/console/console_state.h"
+#include "operator_station/console/video_relay.h"
 #include "shared/dds/participant.h"
 #include "shared/web/web_server.h"
 
@@ -70,6 +73,7 @@ class ConsoleService {
   std::mutex state_mutex_;  // the push thread and the web thread; never the hand thread
   ConsoleFeed feed_;
   ConsoleState state_;
+  std::unique_ptr<VideoRelay> video_;  // null when DDS refused its endpoints (permissions)
 
   mutable std::mutex clients_mutex_;
   std::vector<web::ClientPtr> clients_;

@@ -38,6 +38,7 @@ int RunDashboard(const dds::Participant& participant, const DashboardOptions& op
   console.robot_id = options.robot_id;
   console.title = "handpick dashboard";
   console.geometry = GeometryFrom(config);
+  console.ice_servers = IceServersJson(config.webrtc());
   web::PreparedAccess access;
   try {
     access = web::PrepareAccess(WebAccessSettings(config, options.bind_address, false));

@@ -268,6 +268,7 @@ void StationNode::StartConsole() {
   console_options.robot_id = options_.config.robot_id();
   console_options.title = "handpick console (" + options_.station_id + ")";
   console_options.geometry = console::GeometryFrom(options_.config);
+  console_options.ice_servers = console::IceServersJson(options_.config.webrtc());
   console_options.access = access.policy;
   console_options.tls = access.tls;
   console_ = std::make_unique<console::ConsoleService>(

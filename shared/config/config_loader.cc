@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "handpick/config/options.pb.h"
@@ -122,13 +123,40 @@ void CheckOrderedPairs(const Message& message, const FieldContext& ctx) {
   }
 }
 
+// A string field against its (pattern).
+void CheckPattern(const Message& message, const FieldDescriptor* field, const FieldContext& ctx) {
+  const auto& options = field->options();
+  if (field->cpp_type() != FieldDescriptor::CPPTYPE_STRING || !options.HasExtension(pattern))
+    return;
+  const std::string value = message.GetReflection()->GetString(message, field);
+  if (std::regex_match(value, std::regex(options.GetExtension(pattern)))) return;
+  ctx.Report(field, "value '" + value + "' is not " +
+                        (options.HasExtension(pattern_hint) ? options.GetExtension(pattern_hint)
+                                                            : options.GetExtension(pattern)));
+}
+
+// A set field's (needs): the sibling fields it cannot work without.
+void CheckNeeds(const Message& message, const FieldDescriptor* field, const FieldContext& ctx) {
+  if (!field->options().HasExtension(needs)) return;
+  std::istringstream names(field->options().GetExtension(needs));
+  for (std::string name; names >> name;) {
+    const FieldDescriptor* sibling = message.GetDescriptor()->FindFieldByName(name);
+    if (sibling != nullptr && !message.GetReflection()->HasField(message, sibling)) {
+      ctx.Report(field, "needs " + ctx.path + name + " as well; set it or remove " + ctx.path +
+                            field->name());
+    }
+  }
+}
+
 void ValidateMessage(const Message& message, const FieldContext& ctx) {
   const Reflection* r = message.GetReflection();
   std::vector<const FieldDescriptor*> fields;
   r->ListFields(message, &fields);
   for (const FieldDescriptor* field : fields) {
+    if (!field->is_repeated()) CheckNeeds(message, field, ctx);
     if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE) {
       if (!field->is_repeated()) CheckBounds(message, field, ctx);
+      if (!field->is_repeated()) CheckPattern(message, field, ctx);
       continue;
     }
     const int count = field->is_repeated() ? r->FieldSize(message, field) : 1;

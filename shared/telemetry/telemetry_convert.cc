@@ -201,6 +201,19 @@ void ToProtoInto(const handpick_Fault& in, Fault* out) {
   out->set_session_id(in.session_id);
 }
 
+void ToProtoInto(const handpick_CameraSignal& in, CameraSignal* out) {
+  out->Clear();
+  out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
+  out->set_viewer_id(in.viewer_id);
+  out->set_wire_version(in.wire_version);
+  out->set_seq(in.seq);
+  out->set_from_camera(in.from_camera);
+  out->set_kind(static_cast<CameraSignalKind>(in.kind));
+  out->set_mline_index(in.mline_index);
+  out->set_time_us(in.time_us);
+  out->mutable_text()->assign(dds::TextOf(in.text));
+}
+
 #define HANDPICK_TO_PROTO_VALUE(id, c_type, dds_name, role, mirror) \
   mirror ToProto(const c_type& in) {                                \
     mirror out;                                                     \
@@ -361,6 +374,19 @@ void FromProto(const Fault& in, handpick_Fault* out) {
   dds::SetText(out->text, in.text());
   out->time_us = in.time_us();
   out->session_id = in.session_id();
+}
+
+void FromProto(const CameraSignal& in, handpick_CameraSignal* out) {
+  Zero(out);
+  dds::SetText(out->robot_id, in.robot_id());
+  out->viewer_id = in.viewer_id();
+  out->wire_version = in.wire_version();
+  out->seq = in.seq();
+  out->from_camera = in.from_camera();
+  out->kind = static_cast<handpick_CameraSignalKind>(in.kind());
+  out->mline_index = static_cast<std::uint16_t>(in.mline_index());
+  out->time_us = in.time_us();
+  dds::SetText(out->text, in.text());
 }
 
 namespace {

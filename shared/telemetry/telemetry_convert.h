@@ -4,8 +4,10 @@
 #pragma once
 
 #include "foxglove/Log.pb.h"
+#include "handpick/telemetry/camera_signal.pb.h"
 #include "handpick/telemetry/operator.pb.h"
 #include "handpick/telemetry/robot.pb.h"
+#include "handpick_camera_signal.h"
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 #include "shared/wire/wire_topics.h"

@@ -177,6 +177,18 @@ json ToJson(const handpick_Fault& s) {
           {"session_id", s.session_id}};
 }
 
+json ToJson(const handpick_CameraSignal& s) {
+  return {{"robot_id", Text(s.robot_id)},
+          {"viewer_id", s.viewer_id},
+          {"wire_version", s.wire_version},
+          {"seq", s.seq},
+          {"from_camera", s.from_camera},
+          {"kind", Name(wire::CameraSignalKindName(s.kind))},
+          {"mline_index", s.mline_index},
+          {"time_us", s.time_us},
+          {"text", Text(s.text)}};
+}
+
 std::string ToJsonLine(const json& value) {
   return value.dump(-1, ' ', false, json::error_handler_t::replace);
 }

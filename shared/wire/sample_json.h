@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "handpick_camera_signal.h"
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 
@@ -24,6 +25,7 @@ nlohmann::json ToJson(const handpick_JointState& sample);
 nlohmann::json ToJson(const handpick_RobotStatus& sample);
 nlohmann::json ToJson(const handpick_HarvestEvent& sample);
 nlohmann::json ToJson(const handpick_Fault& sample);
+nlohmann::json ToJson(const handpick_CameraSignal& sample);
 
 // One compact line of JSON (no newline). Text a peer sent that is not valid UTF-8 is replaced
 // (U+FFFD) instead of throwing.

@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "handpick_camera_signal.h"
 #include "handpick_operator.h"
 #include "handpick_robot.h"
 #include "shared/wire/topic_catalog.h"

@@ -70,6 +70,9 @@ constexpr std::array<std::string_view, 5> kHarvestOutcomes = {
     "OUTCOME_STARTED", "OUTCOME_COMPLETED", "OUTCOME_ABORTED", "OUTCOME_TIMEOUT",
     "OUTCOME_INTERRUPTED"};
 
+constexpr std::array<std::string_view, 5> kCameraSignalKinds = {
+    "SIGNAL_JOIN", "SIGNAL_OFFER", "SIGNAL_ANSWER", "SIGNAL_ICE", "SIGNAL_LEAVE"};
+
 // A table shorter or longer than its enum fails the build instead of naming values wrongly.
 static_assert(kGestureKinds.size() == handpick_GESTURE_HARVEST + 1);
 static_assert(kRobotModes.size() == handpick_MODE_EMERGENCY_STOP + 1);
@@ -80,6 +83,7 @@ static_assert(kCommandKinds.size() == handpick_CMD_REARM + 1);
 static_assert(kLinkStates.size() == handpick_LINK_TIMED_OUT + 1);
 static_assert(kSelfCheckResults.size() == handpick_CHECK_FAILED + 1);
 static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_INTERRUPTED + 1);
+static_assert(kCameraSignalKinds.size() == handpick_SIGNAL_LEAVE + 1);
 
 }  // namespace
 
@@ -109,6 +113,9 @@ std::string_view SelfCheckResultName(const handpick_SelfCheckResult& value) {
 }
 std::string_view HarvestOutcomeName(const handpick_HarvestOutcome& value) {
   return NameAt(kHarvestOutcomes, value);
+}
+std::string_view CameraSignalKindName(const handpick_CameraSignalKind& value) {
+  return NameAt(kCameraSignalKinds, value);
 }
 
 std::string_view WithoutPrefix(std::string_view enum_name) {

@@ -22,4 +22,5 @@
   X(kJointState, handpick_JointState, "handpick_joint_state", kTelemetry, JointState)         \
   X(kRobotStatus, handpick_RobotStatus, "handpick_robot_status", kStatus, RobotStatus)        \
   X(kHarvestEvent, handpick_HarvestEvent, "handpick_harvest_event", kEvent, HarvestEvent)     \
-  X(kFault, handpick_Fault, "handpick_fault", kEvent, Fault)
+  X(kFault, handpick_Fault, "handpick_fault", kEvent, Fault)                                  \
+  X(kCameraSignal, handpick_CameraSignal, "handpick_camera_signal", kCommand, CameraSignal)

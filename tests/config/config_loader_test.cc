@@ -41,6 +41,17 @@ class ConfigLoaderTest : public ::testing::Test {
     return "";
   }
 
+  // The message of the ConfigError thrown by loading `text` as an operator config.
+  std::string OperatorError(const std::string& text) {
+    try {
+      LoadOperatorConfig(Write(text));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected a ConfigError for:\n" << text;
+    return "";
+  }
+
   std::filesystem::path dir_;
 };
 
@@ -91,6 +102,27 @@ TEST_F(ConfigLoaderTest, MinAboveMaxIsRefused) {
 TEST_F(ConfigLoaderTest, NotANumberIsRefused) {
   const std::string error = RobotError("arm { correctness_tolerance_m: nan }\n");
   EXPECT_THAT(error, AllOf(HasSubstr("arm.correctness_tolerance_m"), HasSubstr("not a finite")));
+}
+
+TEST_F(ConfigLoaderTest, VideoHasNoIceServerByDefaultAndTakesStunAndTurn) {
+  EXPECT_FALSE(LoadOperatorConfig(std::nullopt).webrtc().has_turn());
+  EXPECT_EQ(LoadOperatorConfig(std::nullopt).webrtc().stun_url(), "");
+  const OperatorConfig config = LoadOperatorConfig(
+      Write("webrtc {\n  stun_url: \"stun:stun.example.org:3478\"\n  turn { url: "
+            "\"turn:10.0.0.2:3478?transport=udp\" username: \"pi\" credential: \"s3cret\" }\n}\n"));
+  EXPECT_EQ(config.webrtc().turn().username(), "pi");
+}
+
+TEST_F(ConfigLoaderTest, MalformedStunUrlIsRefusedWithLineAndExample) {
+  const std::string error = OperatorError("webrtc {\n  stun_url: \"http://stun.example.org\"\n}\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("config.pbtxt:2:"), HasSubstr("webrtc.stun_url"),
+                           HasSubstr("'http://stun.example.org'"), HasSubstr("stun:HOST[:PORT]")));
+}
+
+TEST_F(ConfigLoaderTest, TurnWithoutCredentialsIsRefused) {
+  const std::string error = OperatorError("webrtc { turn { url: \"turn:relay.lan\" } }\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("webrtc.turn.url"), HasSubstr("needs webrtc.turn.username"),
+                           HasSubstr("needs webrtc.turn.credential")));
 }
 
 TEST_F(ConfigLoaderTest, EveryViolationIsReportedAtOnce) {

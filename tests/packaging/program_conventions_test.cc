@@ -40,6 +40,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kDdsPrograms
     {"robot_server", {}},
     {"operator_station", {}},
     {"handpick-monitor", {"status", "echo", "stats"}},
+    {"handpick-camera-webrtc", {}},
 };
 
 enum class Convention { kExitCodesInHelp, kPrintConfigAlone };
@@ -58,6 +59,8 @@ const std::set<std::pair<std::string, Convention>> kKnownGaps = {
     // A required subcommand / --link makes `--print-config` alone a usage error (exit 2).
     {"handpick-dxl", Convention::kPrintConfigAlone},
     {"handpick-virtual-bus", Convention::kPrintConfigAlone},
+    // Its --config is a WebRtcConfig (STUN/TURN), which has no robot_id (that is --robot-id).
+    {"handpick-camera-webrtc", Convention::kPrintConfigAlone},
 };
 
 bool Contains(const std::string& text, const std::string& word) {

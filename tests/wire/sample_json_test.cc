@@ -214,6 +214,24 @@ TEST(SampleJson, HarvestEventAndFault) {
   EXPECT_EQ(fj["joint_index"], -1);
 }
 
+TEST(SampleJson, CameraSignalCarriesItsViewerKindAndText) {
+  handpick_CameraSignal c{};
+  dds::SetText(c.robot_id, "arm1");
+  c.viewer_id = 0xfeedbeefcafe;
+  c.from_camera = true;
+  c.kind = handpick_SIGNAL_ICE;
+  c.mline_index = 1;
+  dds::SetText(c.text, "candidate:1 1 UDP 2015363327 127.0.0.1 50000 typ host");
+  const json cj = ToJson(c);
+  EXPECT_EQ(KeysOf(cj),
+            (std::set<std::string>{"robot_id", "viewer_id", "wire_version", "seq", "from_camera",
+                                   "kind", "mline_index", "time_us", "text"}));
+  EXPECT_EQ(cj["kind"], "SIGNAL_ICE");
+  EXPECT_EQ(cj["viewer_id"], 0xfeedbeefcafeu);
+  EXPECT_EQ(cj["mline_index"], 1);
+  EXPECT_EQ(cj["text"], "candidate:1 1 UDP 2015363327 127.0.0.1 50000 typ host");
+}
+
 TEST(SampleJson, UnknownEnumValuesAreNamedUnknown) {
   handpick_Fault f{};
   const std::int32_t newer_code = 99;  // as a newer peer's bytes land in the field

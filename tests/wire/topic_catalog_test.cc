@@ -22,6 +22,7 @@ TEST(TopicCatalog, ShortNamesAreTheDdsNamesWithoutTheProjectPrefix) {
   EXPECT_EQ(ShortTopicName(TopicId::kRobotStatus), "robot_status");
   EXPECT_EQ(ShortTopicName(TopicId::kHarvestEvent), "harvest_event");
   EXPECT_EQ(ShortTopicName(TopicId::kFault), "fault");
+  EXPECT_EQ(ShortTopicName(TopicId::kCameraSignal), "camera_signal");
   for (TopicId topic : kAllTopics) {
     EXPECT_EQ(std::string(DdsTopicName(topic)), "handpick_" + std::string(ShortTopicName(topic)));
   }
@@ -44,7 +45,7 @@ TEST(TopicCatalog, ParsesShortAndDdsNames) {
     EXPECT_EQ(ParseTopicName(DdsTopicName(topic)), topic);
     parsed.insert(topic);
   }
-  EXPECT_EQ(parsed.size(), 8u);
+  EXPECT_EQ(parsed.size(), 9u);
 }
 
 TEST(TopicCatalog, RejectsOtherNames) {

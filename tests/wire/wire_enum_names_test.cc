@@ -77,6 +77,12 @@ TEST(WireEnumNames, HarvestOutcomes) {
                                         "OUTCOME_TIMEOUT", "OUTCOME_INTERRUPTED"});
 }
 
+TEST(WireEnumNames, CameraSignalKinds) {
+  ExpectNames<handpick_CameraSignalKind>(
+      CameraSignalKindName,
+      {"SIGNAL_JOIN", "SIGNAL_OFFER", "SIGNAL_ANSWER", "SIGNAL_ICE", "SIGNAL_LEAVE"});
+}
+
 TEST(WireEnumNames, WithoutPrefixDropsTheFirstWordOnly) {
   EXPECT_EQ(WithoutPrefix("MODE_PICKING_READY"), "PICKING_READY");
   EXPECT_EQ(WithoutPrefix("FAULT_SERVO_OVER_TEMPERATURE"), "SERVO_OVER_TEMPERATURE");
