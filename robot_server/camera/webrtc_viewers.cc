@@ -95,7 +95,7 @@ bool MakeBranch(WebRtcViewers::Viewer& viewer, const WebRtcViewerOptions& option
 // Asks the encoder upstream of `element` for a key frame, so a new viewer does not wait a GOP.
 void RequestKeyFrame(GstElement* element) {
   GstPad* sink = gst_element_get_static_pad(element, "sink");
-  gst_pad_send_event(sink,
+  gst_pad_push_event(sink,
                      gst_video_event_new_upstream_force_key_unit(GST_CLOCK_TIME_NONE, TRUE, 0));
   gst_object_unref(sink);
 }
