@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "handpick_operator.h"
-#include "handpick_robot.h"
+#include "handpick.h"
 #include "shared/wire/wire_topics.h"
 #include "tests/fuzz/cdr_sample.h"
 
