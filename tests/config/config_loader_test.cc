@@ -30,27 +30,19 @@ class ConfigLoaderTest : public ::testing::Test {
     return path;
   }
 
-  // The message of the ConfigError thrown by loading `text` as a robot config.
-  std::string RobotError(const std::string& text) {
+  // The message of the ConfigError thrown by loading `text` with `load`.
+  template <class Load>
+  std::string ErrorOf(Load load, const std::string& text) {
     try {
-      LoadRobotConfig(Write(text));
+      load(Write(text));
     } catch (const ConfigError& e) {
       return e.what();
     }
     ADD_FAILURE() << "expected a ConfigError for:\n" << text;
     return "";
   }
-
-  // The message of the ConfigError thrown by loading `text` as an operator config.
-  std::string OperatorError(const std::string& text) {
-    try {
-      LoadOperatorConfig(Write(text));
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "expected a ConfigError for:\n" << text;
-    return "";
-  }
+  std::string RobotError(const std::string& text) { return ErrorOf(LoadRobotConfig, text); }
+  std::string OperatorError(const std::string& text) { return ErrorOf(LoadOperatorConfig, text); }
 
   std::filesystem::path dir_;
 };

@@ -12,9 +12,7 @@
 // With --bench S it only watches --dashboard for S seconds and reports glass-to-glass latency
 // (capture -> expected display), frames dropped and the received bitrate:
 //   {"step":"bench", "latency_ms":{"p50":..,"p99":..,"max":..}, "frames":.., "dropped":.., ...}
-import { chromium } from "playwright-core";
-import fs from "node:fs";
-import path from "node:path";
+import { launchChromium } from "./chromium.mjs";
 import readline from "node:readline";
 
 const args = { console: "", dashboard: "", bench: 0 };
@@ -24,17 +22,7 @@ const problems = [];
 const print = (object) => process.stdout.write(JSON.stringify(object) + "\n");
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
-async function launch() {
-  const userDataDir = fs.mkdtempSync(path.join(process.env.TMPDIR || "/tmp", "handpick-chromium-"));
-  return chromium.launchPersistentContext(userDataDir, {
-    executablePath: process.env.HANDPICK_CHROMIUM || "/usr/bin/chromium",
-    headless: true,
-    args: ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--no-first-run",
-           "--autoplay-policy=no-user-gesture-required"],
-    viewport: { width: 1280, height: 900 },
-  });
-}
+const launch = () => launchChromium(["--autoplay-policy=no-user-gesture-required"]);
 
 // Installs the stamp reader in the page: every displayed frame's stamp into window.handpickStamps
 // (counter, capture µs, display µs on the same wall clock), unreadable frames counted.

@@ -9,7 +9,7 @@
 //   {"step":"done","ok":bool,"problems":[...]}
 // With --load N --seconds S it only opens N console pages and reports each one's update rate.
 // Node 18 features only.
-import { chromium } from "playwright-core";
+import { launchChromium } from "./chromium.mjs";
 import WebSocket from "ws";
 import fs from "node:fs";
 import path from "node:path";
@@ -27,16 +27,7 @@ const problems = [];
 const print = (object) => process.stdout.write(JSON.stringify(object) + "\n");
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
-async function launch() {
-  const userDataDir = fs.mkdtempSync(path.join(process.env.TMPDIR || "/tmp", "handpick-chromium-"));
-  return chromium.launchPersistentContext(userDataDir, {
-    executablePath: process.env.HANDPICK_CHROMIUM || "/usr/bin/chromium",
-    headless: true,
-    args: ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--no-first-run"],
-    viewport: { width: 1280, height: 900 },
-  });
-}
+const launch = () => launchChromium();
 
 // Opens `url` and records console errors, page errors and every request that is not to the
 // page's own server.
