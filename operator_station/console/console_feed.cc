@@ -34,14 +34,23 @@ ConsoleFeed::ConsoleFeed(const dds::Participant& participant, const std::string&
 
 std::size_t ConsoleFeed::Poll(ConsoleState& state, std::int64_t now_us) {
   std::size_t count = 0;
-  count += TakeAll(status_reader_, [&](const auto& s) { state.OnRobotStatus(s, now_us); });
-  count += TakeAll(joint_reader_, [&](const auto& s) { state.OnJointState(s, now_us); });
+  // The robot's samples are believed only when possible (ConsoleState::Believe shows why not).
+  count += TakeAll(status_reader_, [&](const auto& s) {
+    if (state.Believe(s, now_us)) state.OnRobotStatus(s, now_us);
+  });
+  count += TakeAll(joint_reader_, [&](const auto& s) {
+    if (state.Believe(s, now_us)) state.OnJointState(s, now_us);
+  });
   count += TakeAll(hand_reader_, [&](const auto& s) { state.OnHandFrame(s, now_us); });
   count += TakeAll(target_reader_, [&](const auto& s) { state.OnTarget(s, now_us); });
   count += TakeAll(gesture_reader_, [&](const auto& s) { state.OnGesture(s); });
   count += TakeAll(command_reader_, [&](const auto& s) { state.OnCommand(s); });
-  count += TakeAll(harvest_reader_, [&](const auto& s) { state.OnHarvestEvent(s); });
-  count += TakeAll(fault_reader_, [&](const auto& s) { state.OnFault(s); });
+  count += TakeAll(harvest_reader_, [&](const auto& s) {
+    if (state.Believe(s, now_us)) state.OnHarvestEvent(s);
+  });
+  count += TakeAll(fault_reader_, [&](const auto& s) {
+    if (state.Believe(s, now_us)) state.OnFault(s);
+  });
   return count;
 }
 

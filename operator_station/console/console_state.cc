@@ -15,6 +15,7 @@ using nlohmann::json;
 constexpr std::int64_t kPlotWindowUs = 60'000'000;  // the plots show the last minute
 constexpr std::int64_t kPlotPeriodUs = 100'000;     // at 10 points a second
 constexpr std::size_t kPlotPointsPerSnapshot = 20;  // a page that missed a few snapshots catches up
+constexpr std::int64_t kRefusedShownUs = 30'000'000;  // a dropped robot sample stays listed
 
 double AgeMs(std::int64_t now_us, std::int64_t then_us) {
   return then_us == 0 ? -1.0 : static_cast<double>(now_us - then_us) / 1000.0;
@@ -234,6 +235,16 @@ json ConsoleState::Snapshot(std::int64_t now_us, std::int64_t plot_since_us) con
                       {"severity", Name(wire::FaultSeverityName(fault.severity))},
                       {"joint", fault.joint_index},
                       {"text", std::string(dds::TextOf(fault.text))}});
+  }
+  if (refused_.count() != 0 && now_us - refused_.latest_us() < kRefusedShownUs) {
+    faults.push_back(
+        {{"code", "INVALID_ROBOT_DATA"},
+         {"severity", "ERROR"},
+         {"joint", -1},
+         {"text", std::to_string(refused_.count()) + " sample(s) from the robot dropped: " +
+                      std::string(refused_.latest().text()) +
+                      ". Check that robot_server runs the same handpick version "
+                      "and look at its log."}});
   }
   json plot = json::array();
   for (const JointPoint& point : history_.Since(plot_since_us, kPlotPointsPerSnapshot)) {

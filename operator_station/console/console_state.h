@@ -17,6 +17,7 @@
 #include "operator_station/console/joint_history.h"
 #include "operator_station/console/session_tally.h"
 #include "shared/stats/sample_stats.h"
+#include "shared/wire/sample_check.h"
 
 namespace handpick::console {
 
@@ -32,6 +33,13 @@ class ConsoleState {
   void OnRobotStatus(const handpick_RobotStatus& sample, std::int64_t now_us);
   void OnHarvestEvent(const handpick_HarvestEvent& sample);
   void OnFault(const handpick_Fault& sample);
+  // False for a robot sample that cannot be believed (NaN, impossible values, unknown enums,
+  // unprintable text, another wire version): the caller drops it and the snapshot shows a
+  // fault saying why, so garbage never reaches the page.
+  template <class T>
+  bool Believe(const T& sample, std::int64_t now_us) {
+    return refused_.Admit(sample, now_us);
+  }
 
   // The page's "state" message at `now_us`, with the plot points newer than `plot_since_us`.
   nlohmann::json Snapshot(std::int64_t now_us, std::int64_t plot_since_us) const;
@@ -73,6 +81,7 @@ class ConsoleState {
   std::deque<nlohmann::json> events_;
   // Active faults by (code, joint index), with their text.
   std::map<std::pair<int, int>, handpick_Fault> active_faults_;
+  wire::RefusedSamples refused_;
 
   std::uint32_t picks_completed_ = 0;
   double pick_s_total_ = 0;

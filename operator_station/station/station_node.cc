@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -223,7 +224,9 @@ void StationNode::TakeJointStates() {
   const auto taken = joint_reader_.Take();
   if (!taken.ok()) return;
   const std::int64_t now = SteadyNowUs();
-  for (const handpick_JointState& state : taken->samples) core_.OnJointState(state, now);
+  for (const handpick_JointState& state : taken->samples) {
+    if (refused_.Admit(state, now)) core_.OnJointState(state, now);
+  }
   if (!taken->samples.empty() && core_.joint_state().mono_us != 0) {
     std::lock_guard lock(shared_mutex_);
     echo_robot_mono_us_ = core_.joint_state().mono_us;
@@ -232,24 +235,45 @@ void StationNode::TakeJointStates() {
 }
 
 void StationNode::PollRobot() {
-  if (const auto taken = status_reader_.Take(); taken.ok() && taken->latest()) {
+  const std::int64_t now = SteadyNowUs();
+  if (const auto taken = status_reader_.Take();
+      taken.ok() && taken->latest() && refused_.Admit(*taken->latest(), now)) {
     core_.OnStatus(*taken->latest());
   }
   TakeJointStates();
   if (const auto taken = harvest_reader_.Take(); taken.ok()) {
     for (const handpick_HarvestEvent& event : taken->samples) {
-      if (!core_.OnHarvestEvent(event)) continue;  // history of other sessions
+      if (!refused_.Admit(event, now) || !core_.OnHarvestEvent(event)) continue;
       logging::Get("station.robot")->info("{}", dds::TextOf(event.reason));
     }
   }
   if (const auto taken = fault_reader_.Take(); taken.ok()) {
     for (const handpick_Fault& fault : taken->samples) {
-      if (!core_.OnFault(fault)) continue;
+      if (!refused_.Admit(fault, now) || !core_.OnFault(fault)) continue;
       auto log = logging::Get("station.robot");
       log->log(fault.severity >= handpick_SEVERITY_ERROR ? spdlog::level::err : spdlog::level::warn,
                "robot fault: {}", dds::TextOf(fault.text));
     }
   }
+  ReportRefusedSamples(now);
+}
+
+// One line when the robot's samples start being refused, then at most one per interval while
+// they still are: a faulty or hostile peer must not flood the log.
+void StationNode::ReportRefusedSamples(std::int64_t now_us) {
+  constexpr std::int64_t kReportIntervalUs = 5'000'000;
+  if (refused_.count() == refused_reported_ ||
+      (refused_reported_ != 0 && now_us < next_refused_report_us_)) {
+    return;
+  }
+  logging::Get("station.robot")
+      ->error(
+          "dropped {} sample(s) from robot '{}' that cannot be believed (latest: {}); "
+          "check that robot_server runs the same handpick version and look at its log",
+          refused_.count() - refused_reported_, options_.config.robot_id(),
+          refused_.latest().text());
+  refused_reported_ = refused_.count();
+  next_refused_report_us_ = now_us + kReportIntervalUs;
 }
 
 void StationNode::StartConsole() {
@@ -418,6 +442,11 @@ void StationNode::ShowStatus(bool final_line) {
                 robot.tracking_on ? "tracking" : "-", link.c_str(),
                 static_cast<double>(round_trip_us) / 1000.0, robot.fruit_count, latency.p50,
                 latency.p99, static_cast<double>(core_.latency_uncertainty_us()) / 1000.0);
+  if (refused_.count() != 0) {
+    const std::size_t used = std::strlen(line);
+    std::snprintf(line + used, sizeof line - used, " | %llu robot samples dropped",
+                  static_cast<unsigned long long>(refused_.count()));
+  }
   if (options_.interactive && !final_line) {
     std::fprintf(stderr, "\r%s\033[K", line);
   } else {

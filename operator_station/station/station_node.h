@@ -31,6 +31,7 @@
 #include "shared/dds/writer.h"
 #include "shared/hand/hand_pipeline.h"
 #include "shared/web/access_setup.h"
+#include "shared/wire/sample_check.h"
 
 namespace handpick::station {
 
@@ -91,6 +92,7 @@ class StationNode final : private CommandSink {
   void WaitForRobot(std::chrono::milliseconds timeout);
   void PollRobot();
   void TakeJointStates();
+  void ReportRefusedSamples(std::int64_t now_us);
   bool CommandReaderMatched() const;
   void HandleKey(char key);
   void ShowStatus(bool final_line);
@@ -125,6 +127,9 @@ class StationNode final : private CommandSink {
   std::unique_ptr<sources::HandSourceInterface> source_;
   // The session logic; the main thread's, except NextSeq() and identity() (fixed at start).
   StationCore core_;
+  wire::RefusedSamples refused_;  // robot samples dropped as impossible (PollRobot's thread)
+  std::uint64_t refused_reported_ = 0;
+  std::int64_t next_refused_report_us_ = 0;
   // Commands whose write timed out (the reliable writer stayed full past its blocking time on
   // a lossy link), in order, retried each cycle before any later one: the robot's sequence
   // gate refuses a number below one it applied, so a later command must not overtake them.

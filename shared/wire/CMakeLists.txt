@@ -5,9 +5,11 @@ add_library(handpick_wire_topics INTERFACE)
 target_include_directories(handpick_wire_topics INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(handpick_wire_topics INTERFACE handpick_idl)
 
-# handpick_wire: the topic catalog and type dispatch, the enum names and samples as JSON.
+# handpick_wire: the topic catalog and type dispatch, the enum names, samples as JSON and the
+# plausibility check of received samples.
 handpick_library(handpick_wire
   SOURCES
+    sample_check.cc
     sample_json.cc
     topic_catalog.cc
     wire_enum_names.cc

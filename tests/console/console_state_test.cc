@@ -222,5 +222,24 @@ TEST(ConsoleStateTest, LogsKeepTheNewestEntries) {
   EXPECT_EQ(commands.back()["seq"], 40u);
 }
 
+TEST(ConsoleStateTest, ARobotSampleThatCannotBeBelievedIsShownAsAFaultForHalfAMinute) {
+  ConsoleState state;
+  handpick_JointState believable = Joints(kT0, 0.3);
+  believable.wire_version = handpick_WIRE_VERSION;
+  ASSERT_TRUE(state.Believe(believable, kT0));
+  handpick_JointState impossible = believable;
+  impossible.joints[2].position_rad = NAN;
+  EXPECT_FALSE(state.Believe(impossible, kT0 + 1'000));
+  const auto faults = state.Snapshot(kT0 + 2'000, 0)["faults"];
+  ASSERT_EQ(faults.size(), 1u) << faults.dump();
+  EXPECT_EQ(faults[0]["code"], "INVALID_ROBOT_DATA");
+  EXPECT_NE(faults[0]["text"].get<std::string>().find(
+                "1 sample(s) from the robot dropped: JointState joints[2].position_rad is NaN"),
+            std::string::npos)
+      << faults[0]["text"];
+  EXPECT_TRUE(state.Snapshot(kT0 + 31'000'000, 0)["faults"].empty())
+      << "the fault stays after the robot sends believable samples again";
+}
+
 }  // namespace
 }  // namespace handpick::console

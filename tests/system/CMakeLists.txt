@@ -6,7 +6,8 @@ set(HANDPICK_SYSTEM_PROGRAMS robot_server operator_station handpick-monitor hand
 
 handpick_library(handpick_system_test_support
   SOURCES robot_observer.cc motion_checks.cc system_launch.cc target_injector.cc
-  DEPS handpick_dds_test_support handpick_config handpick_app nlohmann_json::nlohmann_json)
+  DEPS handpick_dds_test_support handpick_config handpick_app handpick_wire GTest::gtest
+       nlohmann_json::nlohmann_json)
 handpick_built_program_paths(handpick_system_test_support PRIVATE
   HANDPICK_ROBOT_SERVER_PROGRAM robot_server
   HANDPICK_OPERATOR_STATION_PROGRAM operator_station

@@ -1,5 +1,7 @@
 #include "tests/system/robot_observer.h"
 
+#include <gtest/gtest.h>
+
 #include "shared/dds/text_field.h"
 #include "tests/dds/dds_test_env.h"
 
@@ -20,10 +22,13 @@ bool OfRobot(const T& sample, const std::string& robot_id) {
   return dds::TextOf(sample.robot_id) == robot_id;
 }
 
+// Also checks each sample as a station would: a real robot must never send one that the
+// station and console drop as impossible (wire::CheckSample).
 template <class Reader, class Sample>
-void TakeInto(Reader& reader, std::vector<Sample>* into) {
+void TakeInto(Reader& reader, std::vector<Sample>* into, wire::RefusedSamples* refused) {
   const auto taken = reader.Take();
   if (!taken.ok()) return;
+  for (const Sample& sample : taken->samples) (void)refused->Admit(sample, 0);
   into->insert(into->end(), taken->samples.begin(), taken->samples.end());
 }
 
@@ -40,6 +45,8 @@ RobotObserver::RobotObserver(std::uint32_t domain)
 RobotObserver::~RobotObserver() {
   stop_ = true;
   thread_.join();
+  EXPECT_EQ(refused_.count(), 0u) << "the robot sent samples a station drops as impossible, "
+                                  << "latest: " << refused_.latest().text();
 }
 
 void RobotObserver::Record() {
@@ -51,10 +58,10 @@ void RobotObserver::Record() {
 
 void RobotObserver::TakeAll() {
   std::lock_guard lock(mutex_);
-  TakeInto(status_reader_, &statuses_);
-  TakeInto(joint_reader_, &joint_states_);
-  TakeInto(fault_reader_, &faults_);
-  TakeInto(harvest_reader_, &harvest_events_);
+  TakeInto(status_reader_, &statuses_, &refused_);
+  TakeInto(joint_reader_, &joint_states_, &refused_);
+  TakeInto(fault_reader_, &faults_, &refused_);
+  TakeInto(harvest_reader_, &harvest_events_, &refused_);
 }
 
 bool RobotObserver::PollUntil(const std::function<bool()>& ready,

@@ -17,6 +17,7 @@
 #include "handpick_robot.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/reader.h"
+#include "shared/wire/sample_check.h"
 
 namespace handpick::system_testing {
 
@@ -69,6 +70,7 @@ class RobotObserver {
   std::vector<handpick_JointState> joint_states_;
   std::vector<handpick_Fault> faults_;
   std::vector<handpick_HarvestEvent> harvest_events_;
+  wire::RefusedSamples refused_;  // samples CheckSample refuses (none from a real robot)
 
   std::atomic<bool> stop_{false};
   std::thread thread_;
