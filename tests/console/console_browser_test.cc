@@ -1,7 +1,8 @@
 // The console in a real browser: robot_server (simulated arm) driven by operator_station
 // (scripted operator, console on a free port) and watched by handpick-monitor dashboard;
 // tests/js/console_browser.mjs drives headless Chromium and reports what the pages did; this
-// driver checks the robot's side over DDS. Screenshots go to $HANDPICK_ARTIFACTS_DIR
+// driver checks the robot's side over DDS. The script also checks the page's layout at 1280x800
+// and 390x844 (tests/js/console_layout_checks.mjs). Screenshots go to $HANDPICK_ARTIFACTS_DIR
 // (default <build>/artifacts/console/).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -110,6 +111,7 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
   EXPECT_TRUE((*console)["plot_changed"]);
   EXPECT_TRUE((*console)["joints_changed"]);
   EXPECT_TRUE((*console)["estop_visible"]);
+  EXPECT_EQ((*console)["layout"], json::array()) << "the console's layout at 1280 and 390 px";
 
   const auto refused = Step(browser, "dashboard");
   ASSERT_TRUE(refused);
@@ -117,6 +119,7 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
   EXPECT_EQ((*refused)["controls"], 0);
   EXPECT_TRUE((*refused)["refused"]);
   EXPECT_EQ((*refused)["foreign_page"], "refused") << "a page of another origin with the token";
+  EXPECT_EQ((*refused)["layout"], json::array()) << "the dashboard's layout at 1280 and 390 px";
   std::this_thread::sleep_for(500ms);  // a command that got through would have landed by now
   const auto after_dashboard = observer.LatestStatus("arm1");
   ASSERT_TRUE(after_dashboard);
@@ -147,7 +150,8 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
   EXPECT_TRUE((*done)["ok"]) << done->dump(2);
   EXPECT_EQ(browser.WaitForExit(30s), 0);
   for (const char* shot :
-       {"console.png", "console_phone.png", "dashboard.png", "console_estop.png"}) {
+       {"console_1280.png", "console_1280_full.png", "console_390.png", "console_390_full.png",
+        "dashboard_1280.png", "dashboard_390.png", "console_estop.png"}) {
     EXPECT_TRUE(std::filesystem::exists(ArtifactsDir() / shot)) << shot;
   }
   Stop(*dashboard, 5s);

@@ -114,6 +114,7 @@ TEST(ConsolePageTest, DashboardPageHasNoControls) {
   EXPECT_EQ(page.find("<button"), std::string::npos);
   EXPECT_NE(page.find("<body data-console-mode=\"dashboard\">"), std::string::npos);
   EXPECT_NE(page.find("id=\"arm-side\""), std::string::npos);  // the views stay
+  EXPECT_NE(page.find("id=\"camera-video\""), std::string::npos);
 }
 
 }  // namespace

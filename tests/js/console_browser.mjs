@@ -13,6 +13,7 @@ import { chromium } from "playwright-core";
 import WebSocket from "ws";
 import fs from "node:fs";
 import path from "node:path";
+import { checkLayout } from "./console_layout_checks.mjs";
 
 function parseArgs(argv) {
   const args = { console: "", dashboard: "", artifacts: "", load: 0, seconds: 10 };
@@ -101,17 +102,26 @@ async function checkConsole(context) {
   if (!plotChanged || second.plotPoints <= first.plotPoints) problems.push("the plots did not grow");
   const estopVisible = await page.isVisible("#estop");
   if (!estopVisible) problems.push("the emergency stop button is not visible");
-  await page.screenshot({ path: path.join(args.artifacts, "console.png"), fullPage: true });
-  await page.setViewportSize({ width: 390, height: 844 });
-  await sleep(300);
+  const layout = await checkLayouts(page, "console", true);
   const estopOnPhone = await page.isVisible("#estop");
   if (!estopOnPhone) problems.push("the emergency stop button is not visible at phone width");
-  await page.screenshot({ path: path.join(args.artifacts, "console_phone.png") });
   await page.setViewportSize({ width: 1280, height: 900 });
   print({ step: "console", rate_hz: rateHz, arm_changed: armChanged, plot_changed: plotChanged,
           joints_changed: jointsChanged, plot_points: second.plotPoints, mode: second.mode,
-          estop_visible: estopVisible && estopOnPhone });
+          estop_visible: estopVisible && estopOnPhone, layout });
   return page;
+}
+
+// The page laid out for a laptop and a phone (the phone's last: the caller checks it there);
+// returns the findings, which are problems too.
+async function checkLayouts(page, name, controls) {
+  const findings = [];
+  for (const [width, height] of [[1280, 800], [390, 844]]) {
+    findings.push(...await checkLayout(page, { width, height, name: `${name}_${width}`,
+                                               artifacts: args.artifacts, controls }));
+  }
+  problems.push(...findings);
+  return findings;
 }
 
 // A raw WebSocket to the dashboard, as its own page would open it (same Origin): sends an e-stop
@@ -160,11 +170,11 @@ async function checkDashboard(context) {
   const raw = await rawCommand(args.dashboard);
   const refused = pageReply.accepted === false && raw !== null && raw.accepted === false;
   if (!refused) problems.push(`the dashboard did not refuse: ${JSON.stringify([pageReply, raw])}`);
-  await page.screenshot({ path: path.join(args.artifacts, "dashboard.png"), fullPage: true });
+  const layout = await checkLayouts(page, "dashboard", false);
   const foreign = await foreignPageAttempt(context);
   print({ step: "dashboard", controls, refused, page_reply: pageReply.text || "",
           raw_reply: raw ? raw.text : "", states: afterPage.states - first.states + 5,
-          foreign_page: foreign });
+          foreign_page: foreign, layout });
   await page.close();
 }
 
