@@ -40,7 +40,7 @@ function pageFindings(enumValues) {
   }
   function overflows(element) {
     if (element.scrollWidth > element.clientWidth + 1) return true;
-    const box = element.getBoundingClientRect();
+    const box = (element.classList.contains("badge") ? element.parentElement : element).getBoundingClientRect();
     return words(element).some(([, range]) => [...range.getClientRects()].some(
         (r) => r.left < box.left - 1 || r.right > box.right + 1));
   }
@@ -51,6 +51,9 @@ function pageFindings(enumValues) {
   }
   for (const block of [...document.querySelectorAll("header, section, footer, #estop")].filter(visible)) {
     for (const word of brokenWords(block)) findings.push(`word broken across lines in ${describe(block)}: "${word}"`);
+  }
+  for (const e of [document.scrollingElement, ...document.querySelectorAll("body > *")]) {
+    if (e.scrollWidth > e.clientWidth + 1) findings.push(`${describe(e)} scrolls sideways (${e.scrollWidth} px in ${e.clientWidth})`);
   }
   findings.push(...rawEnumFindings(enumValues));
   return findings;
@@ -132,7 +135,8 @@ function labelSweepFindings() {
     const saved = target.textContent;
     for (const label of new Set(Object.values(labels))) {
       target.textContent = label;
-      const box = target.getBoundingClientRect();
+      // A badge is as wide as its text: it must fit the line that holds it.
+      const box = (target.classList.contains("badge") ? target.parentElement : target).getBoundingClientRect();
       const range = document.createRange();
       range.selectNodeContents(target);
       const rects = [...range.getClientRects()];
@@ -145,6 +149,21 @@ function labelSweepFindings() {
       }
     }
     target.textContent = saved;
+  }
+  return findings;
+}
+
+// Runs in the page: each enum tile and badge keeps the raw wire name in its title, for support.
+function rawTitleFindings() {
+  const s = window.handpickConsole.last;
+  if (!s || !s.robot.seen) return ["no robot status to check the titles against"];
+  const findings = [];
+  for (const [id, raw] of [["mode", s.robot.mode], ["phase", s.robot.phase], ["link", s.robot.link]]) {
+    const e = document.getElementById(id);
+    if (!e || e.title !== raw) findings.push(`#${id} shows "${e && e.textContent}" with title "${e && e.title}", not the raw "${raw}"`);
+  }
+  for (const badge of document.querySelectorAll(".badge")) {
+    if (!/^[A-Z][A-Z0-9_]+$/.test(badge.title)) findings.push(`badge "${badge.textContent}" has no raw name in its title`);
   }
   return findings;
 }
@@ -178,6 +197,7 @@ export async function checkLayout(page, { width, height, name, artifacts, contro
   findings.push(...await page.evaluate(pageFindings, values));
   findings.push(...await page.evaluate(cameraFindings));
   findings.push(...await page.evaluate(labelSweepFindings));
+  findings.push(...await page.evaluate(rawTitleFindings));
   if (controls) {
     for (const where of ["top", "bottom"]) {
       await scrollPanels(page, where);
