@@ -151,7 +151,7 @@ TEST_F(ConsoleBrowserTest, PagesUpdateDashboardRefusesAndEmergencyStopStopsTheAr
   EXPECT_EQ(browser.WaitForExit(30s), 0);
   for (const char* shot :
        {"console_1280.png", "console_1280_full.png", "console_390.png", "console_390_full.png",
-        "dashboard_1280.png", "dashboard_390.png", "console_estop.png"}) {
+        "dashboard_1280.png", "dashboard_390.png", "console_estop.png", "console_estop_390.png"}) {
     EXPECT_TRUE(std::filesystem::exists(ArtifactsDir() / shot)) << shot;
   }
   Stop(*dashboard, 5s);

@@ -192,6 +192,7 @@ async function clickEstop(page) {
   print({ step: "estop_clicked", time_ms: Date.now() });
   await waitFor(page, (s) => s.mode === "EMERGENCY_STOP", 10000, "the page to show EMERGENCY_STOP");
   await page.screenshot({ path: path.join(args.artifacts, "console_estop.png") });
+  await checkLayouts(page, "console_estop", true);  // the stopped robot's mode, fault and events
 }
 
 async function measureLoad(context) {
