@@ -1,9 +1,10 @@
 // Drives Debian's Chromium (headless, through playwright-core) against a running operator
 // console and a read-only dashboard. Prints one JSON object per line on stdout for the C++ test
 // driver (tests/console/console_browser_test.cc), which checks the robot's side over DDS:
-//   {"step":"console", ...}            page loaded, updates, arm and plots changed
-//   {"step":"dashboard", ...}          dashboard has no controls and refused commands, and a
-//                                      page of another origin could not reach the console
+//   {"step":"console", ...}            page loaded, updates, arm and plots changed, and its
+//                                      layout findings at 1280 and 390 px ("layout": [])
+//   {"step":"dashboard", ...}          dashboard has no controls and refused commands, a page
+//                                      of another origin could not reach the console, layout
 //   {"step":"estop_clicked","time_ms"} the emergency stop button was clicked (after the driver
 //                                      closed stdin, having checked the dashboard over DDS)
 //   {"step":"done","ok":bool,"problems":[...]}
