@@ -282,8 +282,18 @@ void HarvestLogDb::Exec(const char* sql) const {
 }
 
 void HarvestLogDb::Fail(const std::string& doing) const {
+  Fail(doing, sqlite3_errcode(db_), sqlite3_errmsg(db_));
+}
+
+void HarvestLogDb::RollBackAndFail(const std::string& doing) const {
+  // The error first: the ROLLBACK succeeds and would leave "not an error" as the message.
   const int code = sqlite3_errcode(db_);
   const std::string why = sqlite3_errmsg(db_);
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  Fail(doing, code, why);
+}
+
+void HarvestLogDb::Fail(const std::string& doing, int code, const std::string& why) const {
   if (code == SQLITE_CORRUPT || code == SQLITE_NOTADB) {
     throw HarvestLogError(HarvestLogError::Kind::kDamaged,
                           "harvest log " + path_.string() + " is damaged or not SQLite (" + why +
@@ -349,8 +359,7 @@ void HarvestLogDb::CheckAndMigrate(Mode mode) {
     Exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
     Exec("COMMIT");
   } catch (const std::runtime_error&) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    Fail("creating or migrating its schema");
+    RollBackAndFail("creating or migrating its schema");
   }
 }
 
@@ -377,8 +386,7 @@ void HarvestLogDb::Write(std::span<const LogRow> rows) {
     }
     Exec("COMMIT");
   } catch (const std::runtime_error&) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    Fail("writing " + std::to_string(rows.size()) + " rows");
+    RollBackAndFail("writing " + std::to_string(rows.size()) + " rows");
   }
 }
 
@@ -401,8 +409,7 @@ std::uint64_t HarvestLogDb::ApplyRetention(const Retention& retention, std::int6
         static_cast<std::int64_t>(retention.max_picks));
     Exec("COMMIT");
   } catch (const std::runtime_error&) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    Fail("deleting rows past the retention");
+    RollBackAndFail("deleting rows past the retention");
   }
   return deleted;
 }

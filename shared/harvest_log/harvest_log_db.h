@@ -81,6 +81,8 @@ class HarvestLogDb {
  private:
   void Exec(const char* sql) const;
   [[noreturn]] void Fail(const std::string& doing) const;
+  [[noreturn]] void Fail(const std::string& doing, int code, const std::string& why) const;
+  [[noreturn]] void RollBackAndFail(const std::string& doing) const;
   void CheckAndMigrate(Mode mode);
 
   std::filesystem::path path_;

@@ -1,6 +1,7 @@
 #include "shared/harvest_log/harvest_log_writer.h"
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "shared/logging/logging.h"
@@ -81,23 +82,42 @@ bool HarvestLogWriter::Open() {
 void HarvestLogWriter::CommitQueued() {
   const std::uint64_t tail = tail_.load(std::memory_order_relaxed);
   const std::uint64_t head = head_.load(std::memory_order_acquire);
-  if (head == tail) return;
-  std::vector<LogRow> rows;
-  rows.reserve(head - tail);
-  for (std::uint64_t i = tail; i < head; ++i) rows.push_back(ring_[i % kCapacity]);
+  for (std::uint64_t i = tail; i < head; ++i) pending_.push_back(ring_[i % kCapacity]);
   tail_.store(head, std::memory_order_release);
+  if (pending_.empty()) return;
   if (db_ == nullptr) {
-    dropped_.fetch_add(rows.size(), std::memory_order_relaxed);
+    DropPending("the log is not open");
   } else {
     try {
-      db_->Write(rows);
-      written_.fetch_add(rows.size(), std::memory_order_relaxed);
+      db_->Write(pending_);
+      written_.fetch_add(pending_.size(), std::memory_order_relaxed);
+      if (failed_attempts_ > 0) {
+        logging::Get("harvest_log")
+            ->info("harvest log written again after {} failed attempts; nothing lost",
+                   failed_attempts_);
+      }
+      failed_attempts_ = 0;
+      pending_.clear();
     } catch (const HarvestLogError& e) {
-      dropped_.fetch_add(rows.size(), std::memory_order_relaxed);
-      logging::Get("harvest_log")->error("{} ({} rows lost)", e.what(), rows.size());
+      // Kept for the next attempt: a lock held past the busy timeout or a full disk is
+      // usually over within seconds, and a pick row is the grower's record.
+      if (++failed_attempts_ == 1) {
+        logging::Get("harvest_log")
+            ->error("{}; {} rows kept, retrying every {} s", e.what(), pending_.size(),
+                    kRetryEvery.count());
+      }
+      if (failed_attempts_ >= kMaxAttempts || pending_.size() > kMaxPending) DropPending(e.what());
     }
   }
-  settled_.store(head, std::memory_order_release);
+  if (pending_.empty()) settled_.store(head, std::memory_order_release);
+}
+
+void HarvestLogWriter::DropPending(const std::string& why) {
+  dropped_.fetch_add(pending_.size(), std::memory_order_relaxed);
+  logging::Get("harvest_log")
+      ->error("{} ({} rows lost after {} attempts)", why, pending_.size(), failed_attempts_);
+  pending_.clear();
+  failed_attempts_ = 0;
 }
 
 void HarvestLogWriter::Run() {
@@ -119,7 +139,13 @@ void HarvestLogWriter::Run() {
     }
     if (stop_.load(std::memory_order_acquire)) {
       CommitQueued();
+      if (!pending_.empty()) DropPending("stopping with the log still failing");
+      settled_.store(head_.load(std::memory_order_acquire), std::memory_order_release);
       return;
+    }
+    if (!pending_.empty()) {
+      std::this_thread::sleep_for(kRetryEvery);  // rows to retry: do not wait for the next
+      continue;
     }
     wake_.wait(seen, std::memory_order_acquire);
   }

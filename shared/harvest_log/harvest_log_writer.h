@@ -7,11 +7,13 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "shared/harvest_log/harvest_log_builder.h"
 #include "shared/harvest_log/harvest_log_db.h"
@@ -33,7 +35,7 @@ class HarvestLogWriter : public RowSink {
   // From one thread only (the robot's loop).
   void Put(const LogRow& row) override;
   // Waits (off the hot path: tests, shutdown) until every row put so far is committed or
-  // dropped.
+  // dropped. A failed write is retried every second for a minute before its rows are dropped.
   void Flush();
 
   std::uint64_t written() const { return written_.load(std::memory_order_relaxed); }
@@ -44,11 +46,18 @@ class HarvestLogWriter : public RowSink {
   void Run();
   bool Open();
   void CommitQueued();
+  void DropPending(const std::string& why);
 
   std::filesystem::path path_;
   Retention retention_;
   std::function<std::int64_t()> now_us_;
   std::unique_ptr<HarvestLogDb> db_;  // the thread's only
+  // Rows taken from the ring but not committed yet (a failed write is retried), the thread's.
+  std::vector<LogRow> pending_;
+  int failed_attempts_ = 0;
+  static constexpr std::chrono::seconds kRetryEvery{1};
+  static constexpr int kMaxAttempts = 60;           // then the rows are dropped and counted
+  static constexpr std::size_t kMaxPending = 8192;  // rows; a day of picks is < 5000
   std::array<LogRow, kCapacity> ring_{};
   std::atomic<std::uint64_t> head_{0};     // rows put
   std::atomic<std::uint64_t> tail_{0};     // rows taken by the thread

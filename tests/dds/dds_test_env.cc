@@ -1,9 +1,13 @@
 #include "tests/dds/dds_test_env.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "tests/support/built_program.h"
 
@@ -21,12 +25,37 @@ void SetProcessTag() {
   setenv("HANDPICK_DDS_TAG", tag.c_str(), 0);  // keep a tag inherited from a parent test
 }
 
+constexpr std::uint32_t kDomainBlocks = 22;
+
+// This process's block of test domains, held with a lock file for its lifetime so that test
+// processes running side by side (ctest -j) never share a domain: the block of pid % 22 alone
+// collided now and then, and a capture of one domain's ports then saw another test's plain
+// traffic. Starts at the pid's block; falls back to it if every block is taken.
+std::uint32_t ProcessDomainBlock() {
+  static const std::uint32_t block = [] {
+    const auto first = static_cast<std::uint32_t>(getpid()) % kDomainBlocks;
+    std::error_code ignored;
+    const auto dir = std::filesystem::temp_directory_path(ignored) / "handpick-test-domains";
+    std::filesystem::create_directories(dir, ignored);
+    for (std::uint32_t k = 0; k < kDomainBlocks; ++k) {
+      const std::uint32_t candidate = (first + k) % kDomainBlocks;
+      const std::string path = (dir / ("block-" + std::to_string(candidate))).string();
+      const int fd = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) break;
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return candidate;  // fd stays open: the lock
+      ::close(fd);
+    }
+    return first;
+  }();
+  return block;
+}
+
 }  // namespace
 
 std::uint32_t TestDomain(int test_case) {
-  // Domains 10..229: blocks of kTestCasesMax per process id.
-  const auto block = static_cast<std::uint32_t>(getpid()) % 22;
-  return 10 + block * kTestCasesMax + static_cast<std::uint32_t>(test_case % kTestCasesMax);
+  // Domains 10..229: a block of kTestCasesMax per test process.
+  return 10 + ProcessDomainBlock() * kTestCasesMax +
+         static_cast<std::uint32_t>(test_case % kTestCasesMax);
 }
 
 dds::DdsFlags LoopbackFlags(std::uint32_t domain) {

@@ -1,6 +1,7 @@
 #include "shared/harvest_log/harvest_log_writer.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "tests/harvest_log/harvest_log_fixture.h"
 
@@ -66,6 +68,28 @@ TEST_F(HarvestLogWriterTest, ALogThatCannotBeOpenedDropsRowsAndCountsThem) {
   writer.Flush();
   EXPECT_EQ(writer.written(), 0u);
   EXPECT_EQ(writer.dropped(), 1u);
+}
+
+// Another connection holds the write lock past the busy timeout (5 s): the first write fails,
+// its rows are kept and retried, and every row lands once the lock is gone. (Before, CI lost
+// rows this way with "not an error while writing 2 rows (2 rows lost)".)
+TEST_F(HarvestLogWriterTest, AWriteThatFailsIsRetriedAndNothingIsLost) {
+  HarvestLogWriter writer(File(), {}, Now);
+  writer.Put(Pick(1));
+  writer.Flush();  // the file exists with its schema
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(File().c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+  for (std::uint32_t n = 2; n <= 40; ++n) writer.Put(Pick(n));
+  std::this_thread::sleep_for(std::chrono::milliseconds(6'500));  // past one busy timeout
+  EXPECT_EQ(writer.written(), 1u) << "the write got through the exclusive lock";
+  ASSERT_EQ(sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(other);
+  writer.Flush();
+  EXPECT_EQ(writer.written(), 40u);
+  EXPECT_EQ(writer.dropped(), 0u);
+  const HarvestLogDb db(File(), HarvestLogDb::Mode::kReadOnly);
+  EXPECT_EQ(db.Picks({}).size(), 40u);
 }
 
 // A kill -9 at any moment loses at most what was not committed: a child writes picks through

@@ -105,6 +105,7 @@ class NetworkFaultTest : public ::testing::Test {
   // The two hosts for `test_case`, robot_server on the robot host with `config_text`, and the
   // monitors beside it; returns once a status reached them.
   void RunLossySession(const LossyLink& link);
+  void RunEstopSession(const LossyLink& link);
   void StartRobotHost(int test_case, const std::string& robot_id, const std::string& config_text) {
     net_ = std::make_unique<NamespacePair>(test_case);
     link_ = std::make_unique<LinkImpairment>(net_->robot_ns(), net_->robot_interface());
@@ -578,16 +579,16 @@ TEST_F(NetworkFaultTest, ADelayThatGrowsPastTheMaximumAgeIsRefusedNotFollowed) {
       static_cast<double>(oldest_us) / 1000.0, static_cast<double>(kMaxTargetAgeUs) / 1000.0);
 }
 
-// The emergency stop on the lossy link with the command path full: 10 stops, each followed by
+// The emergency stop on a lossy link with the command path full: 10 stops, each followed by
 // a reset, among speed commands every 100 ms. Each stop must latch the robot, whatever was
 // lost or queued before it (its own writer, applied first, outside the sequence gate).
 // Latency: the command's time_us (when the station sent it) to the first status showing the
 // e-stop latched, both on this one machine's wall clock.
-TEST_F(NetworkFaultTest, EveryEmergencyStopLatchesOnALossyLinkWithTheCommandPathFull) {
-  ASSERT_NO_FATAL_FAILURE(StartRobotHost(6, "net-estop", system_testing::kQuickRobotConfig));
+void NetworkFaultTest::RunEstopSession(const LossyLink& link) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(6, link.robot_id, system_testing::kQuickRobotConfig));
   commands_ = Monitor("operator_command", /*on_operator_host=*/true);
-  link_->AddRandomLoss(0.2);
-  delay_ = link_->AddDelay(kDelayQueue, {.mean_ms = 30, .jitter_ms = 10, .seed = 8}, 120);
+  link_->AddRandomLoss(link.loss);
+  delay_ = link_->AddDelay(kDelayQueue, link.delay, 120);
   constexpr int kStops = 10;
   std::string script;
   for (int tenth = 5; tenth < 10 * (2 * kStops + 1); ++tenth) {
@@ -624,12 +625,25 @@ TEST_F(NetworkFaultTest, EveryEmergencyStopLatchesOnALossyLinkWithTheCommandPath
   }
   ASSERT_EQ(latencies.size(), static_cast<std::size_t>(kStops)) << "the station sent fewer stops";
   EXPECT_LT(*std::max_element(latencies.begin(), latencies.end()), 2 * kSecondUs);
-  std::printf("[figure] e-stop on 20%% loss + 30±10 ms, a command every 100 ms: %d stops, key -> "
-              "EMERGENCY_STOP p50 %.1f ms, p99 %.1f ms, max %.1f ms; %llu packets dropped\n",
-              kStops, static_cast<double>(Percentile(latencies, 0.5)) / 1000.0,
-              static_cast<double>(Percentile(latencies, 0.99)) / 1000.0,
-              static_cast<double>(*std::max_element(latencies.begin(), latencies.end())) / 1000.0,
-              static_cast<unsigned long long>(link_->RandomlyDropped()));
+  std::printf(
+      "[figure] e-stop on %s, a command every 100 ms: %d stops, key -> "
+      "EMERGENCY_STOP p50 %.1f ms, p99 %.1f ms, max %.1f ms; %llu packets dropped\n",
+      link.name, kStops, static_cast<double>(Percentile(latencies, 0.5)) / 1000.0,
+      static_cast<double>(Percentile(latencies, 0.99)) / 1000.0,
+      static_cast<double>(*std::max_element(latencies.begin(), latencies.end())) / 1000.0,
+      static_cast<unsigned long long>(link_->RandomlyDropped()));
+}
+
+TEST_F(NetworkFaultTest, EveryEmergencyStopLatchesOnALossyLinkWithTheCommandPathFull) {
+  RunEstopSession(
+      {"net-estop", "20% loss + 30±10 ms", 0.2, {.mean_ms = 30, .jitter_ms = 10, .seed = 8}});
+}
+
+TEST_F(NetworkFaultTest, EveryEmergencyStopLatchesOnAFourGLinkWithTheCommandPathFull) {
+  RunEstopSession({"net-estop-4g",
+                   "4G (2% loss + 60±20 ms each way)",
+                   0.02,
+                   {.mean_ms = 60, .jitter_ms = 20, .seed = 9}});
 }
 
 // A cut while the automatic pick runs, for each setting of safety.pick_on_link_loss.
