@@ -11,11 +11,11 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/process_run.h"
-#include "tests/system/robot_observer.h"
-#include "tests/system/system_launch.h"
-#include "tests/web/web_test_client.h"
+#include "tests/support/robot_observer.h"
+#include "tests/support/system_launch.h"
+#include "tests/support/web_test_client.h"
 
 namespace handpick::system_testing {
 namespace {

@@ -13,11 +13,11 @@
 #include <thread>
 
 #include "shared/dds/wall_clock.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/js_checks.h"
 #include "tests/system/motion_checks.h"
-#include "tests/system/robot_observer.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/robot_observer.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::system_testing {
 namespace {

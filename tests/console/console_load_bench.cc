@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "tests/dds/dds_test_env.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/dds_test_env.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::system_testing {
 namespace {

@@ -12,8 +12,8 @@
 
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
-#include "tests/dds/dds_test_env.h"
-#include "tests/web/web_test_client.h"
+#include "tests/support/dds_test_env.h"
+#include "tests/support/web_test_client.h"
 
 namespace handpick::console {
 namespace {

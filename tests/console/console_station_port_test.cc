@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include "operator_station/console/console_options.h"
-#include "tests/dds/dds_test_env.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/dds_test_env.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::system_testing {
 namespace {

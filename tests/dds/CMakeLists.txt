@@ -1,11 +1,5 @@
 # Tests of the DDS wire contract and layer: unit tests, in-process and two-process tests over
 # real Cyclone DDS on loopback, and the latency floor benchmark.
-handpick_library(handpick_dds_test_support
-  SOURCES child_process.cc dds_test_env.cc
-  DEPS handpick_dds)
-handpick_built_program_paths(handpick_dds_test_support PRIVATE
-  HANDPICK_DDS_TEST_PEER handpick_dds_test_peer)
-
 handpick_light_command_line_files(dds_test_peer.cc)
 add_executable(handpick_dds_test_peer dds_test_peer.cc)
 target_include_directories(handpick_dds_test_peer PRIVATE ${PROJECT_SOURCE_DIR})

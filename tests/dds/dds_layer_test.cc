@@ -10,7 +10,7 @@
 #include "shared/dds/wait_set.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 
 namespace handpick::dds {
 namespace {

@@ -10,8 +10,8 @@
 #include "shared/dds/sequence_gate.h"
 #include "shared/dds/wait_set.h"
 #include "shared/dds/wire_version.h"
-#include "tests/dds/child_process.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/child_process.h"
+#include "tests/support/dds_test_env.h"
 
 namespace handpick::dds {
 namespace {

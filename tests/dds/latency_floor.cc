@@ -20,7 +20,7 @@
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace {
 

@@ -16,8 +16,8 @@
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
-#include "tests/dds/dds_test_env.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/dds_test_env.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::fault_testing {
 namespace {

@@ -16,7 +16,7 @@
 #include "handpick_robot.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/writer.h"
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace handpick::fault_testing {
 

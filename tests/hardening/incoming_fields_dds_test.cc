@@ -10,12 +10,12 @@
 #include <string>
 
 #include "shared/dds/wall_clock.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/hardening/hostile_operator.h"
 #include "tests/hardening/incoming_field_names.h"
 #include "tests/hardening/wire_numeric_fields.h"
-#include "tests/system/robot_observer.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/robot_observer.h"
+#include "tests/support/system_launch.h"
 #include "tests/system/target_injector.h"
 
 namespace handpick::hardening {

@@ -9,9 +9,9 @@
 #include <thread>
 
 #include "shared/mcap/mcap_reader.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/js_checks.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::system_testing {
 namespace {

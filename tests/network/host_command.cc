@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace handpick::network_testing {
 namespace {

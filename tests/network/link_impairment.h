@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 #include "tests/network/held_packet_queue.h"
 
 namespace handpick::network_testing {

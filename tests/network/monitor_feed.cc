@@ -3,7 +3,7 @@
 #include <signal.h>
 
 #include "tests/network/namespace_launch.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::network_testing {
 

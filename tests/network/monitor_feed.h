@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace handpick::network_testing {
 

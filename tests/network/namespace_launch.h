@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace handpick::network_testing {
 

@@ -14,14 +14,14 @@
 #include <thread>
 
 #include "shared/dds/wall_clock.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/network/joint_state_json.h"
 #include "tests/network/link_impairment.h"
 #include "tests/network/monitor_feed.h"
 #include "tests/network/namespace_launch.h"
 #include "tests/network/namespace_pair.h"
 #include "tests/system/motion_checks.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::network_testing {
 namespace {

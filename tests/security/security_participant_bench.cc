@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/security/security_test_env.h"
 
 namespace {

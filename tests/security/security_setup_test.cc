@@ -15,7 +15,7 @@
 #include "shared/dds/security_participant.h"
 #include "shared/dds/security_refusal_log.h"
 #include "shared/dds/writer.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/security/security_test_env.h"
 
 namespace handpick::security_testing {

@@ -8,10 +8,10 @@
 
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/security/secure_robot_watch.h"
 #include "tests/security/security_test_env.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::security_testing {
 namespace {

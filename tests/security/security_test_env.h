@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "shared/dds/dds_flags.h"
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace handpick::security_testing {
 

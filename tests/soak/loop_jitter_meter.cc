@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 
 namespace handpick::soak {
 namespace {

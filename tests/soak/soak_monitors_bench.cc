@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/soak/soak_report.h"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::soak {
 namespace {

@@ -16,9 +16,9 @@
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
-#include "tests/dds/dds_test_env.h"
-#include "tests/system/system_launch.h"
-#include "tests/web/web_test_client.h"
+#include "tests/support/dds_test_env.h"
+#include "tests/support/system_launch.h"
+#include "tests/support/web_test_client.h"
 
 namespace handpick::system_testing {
 namespace {

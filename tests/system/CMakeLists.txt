@@ -4,16 +4,10 @@
 set(HANDPICK_SYSTEM_PROGRAMS robot_server operator_station handpick-monitor handpick-virtual-bus
     system_target_injector)
 
+# The motion checks and the target injector of these tests, over tests/support's launchers.
 handpick_library(handpick_system_test_support
-  SOURCES robot_observer.cc motion_checks.cc system_launch.cc target_injector.cc
-  DEPS handpick_dds_test_support handpick_config handpick_app handpick_wire GTest::gtest
-       nlohmann_json::nlohmann_json)
-handpick_built_program_paths(handpick_system_test_support PRIVATE
-  HANDPICK_ROBOT_SERVER_PROGRAM robot_server
-  HANDPICK_OPERATOR_STATION_PROGRAM operator_station
-  HANDPICK_MONITOR_PROGRAM handpick-monitor
-  HANDPICK_VIRTUAL_BUS_PROGRAM handpick-virtual-bus
-  HANDPICK_TARGET_INJECTOR_PROGRAM system_target_injector)
+  SOURCES motion_checks.cc target_injector.cc
+  DEPS handpick_process_test_support)
 
 handpick_light_command_line_files(target_injector_main.cc)
 add_executable(system_target_injector target_injector_main.cc)

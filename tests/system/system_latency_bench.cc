@@ -15,9 +15,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/built_program.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace {
 

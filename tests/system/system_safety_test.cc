@@ -8,10 +8,10 @@
 
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/system/motion_checks.h"
-#include "tests/system/robot_observer.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/robot_observer.h"
+#include "tests/support/system_launch.h"
 #include "tests/system/target_injector.h"
 
 namespace handpick::system_testing {

@@ -1,8 +1,5 @@
 # Tests of shared/web over real loopback sockets (Beast clients in the test process).
 
-# Blocking HTTP and WebSocket clients, shared with the Foxglove tests.
-handpick_library(handpick_web_test_client SOURCES web_test_client.cc DEPS handpick_web)
-
 handpick_test(web_server_test LABEL unit TIMEOUT 120
   SOURCES web_server_test.cc
   DEPS handpick_web_test_client)

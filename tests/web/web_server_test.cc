@@ -14,7 +14,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "tests/web/web_test_client.h"
+#include "tests/support/web_test_client.h"
 
 namespace handpick::web {
 namespace {

@@ -16,7 +16,7 @@
 #include "handpick/telemetry/robot.pb.h"
 #include "operator_station/monitor/foxglove/foxglove_bridge.h"
 #include "shared/web/web_server.h"
-#include "tests/web/web_test_client.h"
+#include "tests/support/web_test_client.h"
 
 namespace handpick::foxglove_bridge {
 namespace {

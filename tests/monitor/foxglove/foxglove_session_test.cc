@@ -10,10 +10,10 @@
 #include <optional>
 #include <string>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/js_checks.h"
-#include "tests/system/system_launch.h"
-#include "tests/web/web_test_client.h"
+#include "tests/support/system_launch.h"
+#include "tests/support/web_test_client.h"
 
 namespace handpick::system_testing {
 namespace {

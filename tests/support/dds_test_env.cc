@@ -1,4 +1,4 @@
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,4 +1,4 @@
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,4 +1,4 @@
-#include "tests/web/web_test_client.h"
+#include "tests/support/web_test_client.h"
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ssl.hpp>

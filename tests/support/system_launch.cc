@@ -1,4 +1,4 @@
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 #include <netinet/in.h>
 #include <signal.h>
@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "shared/app/state_directory.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/built_program.h"
 
 namespace handpick::system_testing {

@@ -1,9 +1,9 @@
-#include "tests/system/robot_observer.h"
+#include "tests/support/robot_observer.h"
 
 #include <gtest/gtest.h>
 
 #include "shared/dds/text_field.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 
 namespace handpick::system_testing {
 namespace {

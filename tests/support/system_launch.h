@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/dds/child_process.h"
+#include "tests/support/child_process.h"
 
 namespace handpick::system_testing {
 
