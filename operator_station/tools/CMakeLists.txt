@@ -16,6 +16,7 @@ handpick_library(handpick_hand_eval
     filter_metrics.cc
     filter_evaluation.cc
     gesture_evaluation.cc
+    tap_injection.cc
     target_steps.cc
     corrupted_copy.cc
     markdown_table.cc

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "operator_station/tools/hand_replay.h"
+
 namespace handpick::tools {
 namespace {
 
@@ -68,6 +70,28 @@ void Accumulate(const DoubleTapScore& part, DoubleTapScore* total) {
   total->latencies_ms.insert(total->latencies_ms.end(), part.latencies_ms.begin(),
                              part.latencies_ms.end());
   total->max_frame_interval_ms = std::max(total->max_frame_interval_ms, part.max_frame_interval_ms);
+}
+
+InjectedTapScore ScoreInjectedTaps(const config::HandPipelineConfig& base,
+                                   const CapturedStream& recording, TapInjection injection,
+                                   const std::vector<std::uint64_t>& seeds) {
+  injection.spacing_ms = base.gestures().refractory_ms() + 300;
+  InjectedTapScore score;
+  for (const std::uint64_t seed : seeds) {
+    injection.seed = seed;
+    const InjectedCopy copy = InjectDoubleTaps(recording, injection);
+    const DoubleTapScore s = ScoreDoubleTaps(RunPipeline(base, copy.frames), copy.labels);
+    score.injected += s.labelled;
+    score.found += s.detected;
+    score.false_double_taps += s.false_triggers;
+  }
+  return score;
+}
+
+void Accumulate(const InjectedTapScore& part, InjectedTapScore* total) {
+  total->injected += part.injected;
+  total->found += part.found;
+  total->false_double_taps += part.false_double_taps;
 }
 
 TapAgreement CompareWithServiceTaps(std::span<const hand::HandPipelineOutput> outputs,

@@ -7,7 +7,10 @@
 #include <span>
 #include <vector>
 
+#include "handpick/config/hand.pb.h"
 #include "operator_station/sources/scripted_plan.h"
+#include "operator_station/tools/captured_stream.h"
+#include "operator_station/tools/tap_injection.h"
 #include "shared/hand/hand_pipeline.h"
 
 namespace handpick::tools {
@@ -45,6 +48,22 @@ struct TapAgreement {
 TapAgreement CompareWithServiceTaps(std::span<const hand::HandPipelineOutput> outputs,
                                     std::span<const std::int64_t> service_key_taps_us,
                                     std::int64_t window_us = 200'000);
+
+// Injected double taps of one depth and duration on one recording, over several seeds.
+struct InjectedTapScore {
+  std::size_t injected = 0;
+  std::size_t found = 0;              // injected double taps detected (ScoreDoubleTaps' match)
+  std::size_t false_double_taps = 0;  // detected double taps matching no injected one
+};
+
+// Runs a fresh pipeline of `base` over one tap-injected copy of `recording` per seed (the copy's
+// double taps spaced the configured refractory time + 300 ms apart) and scores it.
+InjectedTapScore ScoreInjectedTaps(const config::HandPipelineConfig& base,
+                                   const CapturedStream& recording, TapInjection injection,
+                                   const std::vector<std::uint64_t>& seeds);
+
+// Adds `part` to `total`.
+void Accumulate(const InjectedTapScore& part, InjectedTapScore* total);
 
 // Times of every event of `type` in `outputs`, µs.
 std::vector<std::int64_t> EventTimes(std::span<const hand::HandPipelineOutput> outputs,

@@ -1,7 +1,8 @@
 // handpick-hand-eval: evaluates the configured hand pipeline and prints markdown tables:
 // filters (scripted ground truth and real recordings), gestures (scripted labels, the Leap
 // service's keyTaps, no-tap recordings) and robustness (target steps, malformed input).
-//   handpick-hand-eval [--config FILE] [--data-dir DIR] [--tune] [--section NAME]...
+//   handpick-hand-eval [--config FILE] [--data-dir DIR] [--tune] [--section NAME]... [--tap-seeds
+//   S...]
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
@@ -19,18 +20,29 @@ int main(int argc, char** argv) {
   app::CommonFlags common;
   tools::EvaluationSettings settings;
   std::string data_dir = settings.data_dir.string();
-  std::vector<std::string> sections = {"filters", "gestures", "robustness"};
+  std::vector<std::string> sections = {"filters", "gestures", "taps", "robustness"};
   app::AddCommonFlags(cli, common);
   cli.add_option("--data-dir", data_dir, "Folder of the shared Leap recordings (*.ndjson.gz)")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
-  cli.add_option("--section", sections, "Sections to print: filters, tuning, gestures, robustness")
-      ->check(CLI::IsMember({"filters", "tuning", "gestures", "robustness"}))
+  cli.add_option("--section", sections,
+                 "Sections to print: filters, tuning, gestures, taps (double taps injected into "
+                 "the real recordings), robustness")
+      ->check(CLI::IsMember({"filters", "tuning", "gestures", "taps", "robustness"}))
       ->capture_default_str();
   cli.add_option("--filter-seeds", settings.filter_seeds, "Scripted seeds of the filter tables");
   cli.add_option("--gesture-seeds", settings.gesture_seeds, "Scripted seeds per frame rate");
   cli.add_option("--fruits", settings.fruits, "Fruits (double taps) per scripted run")
       ->check(CLI::Range(1, 1000));
+  cli.add_option("--tap-depths", settings.tap_depths_mm, "Injected tap depths (mm), taps section")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+  cli.add_option("--tap-durations", settings.tap_durations_ms,
+                 "Injected tap durations (ms, down and up), taps section")
+      ->check(CLI::Range(20.0, 1000.0))
+      ->capture_default_str();
+  cli.add_option("--tap-seeds", settings.tap_seeds, "Injection seeds (copies) per table cell")
+      ->capture_default_str();
   return app::RunProgram(cli, argc, argv, common, [&]() -> int {
     const config::OperatorConfig config = config::LoadOperatorConfig(common.config_path());
     if (common.print_config) return app::PrintConfig(config);
@@ -43,6 +55,7 @@ int main(int argc, char** argv) {
       if (section == "tuning") std::cout << tools::TuningSection(config.hand(), settings);
       if (section == "gestures")
         std::cout << tools::GestureSection(config.hand(), settings, recordings);
+      if (section == "taps") std::cout << tools::TapSection(config.hand(), settings, recordings);
       if (section == "robustness") {
         std::cout << tools::RobustnessSection(config.hand(), settings, recordings);
       }

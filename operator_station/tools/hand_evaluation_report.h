@@ -37,7 +37,14 @@ struct EvaluationSettings {
   std::vector<std::uint64_t> gesture_seeds = {1, 2, 3, 4, 5};
   std::vector<double> gesture_rates_hz = {37, 49, 57, 74, 110, 115};
   std::uint32_t fruits = 6;  // double taps per scripted run
+  // Real-hand taps: injected double taps of each depth × duration, one copy per seed.
+  std::vector<double> tap_depths_mm = {15, 20, 25};
+  std::vector<double> tap_durations_ms = {120, 170, 220};
+  std::vector<std::uint64_t> tap_seeds = {1, 2, 3};
 };
+
+// What each shared recording's hand does, for the real-taps table ("waving", "turning", ...).
+std::string RecordingMotion(const std::string& name);
 
 // The filter target: `candidate` lags less than `baseline` (the seed's centred LWLR in
 // real time) with no more jitter on either measure.
@@ -53,6 +60,11 @@ std::string TuningSection(const config::HandPipelineConfig& base, const Evaluati
 // Gestures: scripted double taps per frame rate, real keyTap agreement, no-tap recordings.
 std::string GestureSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                            const std::vector<CapturedStream>& recordings);
+// Real-hand taps: double taps injected into every recording (TapInjection), found / injected
+// per recording × depth × duration, false double taps on the copies and on the untouched
+// recordings (hand motion alone).
+std::string TapSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                       const std::vector<CapturedStream>& recordings);
 // Robustness: the mapped target's largest step per recording, malformed input counted.
 std::string RobustnessSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                               const std::vector<CapturedStream>& recordings);
