@@ -306,7 +306,7 @@ std::string GestureSection(const config::HandPipelineConfig& base, const Evaluat
   text += fmt::format(
       "\nAll rates: {} of {} detected ({:.2f} %), {} false triggers, latest detection {} ms "
       "after the labelled completion (negative = before it: the tap completes when the fingertip "
-      "rises back within release_depth_mm, before it is fully up).\n",
+      "has come back up enough to show the dip, before it is fully up).\n",
       total.detected, total.labelled,
       100.0 * static_cast<double>(total.detected) /
           static_cast<double>(std::max<std::size_t>(1, total.labelled)),

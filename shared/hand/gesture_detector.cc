@@ -1,5 +1,6 @@
 #include "shared/hand/gesture_detector.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "shared/hand/config_issue.h"
@@ -42,12 +43,15 @@ GestureParams ToParams(const config::GestureConfig& config) {
   params.harvest = config.harvest_gesture() == config::PINCH ? HarvestGestureKind::kPinch
                                                              : HarvestGestureKind::kDoubleTap;
   params.press_depth_mm = config.press_depth_mm();
-  params.release_depth_mm = config.release_depth_mm();
+  params.tap_return_fraction = config.tap_return_fraction();
   params.min_tap_duration_ms = config.min_tap_duration_ms();
   params.max_tap_duration_ms = config.max_tap_duration_ms();
+  params.min_tap_width_ms = config.min_tap_width_ms();
+  params.max_tap_width_ms = config.max_tap_width_ms();
+  params.max_tap_speed_mm_s = config.max_tap_speed_mm_s();
+  params.min_double_tap_interval_ms = config.min_double_tap_interval_ms();
   params.max_double_tap_interval_ms = config.max_double_tap_interval_ms();
   params.refractory_ms = config.refractory_ms();
-  params.rest_time_constant_ms = config.rest_time_constant_ms();
   params.pinch_on_strength = config.pinch_on_strength();
   params.pinch_off_strength = config.pinch_off_strength();
   return params;
@@ -60,9 +64,23 @@ std::vector<config::ConfigIssue> ValidateGestureConfig(const config::GestureConf
     issues.push_back(FieldIssue(field_prefix + ".harvest_gesture",
                                 "harvest gesture must be DOUBLE_TAP or PINCH"));
   }
-  if (!(config.release_depth_mm() < config.press_depth_mm())) {
-    issues.push_back(FieldIssue(field_prefix + ".release_depth_mm",
-                                "release depth must be below press_depth_mm, or a tap never ends"));
+  if (!(config.min_tap_duration_ms() < config.max_tap_duration_ms())) {
+    issues.push_back(FieldIssue(field_prefix + ".min_tap_duration_ms",
+                                "min_tap_duration_ms must be below max_tap_duration_ms"));
+  }
+  if (!(config.min_tap_width_ms() < config.max_tap_width_ms())) {
+    issues.push_back(FieldIssue(field_prefix + ".min_tap_width_ms",
+                                "min_tap_width_ms must be below max_tap_width_ms"));
+  }
+  if (!(config.max_tap_width_ms() < config.max_tap_duration_ms())) {
+    issues.push_back(FieldIssue(field_prefix + ".max_tap_width_ms",
+                                "max_tap_width_ms (at half depth) must be below "
+                                "max_tap_duration_ms (the whole tap), or the width never binds"));
+  }
+  if (!(config.min_double_tap_interval_ms() < config.max_double_tap_interval_ms())) {
+    issues.push_back(
+        FieldIssue(field_prefix + ".min_double_tap_interval_ms",
+                   "min_double_tap_interval_ms must be below max_double_tap_interval_ms"));
   }
   if (!(config.pinch_off_strength() < config.pinch_on_strength())) {
     issues.push_back(FieldIssue(field_prefix + ".pinch_off_strength",
@@ -75,70 +93,121 @@ bool GestureDetector::Update(std::int64_t timestamp_us, const HandState& hand,
                              GestureEvents* events) {
   const std::optional<double> level_mm = FingertipLevelMm(hand);
   if (!level_mm || (last_timestamp_us_ && timestamp_us <= *last_timestamp_us_)) return false;
-  const double dt_s =
-      last_timestamp_us_ ? static_cast<double>(timestamp_us - *last_timestamp_us_) * 1e-6 : 0.0;
   last_timestamp_us_ = timestamp_us;
-  TrackTap(timestamp_us, dt_s, *level_mm, events);
+  history_.Push({timestamp_us, *level_mm});
+  if (TapEndsNow()) {
+    last_tap_us_ = timestamp_us;
+    CompleteTap(timestamp_us, events);
+  }
   if (std::isfinite(hand.pinch_strength)) TrackPinch(timestamp_us, hand.pinch_strength, events);
   return true;
 }
 
 void GestureDetector::HandLost() {
-  tap_state_ = TapState::kIdle;
+  history_.Clear();
+  last_tap_us_.reset();
   pending_tap_us_.reset();
-  rest_level_mm_.reset();
   pinching_.reset();
 }
 
-std::optional<double> GestureDetector::tap_depth_mm() const {
-  if (!rest_level_mm_) return std::nullopt;
-  return level_mm_ - *rest_level_mm_;
+std::optional<double> GestureDetector::dip_depth_mm() const {
+  if (history_.empty()) return std::nullopt;
+  double deepest_mm = 0;
+  for (std::size_t start = FirstTapStart(); start + 2 < history_.size(); ++start) {
+    deepest_mm = std::max(deepest_mm, DeepestDip(start).depth_mm);
+  }
+  return deepest_mm;
 }
 
-void GestureDetector::TrackTap(std::int64_t timestamp_us, double dt_s, double level_mm,
-                               GestureEvents* events) {
-  level_mm_ = level_mm;
-  if (!rest_level_mm_) {
-    rest_level_mm_ = level_mm;
-    return;
-  }
-  const double depth_mm = level_mm - *rest_level_mm_;
-  const std::int64_t pressed_us = timestamp_us - press_start_us_;
-  switch (tap_state_) {
-    case TapState::kIdle:
-      if (depth_mm >= params_.press_depth_mm) {
-        tap_state_ = TapState::kPressed;
-        press_start_us_ = timestamp_us;
-      } else if (depth_mm <= params_.release_depth_mm) {
-        FollowRest(dt_s, depth_mm);  // not while a dip is on its way down
-      }
-      break;
-    case TapState::kPressed:
-      if (depth_mm <= params_.release_depth_mm) {
-        tap_state_ = TapState::kIdle;
-        if (pressed_us >= MsToUs(params_.min_tap_duration_ms)) CompleteTap(timestamp_us, events);
-      } else if (pressed_us > MsToUs(params_.max_tap_duration_ms)) {
-        tap_state_ = TapState::kAwaitRelease;  // a slow curl, not a tap
-      }
-      break;
-    case TapState::kAwaitRelease:
-      // A dip held too long is a new resting pose: adopt it, so the detector re-arms.
-      FollowRest(dt_s, depth_mm);
-      if (depth_mm <= params_.release_depth_mm) tap_state_ = TapState::kIdle;
-      break;
-  }
+std::size_t GestureDetector::FirstTapStart() const {
+  const std::int64_t now_us = history_.newest().timestamp_us;
+  std::int64_t earliest_us = now_us - MsToUs(params_.max_tap_duration_ms);
+  if (last_tap_us_) earliest_us = std::max(earliest_us, *last_tap_us_);
+  std::size_t first = 0;
+  while (first < history_.size() && history_[first].timestamp_us < earliest_us) ++first;
+  return first;
 }
 
-void GestureDetector::FollowRest(double dt_s, double depth_mm) {
-  const double follow = 1 - std::exp(-dt_s * 1e3 / params_.rest_time_constant_ms);
-  *rest_level_mm_ += follow * depth_mm;
+double GestureDetector::BelowLineMm(std::size_t start, std::size_t i) const {
+  const LevelSample& a = history_[start];
+  const LevelSample& b = history_.newest();
+  const double along = static_cast<double>(history_[i].timestamp_us - a.timestamp_us) /
+                       static_cast<double>(b.timestamp_us - a.timestamp_us);
+  return history_[i].level_mm - (a.level_mm + along * (b.level_mm - a.level_mm));
+}
+
+GestureDetector::Dip GestureDetector::DeepestDip(std::size_t start) const {
+  Dip dip;
+  for (std::size_t i = start + 1; i + 1 < history_.size(); ++i) {
+    const double depth_mm = BelowLineMm(start, i);
+    if (depth_mm > dip.depth_mm) dip = {depth_mm, i};
+  }
+  return dip;
+}
+
+double GestureDetector::HalfDepthWidthMs(std::size_t start, const Dip& dip) const {
+  // The line meets both ends (0 below it), so each walk stops inside the history.
+  const double half_mm = dip.depth_mm / 2;
+  const auto crossing_us = [&](std::size_t inside, std::size_t outside) {
+    const double a = BelowLineMm(start, inside), b = BelowLineMm(start, outside);
+    const double t_in = static_cast<double>(history_[inside].timestamp_us);
+    const double t_out = static_cast<double>(history_[outside].timestamp_us);
+    return t_in + (t_out - t_in) * (a - half_mm) / (a - b);
+  };
+  std::size_t left = dip.peak, right = dip.peak;
+  while (BelowLineMm(start, left - 1) >= half_mm) --left;
+  while (BelowLineMm(start, right + 1) >= half_mm) ++right;
+  return (crossing_us(right, right + 1) - crossing_us(left, left - 1)) * 1e-3;
+}
+
+bool GestureDetector::IsTap(std::size_t start, const Dip& dip, double max_step_speed_mm_s) const {
+  if (dip.depth_mm < params_.press_depth_mm || max_step_speed_mm_s > params_.max_tap_speed_mm_s) {
+    return false;
+  }
+  // A tap comes back up within its width of its deepest point; a dip that lingers and then
+  // drops away is the finger moving on.
+  if (history_.newest().timestamp_us - history_[dip.peak].timestamp_us >
+      MsToUs(params_.max_tap_width_ms)) {
+    return false;
+  }
+  const double peak_mm = history_[dip.peak].level_mm;
+  const double least_mm = params_.tap_return_fraction * dip.depth_mm;
+  if (peak_mm - history_[start].level_mm < least_mm ||
+      peak_mm - history_.newest().level_mm < least_mm) {
+    return false;  // a knee in the level (a curl that stops), not down and back up
+  }
+  const double width_ms = HalfDepthWidthMs(start, dip);
+  return width_ms >= params_.min_tap_width_ms && width_ms <= params_.max_tap_width_ms;
+}
+
+double GestureDetector::StepSpeedMmS(std::size_t i) const {
+  const LevelSample& a = history_[i];
+  const LevelSample& b = history_[i + 1];
+  return std::abs(b.level_mm - a.level_mm) * 1e6 /
+         static_cast<double>(b.timestamp_us - a.timestamp_us);
+}
+
+bool GestureDetector::TapEndsNow() const {
+  if (history_.size() < 3) return false;
+  const std::int64_t now_us = history_.newest().timestamp_us;
+  const std::int64_t min_span_us = MsToUs(params_.min_tap_duration_ms);
+  const std::size_t first = FirstTapStart();
+  // Latest start first, so the fastest step from each start to now accumulates as we go.
+  double max_step_speed_mm_s = StepSpeedMmS(history_.size() - 2);
+  for (std::size_t start = history_.size() - 2; start-- > first;) {
+    max_step_speed_mm_s = std::max(max_step_speed_mm_s, StepSpeedMmS(start));
+    if (now_us - history_[start].timestamp_us < min_span_us) continue;
+    if (IsTap(start, DeepestDip(start), max_step_speed_mm_s)) return true;
+  }
+  return false;
 }
 
 void GestureDetector::CompleteTap(std::int64_t timestamp_us, GestureEvents* events) {
   if (InRefractory(timestamp_us)) return;
   events->Push(GestureType::kTap, timestamp_us);
-  const bool doubles = pending_tap_us_ && timestamp_us - *pending_tap_us_ <=
-                                              MsToUs(params_.max_double_tap_interval_ms);
+  const std::int64_t interval_us = pending_tap_us_ ? timestamp_us - *pending_tap_us_ : -1;
+  const bool doubles = interval_us >= MsToUs(params_.min_double_tap_interval_ms) &&
+                       interval_us <= MsToUs(params_.max_double_tap_interval_ms);
   if (!doubles) {
     pending_tap_us_ = timestamp_us;
     return;

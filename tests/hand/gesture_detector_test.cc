@@ -81,29 +81,20 @@ TEST_F(GestureDetectorTest, SingleTapIsATapOnly) {
 }
 
 TEST_F(GestureDetectorTest, DoubleTapTriggersHarvestInTheFrameTheSecondTapCompletes) {
-  params_.release_depth_mm = 4.5;  // crossed between frames, never exactly on one
-  detector_ = GestureDetector(params_);
   Still(300);
   Tap(60, 150);
-  std::int64_t second_release_us = 0;
-  // Second tap, watching for the first frame the fingertip is back within release depth.
-  const std::int64_t start_us = now_us_;
-  Run(
-      130, [](double t) { return 15 * (1 - std::abs(t - 60) / 60); },
-      [](double) { return Vec(0, 200, 0); });
-  for (std::int64_t t = start_us; t < now_us_; t += kPeriodUs) {
-    const double t_ms = static_cast<double>(t - start_us) * 1e-3;
-    if (t_ms > 60 && 15 * (1 - std::abs(t_ms - 60) / 60) <= params_.release_depth_mm) {
-      second_release_us = t;
-      break;
-    }
-  }
+  // The second tap: its peak at 60 ms, back up at 120 ms.
+  const std::int64_t second_start_us = now_us_;
+  Tap(60, 300);
   EXPECT_THAT(Types(),
               ::testing::ElementsAre(GestureType::kTap, GestureType::kTap, GestureType::kDoubleTap,
                                      GestureType::kHarvestTrigger));
   ASSERT_EQ(seen_.size(), 4u);
-  EXPECT_EQ(seen_[2].timestamp_us, second_release_us);
-  EXPECT_EQ(seen_[3].timestamp_us, second_release_us);
+  // Completed on the way back up: after the peak, before the fingertip is fully up.
+  EXPECT_GT(seen_[2].timestamp_us, second_start_us + 60'000);
+  EXPECT_LE(seen_[2].timestamp_us, second_start_us + 120'000);
+  EXPECT_EQ(seen_[1].timestamp_us, seen_[2].timestamp_us);
+  EXPECT_EQ(seen_[3].timestamp_us, seen_[2].timestamp_us);
 }
 
 TEST_F(GestureDetectorTest, TooSlowSecondTapIsTwoSingleTaps) {
@@ -190,7 +181,7 @@ TEST_F(GestureDetectorTest, IgnoresStaleAndNonFiniteFrames) {
   HandState broken = PalmDownHand(Vec(0, 200, 0), 30);
   broken.fingers[1].tip_position_mm.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(detector_.Update(now_us_, broken, &events));
-  EXPECT_NEAR(*detector_.tap_depth_mm(), 0, 1e-9);
+  EXPECT_NEAR(*detector_.dip_depth_mm(), 0, 1e-9);
 }
 
 TEST_F(GestureDetectorTest, PinchTriggersHarvestWhenConfigured) {
@@ -219,21 +210,82 @@ TEST_F(GestureDetectorTest, PinchReArmsBelowTheOffLevelAndHandEnteringPinchedIsN
   EXPECT_THAT(Types(), ::testing::ElementsAre(GestureType::kPinch, GestureType::kPinch));
 }
 
+// A real fingertip drifts 10-25 mm within 0.4 s. A tap on top of a steady drift (either way)
+// and of a curving drift is still a tap, and the drift alone is none: the dip is measured
+// against the line from its start to now, which follows the drift.
+TEST_F(GestureDetectorTest, TapsOnADriftingFingertipAreFoundAndTheDriftAloneIsNoTap) {
+  // sin² dips of 15 mm over 170 ms, onsets 300 ms apart, starting at 500 ms.
+  const auto taps = [](double t) {
+    double dip = 0;
+    for (const double onset : {500.0, 800.0}) {
+      const double s =
+          t > onset && t < onset + 170 ? std::sin(std::numbers::pi * (t - onset) / 170) : 0;
+      dip += 15 * s * s;
+    }
+    return dip;
+  };
+  const auto palm = [](double) { return Vec(0, 200, 0); };
+  for (const double rate_mm_s : {-45.0, 45.0}) {
+    for (const bool curving : {false, true}) {
+      const auto drift = [&](double t) {
+        return rate_mm_s * t * 1e-3 + (curving ? 10 * std::sin(2 * std::numbers::pi * t / 900) : 0);
+      };
+      seen_.clear();
+      detector_.HandLost();
+      Run(1500, drift, palm);
+      EXPECT_TRUE(seen_.empty()) << rate_mm_s << " mm/s, curving " << curving;
+      detector_.HandLost();
+      Run(
+          1500, [&](double t) { return drift(t) + taps(t); }, palm);
+      EXPECT_THAT(Types(), ::testing::Contains(GestureType::kDoubleTap))
+          << rate_mm_s << " mm/s, curving " << curving;
+    }
+  }
+}
+
+TEST_F(GestureDetectorTest, ACurlThatStopsIsNoTap) {
+  Still(300);
+  // 30 mm down in 80 ms and held: deep below the line from its start, but it never comes back.
+  Run(
+      600, [](double t) { return 30 * std::min(t / 80, 1.0); },
+      [](double) { return Vec(0, 200, 0); });
+  EXPECT_TRUE(seen_.empty());
+}
+
+TEST_F(GestureDetectorTest, TrackingJumpsAreNoTaps) {
+  Still(300);
+  // One frame 30 mm off, twice within 300 ms: too narrow and too fast for a fingertip.
+  for (int i = 0; i < 2; ++i) {
+    Run(
+        10, [](double) { return 30.0; }, [](double) { return Vec(0, 200, 0); });
+    Still(150);
+  }
+  EXPECT_TRUE(seen_.empty());
+}
+
+TEST_F(GestureDetectorTest, TwoTapsCloserThanOneTapCanTakeAreNoDoubleTap) {
+  Still(300);
+  Tap(40, 0);  // completes on the way up, ~60 ms in
+  Tap(40, 0);  // ~90 ms later: under min_double_tap_interval_ms
+  Still(300);
+  EXPECT_THAT(Types(), ::testing::ElementsAre(GestureType::kTap, GestureType::kTap));
+}
+
 TEST(GestureConfigTest, ValidatesThresholdOrderAndHarvestGesture) {
   config::GestureConfig config;
   EXPECT_TRUE(ValidateGestureConfig(config, "hand.gestures").empty());
-  config.set_release_depth_mm(20);
+  config.set_min_tap_width_ms(200);
   config.set_pinch_off_strength(0.9);
   config.set_harvest_gesture(config::HARVEST_GESTURE_UNSPECIFIED);
   std::vector<std::string> fields;
   for (const auto& issue : ValidateGestureConfig(config, "hand.gestures"))
     fields.push_back(issue.field);
   EXPECT_THAT(fields, ::testing::ElementsAre("hand.gestures.harvest_gesture",
-                                             "hand.gestures.release_depth_mm",
+                                             "hand.gestures.min_tap_width_ms",
                                              "hand.gestures.pinch_off_strength"));
   config.set_harvest_gesture(config::PINCH);
   EXPECT_EQ(ToParams(config).harvest, HarvestGestureKind::kPinch);
-  EXPECT_EQ(ToParams(config).release_depth_mm, 20);
+  EXPECT_EQ(ToParams(config).min_tap_width_ms, 200);
 }
 
 }  // namespace

@@ -107,7 +107,9 @@ TEST_F(HandPipelineTest, DoubleTapEmitsHarvestTriggerInTheCompletingFrame) {
   for (int i = 0; i < 30; ++i) Step(PalmDownHand(Vec(0, 200, 0)));
   int harvests = 0;
   for (int tap = 0; tap < 2; ++tap) {
-    for (const double dip : {5.0, 10.0, 15.0, 10.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0}) {
+    // 60 ms down and up, 200 ms onset to onset (faster is under min_double_tap_interval_ms).
+    for (const double dip : {5.0, 10.0, 15.0, 10.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                             0.0, 0.0,  0.0,  0.0,  0.0, 0.0, 0.0, 0.0, 0.0, 0.0}) {
       const auto& out = Step(PalmDownHand(Vec(0, 200, 0), dip));
       if (out.events.Contains(GestureType::kHarvestTrigger)) {
         ++harvests;
@@ -124,7 +126,7 @@ TEST_F(HandPipelineTest, DoubleTapEmitsHarvestTriggerInTheCompletingFrame) {
 TEST_F(HandPipelineTest, InvalidConfigurationListsEveryIssue) {
   config_.mutable_filters()->set_order("one_euro,median");
   config_.mutable_mapping()->mutable_workspace()->set_min_radius_m(0.6);
-  config_.mutable_gestures()->set_release_depth_mm(30);
+  config_.mutable_gestures()->set_min_double_tap_interval_ms(600);
   EXPECT_EQ(ValidateHandPipelineConfig(config_).size(), 3u);
   try {
     Build();
@@ -132,7 +134,7 @@ TEST_F(HandPipelineTest, InvalidConfigurationListsEveryIssue) {
   } catch (const config::ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("hand.filters.order"));
     EXPECT_THAT(e.what(), HasSubstr("hand.mapping.workspace.min_radius_m"));
-    EXPECT_THAT(e.what(), HasSubstr("hand.gestures.release_depth_mm"));
+    EXPECT_THAT(e.what(), HasSubstr("hand.gestures.min_double_tap_interval_ms"));
   }
 }
 

@@ -82,6 +82,40 @@ TEST_F(HandEvalTargetsTest, NoDoubleTapOnAnyRealNoTapRecording) {
   EXPECT_EQ(checked, 16u);
 }
 
+// Real hands that tap: double taps injected into every shared recording by the independent tap
+// model (15-25 mm, 120-220 ms, 250-340 ms apart) are found at least 97 % of the time, none
+// where none was injected; deterministic seeds, so the figure is the evaluation's exactly.
+TEST_F(HandEvalTargetsTest, InjectedDoubleTapsOnRealHandsAreFound) {
+  const EvaluationSettings settings;
+  InjectedTapScore total;
+  for (const CapturedStream& r : *recordings_) {
+    InjectedTapScore row;
+    for (const double depth_mm : settings.tap_depths_mm) {
+      for (const double duration_ms : settings.tap_durations_ms) {
+        TapInjection injection;
+        injection.depth_mm = depth_mm;
+        injection.tap_duration_ms = duration_ms;
+        Accumulate(ScoreInjectedTaps(*base_, r, injection, settings.tap_seeds), &row);
+      }
+    }
+    EXPECT_GT(row.injected, 0u) << r.name << ": no room for a double tap";
+    EXPECT_EQ(row.false_double_taps, 0u) << r.name;
+    Accumulate(row, &total);
+  }
+  ASSERT_GE(total.injected, 800u);
+  EXPECT_GE(static_cast<double>(total.found), 0.97 * static_cast<double>(total.injected))
+      << total.found << " of " << total.injected;
+}
+
+// Hand motion alone, the recordings as they are (waving, turning, grabbing, spreading, drumming
+// fingers, paddling, clapping...): not one double tap, "wave" with its service keyTaps included.
+TEST_F(HandEvalTargetsTest, NoDoubleTapFromHandMotionAlone) {
+  for (const CapturedStream& r : *recordings_) {
+    EXPECT_TRUE(EventTimes(RunPipeline(*base_, r.frames), hand::GestureType::kDoubleTap).empty())
+        << r.name << " (" << RecordingMotion(r.name) << ")";
+  }
+}
+
 // The target, literally: the shipped default lags less than the seed's LWLR with no
 // more jitter. The seed's LWLR is the centred smoother, so in real time its value for t is out
 // at t + half window: the baseline is its output for t - 45 ms at every frame time t.
