@@ -32,6 +32,14 @@ CapturedStream StillTiltedHand() {
   return stream;
 }
 
+TapInjection Injection(double depth_mm, double duration_ms, std::uint64_t seed) {
+  TapInjection injection;
+  injection.depth_mm = depth_mm;
+  injection.tap_duration_ms = duration_ms;
+  injection.seed = seed;
+  return injection;
+}
+
 TEST(TapInjectionTest, DipIsSmoothAndReachesItsDepthHalfway) {
   EXPECT_EQ(TapDipMm(0, 20, 170), 0);
   EXPECT_EQ(TapDipMm(170, 20, 170), 0);
@@ -42,10 +50,7 @@ TEST(TapInjectionTest, DipIsSmoothAndReachesItsDepthHalfway) {
 
 TEST(TapInjectionTest, MovesOnlyTheIndexTipAlongThePalmNormalByTheModel) {
   const CapturedStream stream = StillTiltedHand();
-  TapInjection injection;
-  injection.depth_mm = 22;
-  injection.tap_duration_ms = 150;
-  const InjectedCopy copy = InjectDoubleTaps(stream, injection);
+  const InjectedCopy copy = InjectDoubleTaps(stream, Injection(22, 150, 1));
   ASSERT_EQ(copy.labels.size(), 3u);
   double deepest_mm = 0;
   for (std::size_t i = 0; i < stream.frames.size(); ++i) {
@@ -70,9 +75,7 @@ TEST(TapInjectionTest, MovesOnlyTheIndexTipAlongThePalmNormalByTheModel) {
 
 TEST(TapInjectionTest, DoubleTapsAreTimedByTheModelInsideTracksAndSpaced) {
   const CapturedStream stream = StillTiltedHand();
-  TapInjection injection;
-  injection.tap_duration_ms = 200;
-  injection.seed = 7;
+  TapInjection injection = Injection(20, 200, 7);
   const InjectedCopy copy = InjectDoubleTaps(stream, injection);
   ASSERT_EQ(copy.labels.size(), 3u);
   for (std::size_t i = 0; i < copy.labels.size(); ++i) {
