@@ -10,3 +10,8 @@ endforeach()
 handpick_library(handpick_joint_bus_factory
   SOURCES joint_bus_factory.cc
   DEPS handpick_sim_bus handpick_dynamixel)
+
+# The hardware rules checked at load time (robot_server, handpick-dxl).
+handpick_library(handpick_hardware_config_check
+  SOURCES hardware_config_validation.cc
+  DEPS handpick_dynamixel handpick_sim_bus handpick_tool_drivers handpick_config)

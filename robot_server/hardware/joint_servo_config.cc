@@ -12,4 +12,18 @@ const config::JointServoConfig& JointServoConfigOf(const config::ServoBusConfig&
   return bus.waist();
 }
 
+config::JointServoConfig* MutableJointServoConfigOf(config::ServoBusConfig* bus, Joint joint) {
+  switch (joint) {
+    case Joint::kWaist:
+      return bus->mutable_waist();
+    case Joint::kShoulder:
+      return bus->mutable_shoulder();
+    case Joint::kElbow:
+      return bus->mutable_elbow();
+    case Joint::kWristPitch:
+      return bus->mutable_wrist_pitch();
+  }
+  return bus->mutable_waist();
+}
+
 }  // namespace handpick::hardware

@@ -8,5 +8,7 @@ namespace handpick::hardware {
 
 // The servo_bus entry of `joint` (waist, shoulder, elbow or wrist_pitch).
 const config::JointServoConfig& JointServoConfigOf(const config::ServoBusConfig& bus, Joint joint);
+// The same entry, to change (calibration, set-up).
+config::JointServoConfig* MutableJointServoConfigOf(config::ServoBusConfig* bus, Joint joint);
 
 }  // namespace handpick::hardware

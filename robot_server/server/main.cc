@@ -4,6 +4,8 @@
 #include <atomic>
 #include <csignal>
 
+#include "robot_server/hardware/dynamixel/serial_device_check.h"
+#include "robot_server/hardware/hardware_config_validation.h"
 #include "robot_server/server/robot_node.h"
 #include "shared/app/program.h"
 #include "shared/app/state_directory.h"
@@ -28,6 +30,14 @@ void ApplyHardwareFlag(const std::string& hardware, handpick::config::RobotConfi
   } else {
     throw std::invalid_argument("--hardware '" + hardware +
                                 "' is not understood; use sim or dynamixel:/dev/ttyUSB0");
+  }
+}
+
+// A missing or forbidden serial device is one message, before any bring-up attempt.
+void RequireServoDevice(const handpick::config::ServoBusConfig& bus) {
+  if (bus.backend() != "dynamixel") return;
+  if (const auto problem = handpick::hardware::dynamixel::SerialDeviceProblem(bus.device())) {
+    throw std::runtime_error(*problem);
   }
 }
 
@@ -64,12 +74,13 @@ int main(int argc, char** argv) {
   app.add_flag("--no-harvest-log", no_harvest_log,
                "Keep no harvest log (a read-only disk, or measuring what the log costs)");
   return app::RunProgram(app, argc, argv, common, [&]() {
-    auto config = config::LoadRobotConfig(common.config_path());
+    auto config = hardware::LoadCheckedRobotConfig(common.config_path());
     ApplyHardwareFlag(hardware, &config);
     if (app.count("--robot-id") > 0 || std::getenv("HANDPICK_ROBOT_ID") != nullptr) {
       config.set_robot_id(dds_flags.robot_id);
     }
     if (common.print_config) return app::PrintConfig(config);
+    RequireServoDevice(config.servo_bus());
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
     robot::RobotNode node({config, dds_flags, duration_s, state_dir, retention, !no_harvest_log});

@@ -3,7 +3,9 @@
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/io/tokenizer.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -146,6 +148,47 @@ void ValidateMessage(const Message& message, const FieldContext& ctx) {
   CheckOrderedPairs(message, ctx);
 }
 
+// One step of a dotted field path: "name" or "name[index]" (index -1 for a singular field).
+struct PathStep {
+  std::string name;
+  int index = -1;
+};
+
+std::vector<PathStep> SplitFieldPath(const std::string& path) {
+  std::vector<PathStep> steps;
+  std::stringstream in(path);
+  for (std::string part; std::getline(in, part, '.');) {
+    PathStep step{part, -1};
+    const std::size_t bracket = part.find('[');
+    if (bracket != std::string::npos) {
+      step.name = part.substr(0, bracket);
+      step.index = std::atoi(part.c_str() + bracket + 1);
+    }
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+// Where `path` was written in the file, or nullopt when the file does not set it.
+std::optional<TextFormat::ParseLocation> FindLocation(const google::protobuf::Descriptor* type,
+                                                      const TextFormat::ParseInfoTree* tree,
+                                                      const std::string& path) {
+  const std::vector<PathStep> steps = SplitFieldPath(path);
+  for (std::size_t i = 0; i < steps.size() && tree != nullptr && type != nullptr; ++i) {
+    const FieldDescriptor* field = type->FindFieldByName(steps[i].name);
+    if (field == nullptr) return std::nullopt;
+    const int index = field->is_repeated() ? std::max(steps[i].index, 0) : -1;
+    if (i + 1 == steps.size()) {
+      const auto where = tree->GetLocation(field, index);
+      if (where.line < 0) return std::nullopt;
+      return where;
+    }
+    tree = tree->GetTreeForNested(field, index);
+    type = field->message_type();
+  }
+  return std::nullopt;
+}
+
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -198,8 +241,20 @@ std::vector<ConfigIssue> Validate(const Message& message, const std::string& fil
   return issues;
 }
 
+void LocateIssues(const Message& root, const std::string& file,
+                  const TextFormat::ParseInfoTree* locations, std::vector<ConfigIssue>* issues) {
+  for (ConfigIssue& issue : *issues) {
+    issue.file = file;
+    if (locations == nullptr || issue.field.empty()) continue;
+    const auto where = FindLocation(root.GetDescriptor(), locations, issue.field);
+    if (!where) continue;
+    issue.line = where->line + 1;
+    issue.column = where->column + 1;
+  }
+}
+
 void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
-              Message* out) {
+              Message* out, const SemanticCheck& check) {
   auto issues = ParseText(defaults_text, kDefaultsName, out, nullptr);
   if (!issues.empty()) throw ConfigError(std::move(issues));
   TextFormat::ParseInfoTree locations;
@@ -213,11 +268,22 @@ void LoadOver(std::string_view defaults_text, const std::optional<std::filesyste
   }
   issues = Validate(*out, file, path ? &locations : nullptr);
   if (!issues.empty()) throw ConfigError(std::move(issues));
+  if (!check) return;
+  issues = check(*out);
+  LocateIssues(*out, file, path ? &locations : nullptr, &issues);
+  if (!issues.empty()) throw ConfigError(std::move(issues));
 }
 
-RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path) {
+RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path,
+                            const RobotConfigCheck& check) {
   RobotConfig config;
-  LoadOver(kRobotDefaultsText, path, &config);
+  SemanticCheck generic;
+  if (check) {
+    generic = [&check](const Message& message) {
+      return check(static_cast<const RobotConfig&>(message));
+    };
+  }
+  LoadOver(kRobotDefaultsText, path, &config, generic);
   return config;
 }
 

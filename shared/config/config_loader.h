@@ -6,6 +6,7 @@
 #include <google/protobuf/text_format.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -51,13 +52,28 @@ std::vector<ConfigIssue> ParseText(std::string_view text, const std::string& fil
 std::vector<ConfigIssue> Validate(const google::protobuf::Message& message, const std::string& file,
                                   const google::protobuf::TextFormat::ParseInfoTree* locations);
 
-// Fills `out` with `defaults_text`, merges the file at `path` over it when given, and
-// validates the result. Throws ConfigError listing every issue (unreadable file included).
-void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
-              google::protobuf::Message* out);
+// Rules beyond the schema's bounds that a program knows (servo models, backends, unique ids):
+// issues naming fields by dotted path ("servo_bus.waist.model", "a.b[2].c"); the loader fills
+// in file, line and column.
+using SemanticCheck = std::function<std::vector<ConfigIssue>(const google::protobuf::Message&)>;
+using RobotConfigCheck = std::function<std::vector<ConfigIssue>(const RobotConfig&)>;
 
-// The robot configuration: built-in defaults (the seed's arm, simulated) merged with `path`.
-RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path);
+// Fills `out` with `defaults_text`, merges the file at `path` over it when given, and
+// validates the result (schema bounds, then `check` when given). Throws ConfigError listing
+// every issue (unreadable file included).
+void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
+              google::protobuf::Message* out, const SemanticCheck& check = {});
+
+// Points each issue of `issues` at `file` and, when `locations` holds its field path, at the
+// line and column where the field was written.
+void LocateIssues(const google::protobuf::Message& root, const std::string& file,
+                  const google::protobuf::TextFormat::ParseInfoTree* locations,
+                  std::vector<ConfigIssue>* issues);
+
+// The robot configuration: built-in defaults (the seed's arm, simulated) merged with `path`,
+// then `check` (robot_server's hardware rules; see robot_server/hardware) when given.
+RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path,
+                            const RobotConfigCheck& check = {});
 
 // The operator-station configuration: built-in defaults (scripted operator) merged with `path`.
 OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path);

@@ -21,3 +21,9 @@ handpick_benchmark(dynamixel_cycle_benchmark
   SOURCES cycle_benchmark.cc
   DEPS handpick_dynamixel handpick_virtual_bus benchmark::benchmark
   SMOKE_ARGS --benchmark_min_time=0.2)
+# handpick-dxl's refusals, confirmations, setup and calibrate against the virtual bus program.
+handpick_test(dynamixel_dxl_safety_test LABEL integration
+  SOURCES dxl_safety_test.cc
+  DEPS handpick_test_process_run handpick_test_interactive_process handpick_test_built_program
+  TIMEOUT 600)
+add_dependencies(dynamixel_dxl_safety_test handpick-dxl handpick-virtual-bus robot_server)

@@ -98,7 +98,7 @@ TEST_F(DxlToolTest, ReadAndWriteNamedItemsInSiUnits) {
   Result result = RunCommand(Dxl("read 3 present_position"));
   ASSERT_EQ(result.exit_code, 0);
   EXPECT_NEAR(json::parse(result.out)["value"].get<double>(), 3.14159, 1e-3);  // tick 2048
-  result = RunCommand(Dxl("write 4 return_delay_time 100"));                   // µs
+  result = RunCommand(Dxl("--yes write 4 return_delay_time 100"));             // µs
   ASSERT_EQ(result.exit_code, 0) << result.out;
   EXPECT_EQ(json::parse(result.out)["raw"], 50);
   result = RunCommand(Dxl("read 4 return_delay_time"));
@@ -106,7 +106,7 @@ TEST_F(DxlToolTest, ReadAndWriteNamedItemsInSiUnits) {
 }
 
 TEST_F(DxlToolTest, SetIdMovesTheServo) {
-  ASSERT_EQ(RunCommand(Dxl("set-id 2 7")).exit_code, 0);
+  ASSERT_EQ(RunCommand(Dxl("--yes set-id 2 7")).exit_code, 0);
   EXPECT_EQ(RunCommand(Dxl("--protocol 1 ping 7")).exit_code, 0);
   EXPECT_NE(RunCommand(Dxl("--protocol 1 ping 2")).exit_code, 0);
 }

@@ -21,3 +21,8 @@ target_compile_options(handpick_test_results PRIVATE ${HANDPICK_WARNINGS})
 add_library(handpick_test_main STATIC test_main.cc)
 target_compile_options(handpick_test_main PRIVATE ${HANDPICK_WARNINGS})
 target_link_libraries(handpick_test_main PUBLIC handpick_test_results GTest::gtest)
+
+# Runs a program with its stdin on a pipe, to answer its prompts (guided commands).
+add_library(handpick_test_interactive_process STATIC interactive_process.cc)
+target_include_directories(handpick_test_interactive_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(handpick_test_interactive_process PRIVATE ${HANDPICK_WARNINGS})

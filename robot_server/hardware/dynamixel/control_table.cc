@@ -215,6 +215,41 @@ std::uint32_t FractionToLoadRaw(const ServoModel& model, double fraction) {
   return static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(units)));
 }
 
+RawRange AcceptedRange(const ServoModel& model, const ControlItem& item) {
+  const bool v2 = model.protocol == Protocol::kV2;
+  const std::uint32_t last_tick = static_cast<std::uint32_t>(model.position_ticks - 1);
+  switch (item.item) {
+    case Item::kId:
+      return {0, 252};  // 253 is reserved, 254 the broadcast id
+    case Item::kBaudRate:
+      return {0, v2 ? static_cast<std::uint32_t>(std::size(kV2Bauds) - 1) : 252};
+    case Item::kReturnDelayTime:
+      return {0, 254};
+    case Item::kMinPositionLimit:
+    case Item::kMaxPositionLimit:
+    case Item::kGoalPosition:
+      return {0, last_tick};
+    case Item::kTemperatureLimit:
+      return {0, v2 ? 100u : 99u};
+    case Item::kMinVoltageLimit:
+    case Item::kMaxVoltageLimit:
+      return {v2 ? 95u : 50u, 160};  // 9.5 / 5.0 … 16.0 V
+    case Item::kStatusReturnLevel:
+      return {0, 2};
+    case Item::kTorqueEnable:
+    case Item::kLed:
+      return {0, 1};
+    case Item::kMovingSpeed:
+      return {0, v2 ? 32767u : 1023u};
+    default:
+      return {0, item.size >= 4 ? 0xFFFFFFFFu : (1u << (8 * item.size)) - 1};
+  }
+}
+
+bool IsPersistent(const ServoModel& model, const ControlItem& item) {
+  return item.address < model.Get(Item::kTorqueEnable).address;
+}
+
 std::optional<std::uint32_t> BaudCodeToBps(Protocol protocol, std::uint32_t code) {
   if (protocol == Protocol::kV2) {
     if (code >= std::size(kV2Bauds)) return std::nullopt;

@@ -96,6 +96,15 @@ double RawToUnits(const ServoModel& model, const ControlItem& item, std::uint32_
 std::optional<std::uint32_t> UnitsToRaw(const ServoModel& model, const ControlItem& item,
                                         double value);
 
+// The raw values a writable item accepts (ROBOTIS e-Manual ranges), inclusive.
+struct RawRange {
+  std::uint32_t min = 0;
+  std::uint32_t max = 0;
+};
+RawRange AcceptedRange(const ServoModel& model, const ControlItem& item);
+// True for items kept in EEPROM (they survive a power cycle: id, baud rate, limits, ...).
+bool IsPersistent(const ServoModel& model, const ControlItem& item);
+
 // Baud code ↔ bit/s for the model's protocol (1.0: 2 Mbit/s / (code+1) and 250–252; 2.0 table).
 std::optional<std::uint32_t> BaudCodeToBps(Protocol protocol, std::uint32_t code);
 std::optional<std::uint32_t> BpsToBaudCode(Protocol protocol, std::uint32_t bps);

@@ -1,9 +1,9 @@
 #include "robot_server/hardware/dynamixel/servo_channels.h"
 
-#include "robot_server/hardware/joint_servo_config.h"
-
-#include <set>
+#include <map>
 #include <string>
+
+#include "robot_server/hardware/joint_servo_config.h"
 
 namespace handpick::hardware::dynamixel {
 namespace {
@@ -20,19 +20,21 @@ void Report(std::vector<config::ConfigIssue>* issues, std::string field, std::st
   issues->push_back(std::move(issue));
 }
 
-void CheckJoint(const config::ServoBusConfig& bus, Joint joint, std::set<std::uint32_t>* ids,
+// Joints are checked in order; `ids` maps each id seen to the first joint that uses it.
+void CheckJoint(const config::ServoBusConfig& bus, Joint joint, std::map<std::uint32_t, Joint>* ids,
                 std::vector<config::ConfigIssue>* issues) {
   const config::JointServoConfig& servo = JointServoConfigOf(bus, joint);
   const ServoModel* model = FindModel(servo.model());
   if (model == nullptr) {
-    Report(issues, Field(joint, "model"),
-           "unknown model \"" + servo.model() + "\"; use \"mx28-p1\", \"mx28-p2\" or \"ax12a\"");
+    Report(
+        issues, Field(joint, "model"),
+        "unknown servo model \"" + servo.model() + "\"; use \"mx28-p1\", \"mx28-p2\" or \"ax12a\"");
     return;
   }
-  if (!ids->insert(servo.id()).second) {
+  if (const auto [first, added] = ids->emplace(servo.id(), joint); !added) {
     Report(issues, Field(joint, "id"),
-           "id " + std::to_string(servo.id()) +
-               " is used by another joint; give every servo its own id");
+           "id " + std::to_string(servo.id()) + " is also " + Field(first->second, "id") +
+               "; give every servo its own id (handpick-dxl set-id)");
   }
   if (servo.direction() != 1 && servo.direction() != -1) {
     Report(issues, Field(joint, "direction"), "must be 1 or -1");
@@ -43,6 +45,9 @@ void CheckJoint(const config::ServoBusConfig& bus, Joint joint, std::set<std::ui
       "0 … " + std::to_string(last_tick) + " ticks for " + std::string(model->display);
   if (!in_range(servo.zero_offset_ticks())) {
     Report(issues, Field(joint, "zero_offset_ticks"), "must be within " + range);
+  }
+  if (servo.has_min_position_ticks() && !in_range(servo.min_position_ticks())) {
+    Report(issues, Field(joint, "min_position_ticks"), "must be within " + range);
   }
   if (servo.has_max_position_ticks() && !in_range(servo.max_position_ticks())) {
     Report(issues, Field(joint, "max_position_ticks"), "must be within " + range);
@@ -66,7 +71,7 @@ double ServoChannel::JointToTicks(double rad) const {
 
 std::vector<config::ConfigIssue> CheckServoBusConfig(const config::ServoBusConfig& bus) {
   std::vector<config::ConfigIssue> issues;
-  std::set<std::uint32_t> ids;
+  std::map<std::uint32_t, Joint> ids;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     CheckJoint(bus, static_cast<Joint>(i), &ids, &issues);
   }

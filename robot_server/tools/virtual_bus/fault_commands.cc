@@ -46,10 +46,10 @@ std::string Status(VirtualServoBus& bus) {
     const ServoFaults& f = servo.faults();
     out += fmt::format(
         "id {} {} position {:.0f} goal {} torque {} temperature {:.1f} silent {} wrongid {} "
-        "overload {} overheat {} delay_us {}\n",
+        "overload {} overheat {} delay_us {} baud {} plugged {}\n",
         servo.id(), servo.model().name, servo.position_ticks(), servo.Get(Item::kGoalPosition),
         servo.Get(Item::kTorqueEnable), servo.temperature_c(), f.silent, f.wrong_id, f.overload,
-        f.overheat, f.extra_delay_us);
+        f.overheat, f.extra_delay_us, servo.baud_bps(), !f.unplugged);
   }
   return out + "ok";
 }
@@ -75,8 +75,36 @@ std::string ServoCommand(VirtualServoBus& bus, const std::vector<std::string>& w
     return faults.wrong_id = on, "ok";
   }
   if (w[0] == "delay" && w.size() == 3 && ParseDelayUs(w[2], &faults.extra_delay_us)) return "ok";
+  double ticks = -1;
+  if (w[0] == "move" && w.size() == 3 && (std::istringstream(w[2]) >> ticks) && ticks >= 0) {
+    if (!servo->MoveByHand(ticks)) {
+      return "error: id " + w[1] + " holds its position (torque on); switch its torque off first";
+    }
+    return "ok";
+  }
   return "error: bad arguments; use fault ID overload|overheat on|off, silent ID on|off, "
-         "wrongid ID on|off, delay ID 5ms";
+         "wrongid ID on|off, delay ID 5ms, move ID TICKS";
+}
+
+// "plug N on|off": the N-th servo of the chain (1-based; ids may repeat among unplugged ones).
+std::string PlugCommand(VirtualServoBus& bus, const std::vector<std::string>& w) {
+  std::size_t place = 0;
+  std::from_chars(w[1].data(), w[1].data() + w[1].size(), place);
+  bool on = false;
+  if (w.size() != 3 || !ParseSwitch(w[2], &on) || place < 1 || place > bus.servos().size()) {
+    return "error: use plug N on|off with N the servo's place in --servos, 1 … " +
+           std::to_string(bus.servos().size());
+  }
+  VirtualServo& servo = bus.servos()[place - 1];
+  if (on) {
+    const VirtualServo* other = bus.Find(servo.id());
+    if (other != nullptr && other != &servo && other->baud_bps() == servo.baud_bps()) {
+      return "error: servo " + w[1] + " has id " + std::to_string(servo.id()) +
+             ", which a plugged servo already uses; unplug that one first";
+    }
+  }
+  servo.faults().unplugged = !on;
+  return "ok";
 }
 
 }  // namespace
@@ -86,7 +114,9 @@ std::string ApplyFaultCommand(VirtualServoBus& bus, std::string_view line) {
   if (w.empty()) return "error: empty command";
   if (w[0] == "status" && w.size() == 1) return Status(bus);
   if (w[0] == "clear" && w.size() == 1) {
-    for (VirtualServo& servo : bus.servos()) servo.faults() = {};
+    for (VirtualServo& servo : bus.servos()) {
+      servo.faults() = {.unplugged = servo.faults().unplugged};  // wiring is not a fault
+    }
     bus.set_corrupt_probability(0);
     return "ok";
   }
@@ -97,12 +127,14 @@ std::string ApplyFaultCommand(VirtualServoBus& bus, std::string_view line) {
     bus.set_corrupt_probability(p);
     return "ok";
   }
-  if ((w[0] == "fault" || w[0] == "silent" || w[0] == "wrongid" || w[0] == "delay") &&
+  if ((w[0] == "fault" || w[0] == "silent" || w[0] == "wrongid" || w[0] == "delay" ||
+       w[0] == "move") &&
       w.size() >= 3) {
     return ServoCommand(bus, w);
   }
+  if (w[0] == "plug" && w.size() >= 2) return PlugCommand(bus, w);
   return "error: unknown command \"" + std::string(line) +
-         "\"; commands: fault, silent, wrongid, delay, corrupt, clear, status";
+         "\"; commands: fault, silent, wrongid, delay, move, plug, corrupt, clear, status";
 }
 
 }  // namespace handpick::hardware::dynamixel

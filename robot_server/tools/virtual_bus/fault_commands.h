@@ -1,6 +1,6 @@
 // The virtual bus's text command language, shared by the control socket and in-process
 // tests: "fault ID overload|overheat on|off", "silent ID on|off", "wrongid ID on|off",
-// "delay ID 5ms|300us|0", "corrupt P", "clear", "status".
+// "delay ID 5ms|300us|0", "move ID TICKS", "plug N on|off", "corrupt P", "clear", "status".
 #pragma once
 
 #include <string>

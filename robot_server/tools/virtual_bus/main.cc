@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
       "Prints the pty path on stdout, links --link to it, and serves until SIGINT/SIGTERM.\n"
       "Fault commands over --control (one per line, e.g. with `socat - UNIX-CONNECT:PATH`):\n"
       "  fault ID overload|overheat on|off   silent ID on|off   wrongid ID on|off\n"
-      "  delay ID 5ms   corrupt 0.01   clear   status",
+      "  delay ID 5ms   corrupt 0.01   clear   status\n"
+      "  plug N on|off (the N-th servo of --servos, 1-based, on or off the line)\n"
+      "  move ID TICKS (turn a servo by hand to a raw position; refused while its torque is on)",
       "handpick-virtual-bus"};
   handpick::app::CommonFlags common;
   handpick::app::AddCommonFlags(app, common);
@@ -25,12 +27,16 @@ int main(int argc, char** argv) {
   std::string spec = "1:mx28-p1,2:mx28-p1,3:mx28-p1,4:ax12a";
   bool no_pacing = false;
   app.add_option("--link", options.link_path, "Symlink to create for the pty slave")->required();
-  app.add_option("--servos", spec, "Chain as ID:MODEL,... (models mx28-p1, mx28-p2, ax12a)")
+  app.add_option("--servos", spec,
+                 "Chain as ID:MODEL[:RATE][:unplugged],... (models mx28-p1, mx28-p2, ax12a; "
+                 "RATE the servo's own baud rate, default --baud)")
       ->capture_default_str();
   app.add_option("--baud", options.baud, "Emulated line rate, bit/s")->capture_default_str();
   app.add_option("--control", options.control_path, "Unix socket for fault commands");
   app.add_flag("--no-wire-pacing", no_pacing, "Reply without emulating the frames' wire time");
   app.add_flag("--echo", options.echo, "Echo received bytes like a half-duplex adapter");
+  app.add_flag("--emulate-baud", options.emulate_baud,
+               "A servo answers only when the host's line rate matches its baud_rate item");
   return handpick::app::RunProgram(app, argc, argv, common, [&] {
     options.servos = dxl::ParseServoSpec(spec);
     options.pace_wire_time = !no_pacing;

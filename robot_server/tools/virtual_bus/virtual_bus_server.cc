@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "robot_server/tools/virtual_bus/fault_commands.h"
+#include "robot_server/tools/virtual_bus/pty_line_rate.h"
 
 namespace handpick::hardware::dynamixel {
 namespace {
@@ -50,7 +51,7 @@ void WriteAll(int fd, std::span<const std::uint8_t> bytes) {
 
 VirtualBusServer::VirtualBusServer(VirtualBusOptions options)
     : options_(std::move(options)),
-      bus_(options_.servos, options_.seed),
+      bus_(options_.servos, options_.seed, options_.baud),
       decoder_(PacketKind::kInstruction, ProtocolFilter::kBoth) {}
 
 VirtualBusServer::~VirtualBusServer() { Stop(); }
@@ -169,6 +170,7 @@ void VirtualBusServer::Answer(const Packet& instruction) {
   AdvancePhysics();
   {
     std::lock_guard lock(mutex_);
+    if (options_.emulate_baud) bus_.set_line_baud(PtyLineRate(master_fd_));
     bus_.Handle(instruction, &plan_);
     for (std::size_t i = 0; i < plan_.count; ++i) {
       bus_.Corrupt({plan_.replies[i].frame.data(), plan_.replies[i].size});

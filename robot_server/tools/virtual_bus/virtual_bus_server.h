@@ -23,6 +23,9 @@ struct VirtualBusOptions {
   std::uint32_t baud = 1000000;  // bit/s of the emulated line
   bool pace_wire_time = true;    // delay frames by their time on the wire at `baud`
   bool echo = false;             // echo received bytes back like a half-duplex adapter
+  // Servos hear only the rate their baud_rate item selects, read from the host's pty
+  // settings (so a servo moved to another rate by set-baud goes quiet until the host follows).
+  bool emulate_baud = false;
   std::vector<ServoSpec> servos = DefaultChain();
   std::uint32_t seed = 1;  // corruption randomness
 };

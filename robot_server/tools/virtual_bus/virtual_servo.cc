@@ -38,6 +38,17 @@ void VirtualServo::Reboot() {
   Publish();
 }
 
+bool VirtualServo::MoveByHand(double ticks) {
+  if (Get(Item::kTorqueEnable) != 0) return false;
+  position_ticks_ = std::clamp(ticks, 0.0, model_->position_ticks - 1.0);
+  Publish();
+  return true;
+}
+
+std::uint32_t VirtualServo::baud_bps() const {
+  return BaudCodeToBps(protocol(), Get(Item::kBaudRate)).value_or(0);
+}
+
 std::uint32_t VirtualServo::Get(Item item) const {
   const ControlItem* entry = model_->Find(item);
   if (entry == nullptr) return 0;

@@ -18,6 +18,7 @@ struct ServoFaults {
   bool overload = false;             // overload error bit in every reply
   bool overheat = false;             // overheating error bit, temperature pinned above the limit
   std::uint32_t extra_delay_us = 0;  // added to the return delay
+  bool unplugged = false;            // not on the line: hears and answers nothing
 };
 
 class VirtualServo {
@@ -40,6 +41,11 @@ class VirtualServo {
   void Advance(double dt_s);
   // Power cycle: RAM items back to their initial values (torque off).
   void Reboot();
+  // A person turns the horn by hand to `ticks` (only possible with torque off): false, and
+  // nothing moves, while the servo holds its position.
+  bool MoveByHand(double ticks);
+  // The line rate this servo's baud_rate item selects, bit/s (0 when the code is invalid).
+  std::uint32_t baud_bps() const;
 
   ServoFaults& faults() { return faults_; }
   const ServoFaults& faults() const { return faults_; }

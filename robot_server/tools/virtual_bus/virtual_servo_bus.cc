@@ -1,6 +1,8 @@
 #include "robot_server/tools/virtual_bus/virtual_servo_bus.h"
 
 #include <charconv>
+#include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -19,28 +21,58 @@ std::uint16_t Field(const Packet& packet, std::size_t index) {
   return static_cast<std::uint16_t>(ReadLe(packet.parameters().subspan(index * width), width));
 }
 
+// `text` as a whole number.
+template <typename Number>
+bool ParseWhole(std::string_view text, Number* out) {
+  const auto parsed = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return parsed.ec == std::errc() && parsed.ptr == text.data() + text.size();
+}
+
+// One "ID:MODEL[:RATE][:unplugged]" entry; nullopt when malformed.
+std::optional<ServoSpec> ParseServoEntry(std::string_view entry) {
+  std::vector<std::string_view> parts;
+  for (std::size_t colon; (colon = entry.find(':')) != std::string_view::npos;) {
+    parts.push_back(entry.substr(0, colon));
+    entry.remove_prefix(colon + 1);
+  }
+  parts.push_back(entry);
+  if (parts.size() < 2 || parts.size() > 4) return std::nullopt;
+  ServoSpec spec;
+  int id = -1;
+  if (!ParseWhole(parts[0], &id) || id < 0 || id > 252) return std::nullopt;
+  spec.id = static_cast<std::uint8_t>(id);
+  spec.model = FindModel(parts[1]);
+  if (spec.model == nullptr) return std::nullopt;
+  for (std::size_t i = 2; i < parts.size(); ++i) {
+    if (parts[i] == "unplugged") {
+      spec.unplugged = true;
+    } else if (!ParseWhole(parts[i], &spec.baud) ||
+               !BpsToBaudCode(spec.model->protocol, spec.baud)) {
+      return std::nullopt;
+    }
+  }
+  return spec;
+}
+
 }  // namespace
 
 std::vector<ServoSpec> ParseServoSpec(std::string_view spec) {
   std::vector<ServoSpec> servos;
-  std::set<int> ids;
+  std::set<std::pair<int, std::uint32_t>> plugged;  // (id, rate): one id per rate
   while (!spec.empty()) {
     const std::size_t comma = spec.find(',');
     const std::string_view entry = spec.substr(0, comma);
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
-    const std::size_t colon = entry.find(':');
-    int id = -1;
-    const std::string_view id_text = entry.substr(0, colon);
-    const auto parsed = std::from_chars(id_text.data(), id_text.data() + id_text.size(), id);
-    const ServoModel* model =
-        colon == std::string_view::npos ? nullptr : FindModel(entry.substr(colon + 1));
-    if (parsed.ec != std::errc() || parsed.ptr != id_text.data() + id_text.size() || id < 0 ||
-        id > 252 || model == nullptr || !ids.insert(id).second) {
-      throw std::invalid_argument("bad servo entry \"" + std::string(entry) +
-                                  "\": use ID:MODEL with a unique ID 0–252 and MODEL one of "
-                                  "mx28-p1, mx28-p2, ax12a (e.g. 1:mx28-p1,4:ax12a)");
+    const std::optional<ServoSpec> servo = ParseServoEntry(entry);
+    if (!servo || (!servo->unplugged && !plugged.insert({servo->id, servo->baud}).second)) {
+      throw std::invalid_argument(
+          "bad servo entry \"" + std::string(entry) +
+          "\": use ID:MODEL[:RATE][:unplugged] with an ID 0–252 unique among plugged servos of one "
+          "rate, "
+          "MODEL one of mx28-p1, mx28-p2, ax12a and RATE a baud rate the model supports (e.g. "
+          "1:mx28-p1,4:ax12a:57600,1:ax12a:unplugged)");
     }
-    servos.push_back({static_cast<std::uint8_t>(id), model});
+    servos.push_back(*servo);
   }
   if (servos.empty()) throw std::invalid_argument("the servo list is empty");
   return servos;
@@ -50,14 +82,27 @@ std::vector<ServoSpec> DefaultChain() {
   return ParseServoSpec("1:mx28-p1,2:mx28-p1,3:mx28-p1,4:ax12a");
 }
 
-VirtualServoBus::VirtualServoBus(const std::vector<ServoSpec>& servos, std::uint32_t seed)
+VirtualServoBus::VirtualServoBus(const std::vector<ServoSpec>& servos, std::uint32_t seed,
+                                 std::uint32_t baud)
     : rng_(seed) {
-  for (const ServoSpec& spec : servos) servos_.emplace_back(*spec.model, spec.id);
+  for (const ServoSpec& spec : servos) {
+    VirtualServo& servo = servos_.emplace_back(*spec.model, spec.id);
+    const auto code = BpsToBaudCode(spec.model->protocol, spec.baud != 0 ? spec.baud : baud);
+    if (code) servo.Set(Item::kBaudRate, *code);
+    servo.faults().unplugged = spec.unplugged;
+  }
+}
+
+bool VirtualServoBus::Hears(const VirtualServo& servo) const {
+  if (servo.faults().unplugged) return false;
+  if (line_baud_ == 0) return true;
+  const double mismatch = std::abs(static_cast<double>(servo.baud_bps()) - line_baud_);
+  return mismatch <= 0.03 * line_baud_;
 }
 
 VirtualServo* VirtualServoBus::Find(std::uint8_t id) {
   for (VirtualServo& servo : servos_) {
-    if (servo.id() == id) return &servo;
+    if (servo.id() == id && !servo.faults().unplugged) return &servo;
   }
   return nullptr;
 }
@@ -82,7 +127,7 @@ void VirtualServoBus::Handle(const Packet& instruction, ReplyPlan* plan) {
     return HandleGroupRead(instruction, plan);
   }
   for (VirtualServo& servo : servos_) {
-    if (servo.protocol() != instruction.protocol) continue;  // other protocol: not for it
+    if (servo.protocol() != instruction.protocol || !Hears(servo)) continue;
     if (servo.id() == instruction.id || instruction.id == kBroadcastId) {
       HandleSingle(servo, instruction, plan);
     }
@@ -158,7 +203,7 @@ void VirtualServoBus::HandleSyncWrite(const Packet& instruction) {
   const auto params = instruction.parameters();
   for (std::size_t at = 2 * width; at + 1 + length <= params.size(); at += 1 + length) {
     VirtualServo* servo = Find(params[at]);
-    if (servo != nullptr && servo->protocol() == instruction.protocol) {
+    if (servo != nullptr && servo->protocol() == instruction.protocol && Hears(*servo)) {
       servo->Write(address, params.subspan(at + 1, length));
     }
   }
@@ -173,7 +218,7 @@ void VirtualServoBus::HandleGroupRead(const Packet& instruction, ReplyPlan* plan
   // Each servo answers after the previous one's reply; a missing reply stops the chain.
   for (std::size_t at = first; at + stride <= params.size(); at += stride) {
     VirtualServo* servo = Find(params[bulk ? at + 1 : at]);
-    if (servo == nullptr || servo->protocol() != instruction.protocol ||
+    if (servo == nullptr || servo->protocol() != instruction.protocol || !Hears(*servo) ||
         !servo->model().supports_bulk_read) {
       return;
     }

@@ -19,9 +19,14 @@ namespace handpick::hardware::dynamixel {
 struct ServoSpec {
   std::uint8_t id = 1;
   const ServoModel* model = nullptr;
+  std::uint32_t baud = 0;  // the servo's starting line rate, bit/s; 0 = the bus's rate
+  bool unplugged = false;  // starts off the line (see the "plug" command)
 };
 
-// "1:mx28-p1,2:mx28-p1,3:mx28-p2,4:ax12a"; throws std::invalid_argument naming the bad entry.
+// "1:mx28-p1,2:mx28-p1,3:mx28-p2,4:ax12a", each entry optionally followed by ":RATE" (its
+// baud rate, bit/s) and ":unplugged". Ids are unique among the plugged servos of one rate
+// (unplugged ones may share one, like new servos at their factory id). Throws std::invalid_argument
+// naming the bad entry.
 std::vector<ServoSpec> ParseServoSpec(std::string_view spec);
 // The seed's arm: ids 1–3 MX-28 (Protocol 1.0), id 4 AX-12A.
 std::vector<ServoSpec> DefaultChain();
@@ -41,7 +46,10 @@ struct ReplyPlan {
 
 class VirtualServoBus {
  public:
-  explicit VirtualServoBus(const std::vector<ServoSpec>& servos, std::uint32_t seed = 1);
+  // `baud` is the line's rate, bit/s: each servo's baud_rate item starts at it unless its
+  // spec names another.
+  explicit VirtualServoBus(const std::vector<ServoSpec>& servos, std::uint32_t seed = 1,
+                           std::uint32_t baud = 1000000);
 
   // Plans the replies to `instruction` (and applies its writes).
   void Handle(const Packet& instruction, ReplyPlan* plan);
@@ -50,11 +58,17 @@ class VirtualServoBus {
   // Flips bytes of `frame` with the configured probability per byte.
   void Corrupt(std::span<std::uint8_t> frame);
 
+  // The plugged servo with `id` (at any rate), or nullptr.
   VirtualServo* Find(std::uint8_t id);
+  // Host's current line rate, bit/s: only servos set to it (±3 %) hear instructions, as on a
+  // real line; 0 = every servo hears every rate (no baud emulation).
+  void set_line_baud(std::uint32_t bps) { line_baud_ = bps; }
   std::vector<VirtualServo>& servos() { return servos_; }
   void set_corrupt_probability(double p) { corrupt_probability_ = p; }
   double corrupt_probability() const { return corrupt_probability_; }
   std::uint64_t instructions_handled() const { return instructions_handled_; }
+  // Whether `servo` is on the line and set to the line's rate.
+  bool Hears(const VirtualServo& servo) const;
 
  private:
   bool Reply(VirtualServo& servo, std::uint8_t id, std::uint8_t error,
@@ -66,6 +80,7 @@ class VirtualServoBus {
                  std::uint16_t length, ReplyPlan* plan);
 
   std::vector<VirtualServo> servos_;
+  std::uint32_t line_baud_ = 0;
   double corrupt_probability_ = 0;
   std::mt19937 rng_;
   std::uint64_t instructions_handled_ = 0;
