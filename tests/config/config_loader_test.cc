@@ -150,5 +150,42 @@ TEST(ShippedConfigs, EveryShippedFileLoads) {
   EXPECT_GE(loaded, 2);
 }
 
+// A program's own check (LoadRobotConfig's second argument) names fields by path; the loader
+// points each at the file and at the line where the field was written.
+TEST_F(ConfigLoaderTest, SemanticCheckIssuesGetFileLineAndColumn) {
+  const auto path = Write("robot_id: \"arm7\"\nservo_bus {\n  elbow {\n    id: 9\n  }\n}\n");
+  const RobotConfigCheck check = [](const RobotConfig& config) {
+    std::vector<ConfigIssue> issues;
+    if (config.servo_bus().elbow().id() == 9)
+      issues.push_back({"", 0, 0, "servo_bus.elbow.id", "nine"});
+    issues.push_back({"", 0, 0, "servo_bus.waist.id", "only in the defaults"});
+    return issues;
+  };
+  try {
+    LoadRobotConfig(path, check);
+    FAIL() << "the check's issues were ignored";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.issues().size(), 2u);
+    EXPECT_EQ(error.issues()[0].ToString(), path.string() + ":4:5: servo_bus.elbow.id: nine");
+    EXPECT_EQ(error.issues()[1].ToString(),
+              path.string() + ": servo_bus.waist.id: only in the defaults");
+  }
+  EXPECT_EQ(LoadRobotConfig(path, [](const RobotConfig&) { return std::vector<ConfigIssue>{}; })
+                .robot_id(),
+            "arm7");
+}
+
+TEST_F(ConfigLoaderTest, SemanticCheckRunsOnlyAfterTheSchemaPasses) {
+  const auto path = Write("servo_bus { baud: 1 }\n");
+  bool called = false;
+  EXPECT_THROW(LoadRobotConfig(path,
+                               [&](const RobotConfig&) {
+                                 called = true;
+                                 return std::vector<ConfigIssue>{};
+                               }),
+               ConfigError);
+  EXPECT_FALSE(called);
+}
+
 }  // namespace
 }  // namespace handpick::config

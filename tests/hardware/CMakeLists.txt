@@ -10,4 +10,4 @@ handpick_test(tool_drivers_test LABEL unit SANITIZE SOURCES tool_drivers_test.cc
 handpick_test(linux_tool_outputs_test LABEL unit SANITIZE SOURCES linux_tool_outputs_test.cc
   DEPS handpick_tool_drivers)
 handpick_test(hardware_config_validation_test LABEL unit SANITIZE SOURCES hardware_config_validation_test.cc
-  DEPS handpick_sim_bus handpick_tool_drivers)
+  DEPS handpick_sim_bus handpick_tool_drivers handpick_hardware_config_check)

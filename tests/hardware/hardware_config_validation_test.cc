@@ -1,7 +1,10 @@
 // Every bad parameter of ToolDriversConfig and SimBusConfig is refused, naming its field.
+#include "robot_server/hardware/hardware_config_validation.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -152,6 +155,69 @@ TEST(LoadedConfigTest, PulseRangeOutOfOrderInAFileNamesTheField) {
     EXPECT_THAT(error.what(), ::testing::HasSubstr("tools.gripper.min_pulse_us"));
   }
   std::filesystem::remove(path);
+}
+
+// A servo_bus mistake in a file: refused at load with FILE:LINE:COL: field, as the schema's own.
+struct BadServoFile {
+  const char* text;   // the file, one field per line
+  const char* where;  // ":LINE:COL: field" expected after the file name
+  const char* reason;
+};
+
+class ServoBusFileTest : public ::testing::TestWithParam<BadServoFile> {};
+
+TEST_P(ServoBusFileTest, IsRefusedAtLoadWithFileLineAndField) {
+  const auto path = std::filesystem::path(::testing::TempDir()) / "handpick_bad_servo_bus.pbtxt";
+  std::ofstream(path) << GetParam().text;
+  try {
+    LoadCheckedRobotConfig(path);
+    ADD_FAILURE() << "accepted:\n" << GetParam().text;
+  } catch (const config::ConfigError& error) {
+    EXPECT_THAT(error.what(), ::testing::HasSubstr(path.string() + GetParam().where));
+    EXPECT_THAT(error.what(), ::testing::HasSubstr(GetParam().reason));
+  }
+  std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryServoField, ServoBusFileTest,
+    ::testing::Values(
+        BadServoFile{"servo_bus {\n  backend: \"dynamxel\"\n}\n",
+                     ":2:3: servo_bus.backend:", "unknown joint bus backend \"dynamxel\""},
+        BadServoFile{"servo_bus {\n  waist {\n    model: \"mx64\"\n  }\n}\n",
+                     ":3:5: servo_bus.waist.model:", "unknown servo model \"mx64\""},
+        BadServoFile{
+            "servo_bus {\n  backend: \"dynamixel\"\n  elbow {\n    model: \"mx106\"\n  }\n}\n",
+            ":4:5: servo_bus.elbow.model:", "use \"mx28-p1\", \"mx28-p2\" or \"ax12a\""},
+        BadServoFile{"servo_bus {\n  elbow {\n    id: 2\n  }\n}\n",
+                     ":3:5: servo_bus.elbow.id:", "id 2 is also servo_bus.shoulder.id"},
+        BadServoFile{
+            "servo_bus {\n  wrist_pitch {\n    max_position_ticks: 4095\n  }\n}\n",
+            ":3:5: servo_bus.wrist_pitch.max_position_ticks:", "0 … 1023 ticks for AX-12A"},
+        BadServoFile{"servo_bus {\n  waist {\n    min_position_ticks: 4096\n    "
+                     "max_position_ticks: 4096\n  }\n}\n",
+                     ":3:5: servo_bus.waist.min_position_ticks:", "0 … 4095 ticks"},
+        BadServoFile{"servo_bus {\n  backend: \"dynamixel\"\n  shoulder {\n    "
+                     "zero_offset_ticks: 5000\n  }\n}\n",
+                     ":4:5: servo_bus.shoulder.zero_offset_ticks:", "0 … 4095 ticks"},
+        BadServoFile{"servo_bus {\n  waist {\n    direction: 0\n  }\n}\n",
+                     ":3:5: servo_bus.waist.direction:", "1 or -1"},
+        BadServoFile{"tools {\n  backend: \"gpio\"\n}\n", ":2:3: tools.backend:", "gpio"}));
+
+TEST(ServoBusFileTest, ShippedRobotConfigsPassTheLoadTimeChecks) {
+  EXPECT_TRUE(CheckRobotHardwareConfig(Defaults()).empty());
+  EXPECT_NO_THROW(LoadCheckedRobotConfig(std::nullopt));
+  const char* source_dir = std::getenv("HANDPICK_SOURCE_DIR");
+  if (source_dir == nullptr) GTEST_SKIP() << "run through ctest, which sets HANDPICK_SOURCE_DIR";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::filesystem::path(source_dir) / "deploy")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".pbtxt" || name.rfind("robot", 0) != 0) continue;
+    EXPECT_NO_THROW(LoadCheckedRobotConfig(entry.path())) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
 }
 
 }  // namespace
