@@ -27,3 +27,6 @@ handpick_test(dynamixel_dxl_safety_test LABEL integration
   DEPS handpick_test_process_run handpick_test_interactive_process handpick_test_built_program
   TIMEOUT 600)
 add_dependencies(dynamixel_dxl_safety_test handpick-dxl handpick-virtual-bus robot_server)
+handpick_test(dynamixel_dxl_checks_test LABEL unit SANITIZE
+  SOURCES dxl_checks_test.cc
+  DEPS handpick_dxl_tool)

@@ -258,6 +258,24 @@ TEST_F(DxlCalibrateTest, RefusesAJointThatDidNotMove) {
   EXPECT_FALSE(std::filesystem::exists(output_));
 }
 
+// The two examples: refused by --print-config with file:line:field, in both programs.
+TEST(ServoConfigAtLoadTest, PrintConfigRefusesUnknownModelAndBackendWithTheirLocation) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("dxl_bad_servo_bus_" + std::to_string(::getpid()) + ".pbtxt");
+  std::ofstream(path) << "servo_bus {\n  backend: \"dynamxel\"\n  waist { model: \"mx64\" }\n}\n";
+  for (const std::string program : {BuiltProgram("robot_server/server/robot_server"), Dxl()}) {
+    const ProcessResult result =
+        RunProcess(program, {"--print-config", "--config", path.string()}, 30s);
+    EXPECT_EQ(result.exit_code, 2) << program;
+    EXPECT_THAT(result.err, HasSubstr(path.string() + ":2:3: servo_bus.backend: unknown joint bus "
+                                                      "backend \"dynamxel\""));
+    EXPECT_THAT(result.err, HasSubstr(path.string() + ":3:11: servo_bus.waist.model: unknown "
+                                                      "servo model \"mx64\""));
+    EXPECT_TRUE(result.out.empty()) << "a refused configuration was printed";
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(DxlHelpTest, GuidedCommandsDescribeTheirSteps) {
   const ProcessResult calibrate = RunProcess(Dxl(), {"calibrate", "--help"}, 30s);
   EXPECT_EQ(calibrate.exit_code, 0);

@@ -56,7 +56,6 @@ const std::set<std::pair<std::string, Convention>> kKnownGaps = {
     {"handpick-hand", Convention::kExitCodesInHelp},
     {"handpick-hand-eval", Convention::kExitCodesInHelp},
     // A required subcommand / --link makes `--print-config` alone a usage error (exit 2).
-    {"handpick-dxl", Convention::kPrintConfigAlone},
     {"handpick-virtual-bus", Convention::kPrintConfigAlone},
 };
 

@@ -6,6 +6,7 @@
 // after power-off is confirmed unless --yes.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "robot_server/hardware/hardware_config_validation.h"
@@ -89,8 +90,8 @@ int main(int argc, char** argv) {
                "Answer yes to every confirmation (the guided steps still wait for Enter)");
   app.add_option("--margin-us", options.margin_us, "Reply timeout margin, microseconds")
       ->capture_default_str();
-  app.require_subcommand(1);
-  app.fallthrough();  // --yes, --json, --device … also after the command
+  app.require_subcommand(0, 1);  // none with --print-config alone
+  app.fallthrough();             // --yes, --json, --device … also after the command
   AddServoCommands(app, options);
   dxl_tool::AddSetupCommand(app, guided);
   dxl_tool::AddCalibrateCommand(app, guided);
@@ -98,6 +99,11 @@ int main(int argc, char** argv) {
   return handpick::app::RunProgram(app, argc, argv, common, [&]() -> int {
     const auto config = handpick::hardware::LoadCheckedRobotConfig(common.config_path());
     if (common.print_config) return handpick::app::PrintConfig(config);
+    if (app.get_subcommands().empty()) {
+      throw std::invalid_argument(
+          "a command is required (scan, ping, info, read, write, set-id, "
+          "set-baud, torque-off, reboot, setup, calibrate); see --help");
+    }
     if (options.device.empty()) options.device = config.servo_bus().device();
     if (options.baud == 0) options.baud = config.servo_bus().baud();
     return RunCommand(app.get_subcommands().front()->get_name(), config, options, guided);
