@@ -30,3 +30,6 @@ add_dependencies(dynamixel_dxl_safety_test handpick-dxl handpick-virtual-bus rob
 handpick_test(dynamixel_dxl_checks_test LABEL unit SANITIZE
   SOURCES dxl_checks_test.cc
   DEPS handpick_dxl_tool)
+handpick_test(dynamixel_virtual_bus_wiring_test LABEL unit SANITIZE
+  SOURCES virtual_bus_wiring_test.cc
+  DEPS handpick_virtual_bus)
