@@ -45,3 +45,8 @@ handpick_built_program_paths(handpick_process_test_support PRIVATE
   HANDPICK_MONITOR_PROGRAM handpick-monitor
   HANDPICK_VIRTUAL_BUS_PROGRAM handpick-virtual-bus
   HANDPICK_TARGET_INJECTOR_PROGRAM system_target_injector)
+
+# Runs a program with its stdin on a pipe, to answer its prompts (guided commands).
+add_library(handpick_test_interactive_process STATIC interactive_process.cc)
+target_include_directories(handpick_test_interactive_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(handpick_test_interactive_process PRIVATE ${HANDPICK_WARNINGS})
