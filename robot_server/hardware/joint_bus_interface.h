@@ -65,6 +65,9 @@ struct JointFeedback {
   std::uint64_t timeouts = 0;   // counters since Open()
   std::uint64_t corrupt_replies = 0;
   std::uint64_t servo_errors = 0;
+  // Replies that passed the checksum but implied a speed beyond the servo's limit: discarded
+  // (counted in corrupt_replies too), the last good values kept.
+  std::uint64_t implausible_readings = 0;
 };
 
 struct JointGoal {
@@ -93,6 +96,9 @@ class JointBusInterface {
   virtual void Close() = 0;
 
   virtual BusState state() const = 0;
+  // After a failed Configure or SetTorque(true): what went wrong with each servo that did not
+  // come up, e.g. "elbow (id 3): no reply after 9 tries (timeout)"; empty otherwise.
+  virtual std::string_view bring_up_failures() const { return {}; }
   // Backend name for logs, e.g. "sim" or "dynamixel:/dev/ttyUSB0".
   virtual std::string_view name() const = 0;
 };

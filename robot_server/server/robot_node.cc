@@ -90,6 +90,9 @@ RobotNode::~RobotNode() {
 std::optional<JointVector> RobotNode::TryBringUpBus(std::string* failure) {
   const auto failed = [&](const char* step, hardware::BusStatus status) {
     *failure = std::string(step) + " (" + std::string(hardware::BusStatusName(status)) + ")";
+    if (const std::string_view servos = bus_->bring_up_failures(); !servos.empty()) {
+      *failure += ": " + std::string(servos);
+    }
     return std::nullopt;
   };
   if (const auto s = bus_->Configure(); s != hardware::BusStatus::kOk) {
@@ -98,7 +101,8 @@ std::optional<JointVector> RobotNode::TryBringUpBus(std::string* failure) {
   // Read the servos' actual positions before torque: the arm starts where it is, also after a
   // crash mid-motion, and two agreeing reads keep one corrupted reply from becoming the goal.
   const std::optional<JointVector> agreed = ReadAgreedPositions(*bus_, {}, &feedback_);
-  if (!agreed) return failed("no two position reads agreed", feedback_[0].last_status);
+  if (!agreed)
+    return failed("some joint gave no two agreeing position reads", feedback_[0].last_status);
   // Hold the measured position first so enabling torque cannot move the arm.
   hardware::JointGoals hold{};
   for (int j = 0; j < 4; ++j) hold[j] = {(*agreed)[j], 0.0};

@@ -1,23 +1,15 @@
 #include "robot_server/server/startup_position.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace handpick::robot {
 namespace {
 
-// Every joint answered with a fresh value.
-bool Complete(hardware::BusStatus status, const hardware::JointFeedbacks& feedback) {
-  if (status != hardware::BusStatus::kOk) return false;
-  for (const hardware::JointFeedback& joint : feedback) {
-    if (joint.stale || !std::isfinite(joint.position_rad)) return false;
-  }
-  return true;
-}
-
-kinematics::JointVector Positions(const hardware::JointFeedbacks& feedback) {
-  kinematics::JointVector joints;
-  for (int j = 0; j < kinematics::kJointCount; ++j) joints[j] = feedback[j].position_rad;
-  return joints;
+// The read reached the servos at all (else no joint's values are new).
+bool Delivered(hardware::BusStatus status) {
+  return status != hardware::BusStatus::kWrongState && status != hardware::BusStatus::kIoError;
 }
 
 }  // namespace
@@ -25,20 +17,19 @@ kinematics::JointVector Positions(const hardware::JointFeedbacks& feedback) {
 std::optional<kinematics::JointVector> ReadAgreedPositions(hardware::JointBusInterface& bus,
                                                            const StartupReadOptions& options,
                                                            hardware::JointFeedbacks* feedback) {
-  kinematics::JointVector previous = kinematics::JointVector::Zero();
-  bool have_previous = false;
+  std::array<std::optional<double>, kinematics::kJointCount> previous;
+  std::array<bool, kinematics::kJointCount> agreed{};
+  kinematics::JointVector start = kinematics::JointVector::Zero();
   for (int read = 0; read < options.max_reads; ++read) {
-    const hardware::BusStatus status = bus.ReadStates(feedback);
-    if (!Complete(status, *feedback)) {
-      have_previous = false;
-      continue;
+    if (!Delivered(bus.ReadStates(feedback))) continue;
+    for (int j = 0; j < kinematics::kJointCount; ++j) {
+      const hardware::JointFeedback& joint = (*feedback)[j];
+      if (agreed[j] || joint.stale || !std::isfinite(joint.position_rad)) continue;
+      agreed[j] = previous[j] && std::abs(joint.position_rad - *previous[j]) <= options.agree_rad;
+      previous[j] = joint.position_rad;
+      start[j] = joint.position_rad;
     }
-    const kinematics::JointVector current = Positions(*feedback);
-    if (have_previous && (current - previous).cwiseAbs().maxCoeff() <= options.agree_rad) {
-      return current;
-    }
-    previous = current;
-    have_previous = true;
+    if (std::all_of(agreed.begin(), agreed.end(), [](bool a) { return a; })) return start;
   }
   return std::nullopt;
 }

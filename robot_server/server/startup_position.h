@@ -14,9 +14,11 @@ struct StartupReadOptions {
   double agree_rad = 0.01;  // two reads in a row agree when every joint is this close
 };
 
-// Reads every joint until two complete reads in a row agree (a corrupted value that slipped
-// past the checksum would have to repeat itself within agree_rad), and returns the second;
-// `feedback` holds the last read. Empty when no two reads agreed within max_reads.
+// Reads every joint until each has given two fresh readings in a row that agree within
+// agree_rad (a corrupted value that slipped past the checksum would have to repeat itself) and
+// returns those; a stale reading is no reading, so on a noisy line each joint agrees on its own
+// good replies. `feedback` holds the last read. Empty when some joint did not agree within
+// max_reads.
 std::optional<kinematics::JointVector> ReadAgreedPositions(hardware::JointBusInterface& bus,
                                                            const StartupReadOptions& options,
                                                            hardware::JointFeedbacks* feedback);

@@ -21,3 +21,6 @@ handpick_benchmark(dynamixel_cycle_benchmark
   SOURCES cycle_benchmark.cc
   DEPS handpick_dynamixel handpick_virtual_bus benchmark::benchmark
   SMOKE_ARGS --benchmark_min_time=0.2)
+handpick_test(dynamixel_noisy_line_test LABEL integration SANITIZE
+  SOURCES noisy_line_test.cc
+  DEPS handpick_dynamixel handpick_virtual_bus TIMEOUT 300)

@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "robot_server/core/feedback_monitor.h"
 #include "robot_server/core/motion_limiter.h"
 #include "robot_server/core/robot_controller.h"
@@ -198,18 +201,38 @@ TEST(StartupPosition, ACorruptedReadThatPassedTheChecksumNeverBecomesTheStart) {
   EXPECT_NEAR((*start)[kElbow], -0.4, 1e-12) << "a corrupted elbow reading became the goal";
 }
 
-TEST(StartupPosition, AFailedReadBreaksAgreementAndNoAgreementMeansNoStart) {
+TEST(StartupPosition, AStaleReadingIsNoReadingAndNoAgreementMeansNoStart) {
   ScriptedBus bus;
   auto stale = At(0.5, 1.2, -0.4, 0.1);
-  stale[0].stale = true;
+  stale[0].stale = true;  // the bus repeats the waist's last good value: it must not agree
   int read = 0;
   EXPECT_CALL(bus, ReadStates(_)).WillRepeatedly([&](hardware::JointFeedbacks* out) {
-    *out = (read++ % 2 == 0) ? At(0.5, 1.2, -0.4, 0.1) : stale;
+    *out = read++ == 0 ? At(0.5, 1.2, -0.4, 0.1) : stale;
     return hardware::BusStatus::kOk;
   });
   hardware::JointFeedbacks feedback;
   EXPECT_FALSE(ReadAgreedPositions(bus, {.max_reads = 10}, &feedback).has_value());
   EXPECT_EQ(read, 10);
+}
+
+TEST(StartupPosition, EachJointAgreesOnItsOwnGoodReadings) {
+  // On a noisy line no read has every joint fresh twice in a row; each joint's own fresh
+  // readings still agree, and a wrong one in between restarts only that joint's agreement.
+  ScriptedBus bus;
+  std::vector<hardware::JointFeedbacks> script(4, At(0.5, 1.2, -0.4, 0.1));
+  script[0][1].stale = script[1][0].stale = script[2][1].stale = script[3][0].stale = true;
+  script[1][2].position_rad = 0.35;  // passed the checksum, wrong
+  int read = 0;
+  EXPECT_CALL(bus, ReadStates(_)).WillRepeatedly([&](hardware::JointFeedbacks* out) {
+    *out = script[std::min<std::size_t>(read++, script.size() - 1)];
+    return hardware::BusStatus::kCorrupt;
+  });
+  hardware::JointFeedbacks feedback;
+  const auto start = ReadAgreedPositions(bus, {}, &feedback);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_EQ(read, 4);
+  EXPECT_NEAR((*start)[kElbow], -0.4, 1e-12);
+  EXPECT_NEAR((*start)[1], 1.2, 1e-12);
 }
 
 // Corrupted replies that time out make some control cycles late; a late, long step must not

@@ -100,15 +100,22 @@ class ServoFaultTest : public ::testing::Test {
     bus_ = StartControlledBus(link_, dir / (name + ".sock"));
     control_ = std::make_unique<VirtualBusControl>(dir / (name + ".sock"), 10s);
     observer_ = std::make_unique<RobotObserver>(domain_);
+    state_dir_ = dir / ("state-" + name);
+    ASSERT_NO_FATAL_FAILURE(LaunchRobot());
+    commands_ = std::make_unique<CommandSender>(domain_, robot_id_);
+    ASSERT_TRUE(commands_->WaitForRobot(20s)) << "the robot's command reader never matched";
+  }
+
+  // Starts robot_server on the rig's bus and waits for its first status.
+  void LaunchRobot() {
+    const std::int64_t launched_us = dds::WallClockMicros();
     robot_ = system_testing::StartRobot(
         domain_, robot_id_,
         {"--hardware", "dynamixel:" + link_.string(), "--config",
          system_testing::WriteTestFile("servo-faults.pbtxt", kBusConfig).string(), "--state-dir",
-         (dir / ("state-" + name)).string()});
-    ASSERT_TRUE(Status([](const auto&) { return true; }, kRobotUp))
+         state_dir_.string()});
+    ASSERT_TRUE(Status([&](const auto& s) { return s.time_us >= launched_us; }, kRobotUp))
         << "robot_server never published a status on the virtual bus";
-    commands_ = std::make_unique<CommandSender>(domain_, robot_id_);
-    ASSERT_TRUE(commands_->WaitForRobot(20s)) << "the robot's command reader never matched";
   }
 
   void TearDown() override {
@@ -156,6 +163,7 @@ class ServoFaultTest : public ::testing::Test {
   std::uint32_t domain_ = 0;
   std::string robot_id_;
   std::filesystem::path link_;
+  std::filesystem::path state_dir_;
   std::unique_ptr<ChildProcess> bus_;
   std::unique_ptr<VirtualBusControl> control_;
   std::unique_ptr<RobotObserver> observer_;
@@ -298,6 +306,34 @@ TEST_F(ServoFaultTest, OnePercentCorruptionNeverMovesAJointToAWrongPosition) {
             << " warnings, goals off their path " << off_segment
             << " rad, worst measured sample outside the goals " << outside << " rad, no latch"
             << std::endl;
+}
+
+// A restart on a noisy line (it could not come up at 1 % before): the bring-up retries each
+// exchange, every joint's start comes from two agreeing readings of its own, and the first
+// goals are where the servos stand, with nothing latched.
+TEST_F(ServoFaultTest, ARestartComesUpOnALineWithOneOrThreePercentCorruptedBytes) {
+  ASSERT_NO_FATAL_FAILURE(StartRig(5, "noisy-restart"));
+  ASSERT_TRUE(Settle(handpick_CMD_DROP_MODE, handpick_MODE_DROP)) << "away from the centres";
+  for (const char* rate : {"0.01", "0.03"}) {
+    ASSERT_EQ(system_testing::Stop(*robot_, 15s), 0) << "robot_server did not stop";
+    robot_.reset();
+    const std::vector<double> servos = BusTruth(false);
+    Inject(std::string("corrupt ") + rate);
+    const std::int64_t restart_us = dds::WallClockMicros();
+    ASSERT_NO_FATAL_FAILURE(LaunchRobot()) << "no restart at corruption " << rate;
+    ASSERT_TRUE(observer_->WaitForJointStates(robot_id_, restart_us, 1, 10s));
+    const auto after = observer_->JointStates(robot_id_, restart_us);
+    ASSERT_FALSE(after.empty());
+    const double jump = MaxDifference(JointValues(after.front(), true), servos);
+    EXPECT_LT(jump, 2 * kTickRad) << "the first goals are not where the servos stand";
+    const auto status = observer_->LatestStatus(robot_id_);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_FALSE(status->fault_latched) << "corruption during the bring-up latched a fault";
+    std::cout << "[figure] restart at corruption " << rate << ": first joint state "
+              << (after.front().time_us - restart_us) / 1000 << " ms after launch, goals " << jump
+              << " rad from the servos" << std::endl;
+    Inject("corrupt 0");
+  }
 }
 
 }  // namespace

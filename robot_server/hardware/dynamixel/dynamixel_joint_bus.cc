@@ -1,6 +1,9 @@
 #include "robot_server/hardware/dynamixel/dynamixel_joint_bus.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "robot_server/hardware/dynamixel/instructions.h"
@@ -22,6 +25,14 @@ std::string_view ProtocolName(Protocol protocol) {
 bool Answered(BusStatus status) {
   return status == BusStatus::kOk || status == BusStatus::kServoError;
 }
+
+// Only what the line may have garbled is worth another try; other outcomes are final.
+bool WorthRetrying(BusStatus status) {
+  return status == BusStatus::kTimeout || status == BusStatus::kCorrupt;
+}
+
+// Rounding of the position reading and of the servo's own motion between two reads.
+constexpr double kReadingToleranceTicks = 3;
 
 LinkTiming TimingFrom(const config::ServoBusConfig& bus) {
   LinkTiming timing;
@@ -49,6 +60,8 @@ DynamixelJointBus::DynamixelJointBus(const config::ServoBusConfig& bus,
       baud_(bus.baud()),
       max_consecutive_failures_(bus.max_consecutive_failures()),
       return_delay_us_(bus.return_delay_us()),
+      bring_up_retries_(bus.bring_up_retries()),
+      reading_speed_margin_(bus.reading_speed_margin()),
       transport_(std::move(transport)),
       link_(transport_.get(), TimingFrom(bus)) {
   BuildGroups();
@@ -97,42 +110,73 @@ BusStatus DynamixelJointBus::Configure() {
     return BusStatus::kIoError;
   }
   feedback_ = {};
+  checks_ = {};
+  bring_up_failures_.clear();
+  // Every servo is tried, so the report names all of those that did not come up.
+  BusStatus first_failure = BusStatus::kOk;
   for (const ServoChannel& channel : channels_) {
     const BusStatus status = ConfigureServo(channel);
-    if (status != BusStatus::kOk) {
-      transport_->Close();
-      return status;
-    }
+    if (first_failure == BusStatus::kOk) first_failure = status;
+  }
+  if (first_failure != BusStatus::kOk) {
+    transport_->Close();
+    return first_failure;
   }
   state_ = BusState::kConfigured;
   log->info("{}: {} servos configured at {} bit/s", name(), kJointCount, baud_);
   return BusStatus::kOk;
 }
 
-BusStatus DynamixelJointBus::ConfigureServo(const ServoChannel& channel) {
-  auto log = logging::Get("servo.bus");
+template <typename Exchange>
+BusStatus DynamixelJointBus::Retried(Exchange exchange) {
+  BusStatus status = exchange();
+  for (std::uint32_t retry = 0; retry < bring_up_retries_ && WorthRetrying(status); ++retry) {
+    ++bring_up_retries_used_;
+    status = exchange();
+  }
+  return status;
+}
+
+void DynamixelJointBus::NoteBringUpFailure(const ServoChannel& channel, const std::string& what) {
+  logging::Get("servo.bus")
+      ->error("{}: joint {} (id {}): {}", name(), JointName(channel.joint), channel.id, what);
+  if (!bring_up_failures_.empty()) bring_up_failures_ += "; ";
+  bring_up_failures_ += fmt::format("{} (id {}): {}", JointName(channel.joint), channel.id, what);
+}
+
+BusStatus DynamixelJointBus::IdentifyServo(const ServoChannel& channel) {
   const ServoModel& model = *channel.model;
   PingInfo info;
-  const BusStatus ping = PingServo(link_, model.protocol, channel.id, &info);
-  if (!Answered(ping)) {
-    log->error(
-        "{}: joint {}: no servo answered at id {} (Protocol {}, {} bit/s): {}; check power, "
-        "wiring, id and baud rate with `handpick-dxl scan`",
-        name(), JointName(channel.joint), channel.id, ProtocolName(model.protocol), baud_,
-        BusStatusName(ping));
-    return ping == BusStatus::kTimeout ? BusStatus::kNotFound : ping;
+  // A wrong model number is believed only when a second read says the same.
+  for (int read = 0; read < 2; ++read) {
+    const BusStatus ping =
+        Retried([&] { return PingServo(link_, model.protocol, channel.id, &info); });
+    if (!Answered(ping)) {
+      NoteBringUpFailure(
+          channel, fmt::format("no servo answered (Protocol {}, {} bit/s) in {} tries: {}; check "
+                               "power, wiring, id and baud rate with `handpick-dxl scan`",
+                               ProtocolName(model.protocol), baud_, bring_up_retries_ + 1,
+                               BusStatusName(ping)));
+      return ping == BusStatus::kTimeout ? BusStatus::kNotFound : ping;
+    }
+    if (info.model_number == model.model_number) return BusStatus::kOk;
   }
-  if (info.model_number != model.model_number) {
-    log->error(
-        "{}: joint {}: id {} is model number {}, but the configuration says {} ({}); fix "
-        "servo_bus.{}.model",
-        name(), JointName(channel.joint), channel.id, info.model_number, model.display,
-        model.model_number, JointName(channel.joint));
-    return BusStatus::kNotFound;
-  }
+  NoteBringUpFailure(
+      channel,
+      fmt::format("the servo is model number {}, but the configuration says {} "
+                  "({}); fix servo_bus.{}.model",
+                  info.model_number, model.display, model.model_number, JointName(channel.joint)));
+  return BusStatus::kNotFound;
+}
+
+BusStatus DynamixelJointBus::ConfigureServo(const ServoChannel& channel) {
+  BusStatus status = IdentifyServo(channel);
+  if (status != BusStatus::kOk) return status;
+  const ServoModel& model = *channel.model;
   // Torque off first: Protocol 2.0 refuses EEPROM writes while torque is on.
-  BusStatus status =
-      WriteItem(link_, model.protocol, channel.id, model.Get(Item::kTorqueEnable), 0);
+  status = Retried([&] {
+    return WriteItem(link_, model.protocol, channel.id, model.Get(Item::kTorqueEnable), 0);
+  });
   if (status == BusStatus::kOk) {
     status = WriteIfDifferent(channel, Item::kReturnDelayTime, return_delay_us_ / 2);
   }
@@ -143,8 +187,8 @@ BusStatus DynamixelJointBus::ConfigureServo(const ServoChannel& channel) {
     status = WriteIfDifferent(channel, Item::kMaxPositionLimit,
                               static_cast<std::uint32_t>(channel.max_ticks));
   if (status != BusStatus::kOk) {
-    log->error("{}: joint {}: configuring id {} failed: {}", name(), JointName(channel.joint),
-               channel.id, BusStatusName(status));
+    NoteBringUpFailure(channel, fmt::format("writing its settings failed in {} tries: {}",
+                                            bring_up_retries_ + 1, BusStatusName(status)));
   }
   return status;
 }
@@ -153,11 +197,36 @@ BusStatus DynamixelJointBus::WriteIfDifferent(const ServoChannel& channel, Item 
                                               std::uint32_t value) {
   // EEPROM items wear out: write only what differs.
   const ControlItem& entry = channel.model->Get(item);
+  const Protocol protocol = channel.model->protocol;
   std::uint32_t current = 0;
-  const BusStatus read = ReadItem(link_, channel.model->protocol, channel.id, entry, &current);
+  const BusStatus read =
+      Retried([&] { return ReadItem(link_, protocol, channel.id, entry, &current); });
   if (read != BusStatus::kOk) return read;
   if (current == value) return BusStatus::kOk;
-  return WriteItem(link_, channel.model->protocol, channel.id, entry, value);
+  return Retried([&] { return WriteItem(link_, protocol, channel.id, entry, value); });
+}
+
+BusStatus DynamixelJointBus::ReadEveryJoint() {
+  std::array<bool, kJointCount> read{};
+  for (std::uint32_t round = 0; round <= bring_up_retries_; ++round) {
+    ReadAll();
+    bool all = true;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      read[i] = read[i] || !feedback_[i].stale;
+      all = all && read[i];
+    }
+    if (round > 0) ++bring_up_retries_used_;
+    if (all) return BusStatus::kOk;
+  }
+  BusStatus first_failure = BusStatus::kOk;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    if (read[i]) continue;
+    NoteBringUpFailure(channels_[i],
+                       fmt::format("torque stays off: its position read failed in {} tries: {}",
+                                   bring_up_retries_ + 1, BusStatusName(feedback_[i].last_status)));
+    if (first_failure == BusStatus::kOk) first_failure = feedback_[i].last_status;
+  }
+  return first_failure;
 }
 
 BusStatus DynamixelJointBus::SetTorque(bool on) {
@@ -168,19 +237,14 @@ BusStatus DynamixelJointBus::SetTorque(bool on) {
     return status;
   }
   // Hold where the arm is: goal = present position before the motors get power.
-  BusStatus status = ReadAll();
-  if (status != BusStatus::kOk) {
-    for (std::size_t i = 0; i < kJointCount; ++i) {
-      if (feedback_[i].last_status == BusStatus::kOk) continue;
-      logging::Get("servo.bus")
-          ->error("{}: torque stays off: joint {} (id {}): {}", name(),
-                  JointName(channels_[i].joint), channels_[i].id,
-                  BusStatusName(feedback_[i].last_status));
-    }
-    return status;
-  }
+  bring_up_failures_.clear();
+  BusStatus status = ReadEveryJoint();
+  if (status != BusStatus::kOk) return status;
   std::array<std::uint32_t, kJointCount> positions{}, speeds{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
+    // Every joint just answered: failures of the bring-up's noisy reads are no fault.
+    feedback_[i].consecutive_failures = 0;
+    feedback_[i].faulted = false;
     positions[i] = static_cast<std::uint32_t>(present_ticks_[i]);
     feedback_[i].goal_rad = channels_[i].TicksToJoint(present_ticks_[i]);
   }
@@ -264,6 +328,7 @@ BusStatus DynamixelJointBus::ReadStates(JointFeedbacks* feedback) {
 }
 
 BusStatus DynamixelJointBus::ReadAll() {
+  read_time_ = TransportInterface::Clock::now();
   for (ReadGroup& group : groups_) {
     if (group.count == 0) continue;
     if (group.together && group.count > 1) {
@@ -311,28 +376,32 @@ void DynamixelJointBus::ReadOne(ReadGroup& group, std::size_t index) {
   Track(link_.last_wire_time_us());
 }
 
+void DynamixelJointBus::CountFailure(JointFeedback& joint, BusStatus status) const {
+  joint.last_status = status;
+  joint.stale = true;
+  ++joint.consecutive_failures;
+  if (status == BusStatus::kTimeout) ++joint.timeouts;
+  if (status == BusStatus::kCorrupt) ++joint.corrupt_replies;
+  if (joint.consecutive_failures >= max_consecutive_failures_) joint.faulted = true;
+}
+
 void DynamixelJointBus::Apply(const ReadGroup& group, std::size_t index) {
-  const ServoChannel& channel = channels_[group.joints[index]];
+  const std::size_t joint_index = group.joints[index];
+  const ServoChannel& channel = channels_[joint_index];
   const ReplySlot& slot = group.slots[index];
-  JointFeedback& joint = feedback_[group.joints[index]];
+  JointFeedback& joint = feedback_[joint_index];
+  if (!Answered(slot.status)) return CountFailure(joint, slot.status);
+  JointFeedback decoded = joint;
+  std::int32_t ticks = 0;
+  // A 1.0 checksum misses some multi-bit errors; impossible values expose most of them.
+  if (!Decode(channel, slot, &decoded, &ticks)) return CountFailure(joint, BusStatus::kCorrupt);
+  if (!Plausible(joint_index, ticks)) {
+    ++joint.implausible_readings;
+    return CountFailure(joint, BusStatus::kCorrupt);
+  }
+  joint = decoded;
+  present_ticks_[joint_index] = ticks;
   joint.last_status = slot.status;
-  if (!Answered(slot.status)) {
-    joint.stale = true;
-    ++joint.consecutive_failures;
-    if (slot.status == BusStatus::kTimeout) ++joint.timeouts;
-    if (slot.status == BusStatus::kCorrupt) ++joint.corrupt_replies;
-    if (joint.consecutive_failures >= max_consecutive_failures_) joint.faulted = true;
-    return;
-  }
-  if (!Decode(channel, slot, &joint)) {
-    // A 1.0 checksum misses some multi-bit errors; impossible values expose most of them.
-    joint.last_status = BusStatus::kCorrupt;
-    joint.stale = true;
-    ++joint.consecutive_failures;
-    ++joint.corrupt_replies;
-    if (joint.consecutive_failures >= max_consecutive_failures_) joint.faulted = true;
-    return;
-  }
   joint.stale = false;
   joint.consecutive_failures = 0;
   joint.error_bits = ErrorBitsFromStatus(group.protocol, slot.error);
@@ -346,8 +415,30 @@ void DynamixelJointBus::Apply(const ReadGroup& group, std::size_t index) {
   if (slot.status == BusStatus::kServoError) ++joint.servo_errors;
 }
 
+bool DynamixelJointBus::Plausible(std::size_t joint, std::int32_t ticks) {
+  ReadingCheck& check = checks_[joint];
+  const ServoModel& model = *channels_[joint].model;
+  const auto reachable = [&](std::int32_t from, TransportInterface::Clock::time_point since) {
+    const double seconds = std::chrono::duration<double>(read_time_ - since).count();
+    const double max_ticks =
+        reading_speed_margin_ * model.no_load_speed_rad_s * seconds / model.radians_per_tick() +
+        kReadingToleranceTicks;
+    return std::abs(ticks - from) <= max_ticks;
+  };
+  // Two readings that agree with each other confirm a move the last accepted one rules out.
+  if (!check.anchored || reachable(check.ticks, check.time) ||
+      (check.has_candidate && reachable(check.candidate_ticks, check.candidate_time))) {
+    check = {true, ticks, read_time_, false, 0, {}};
+    return true;
+  }
+  check.has_candidate = true;
+  check.candidate_ticks = ticks;
+  check.candidate_time = read_time_;
+  return false;
+}
+
 bool DynamixelJointBus::Decode(const ServoChannel& channel, const ReplySlot& slot,
-                               JointFeedback* feedback) {
+                               JointFeedback* feedback, std::int32_t* ticks) const {
   const ServoModel& model = *channel.model;
   const FeedbackLayout layout = LayoutOf(model);
   const auto raw = [&](Item item) {
@@ -365,9 +456,8 @@ bool DynamixelJointBus::Decode(const ServoChannel& channel, const ReplySlot& slo
       temperature > 150 || (sign_magnitude && (speed > 2047 || load > 2047))) {
     return false;
   }
-  const auto ticks = static_cast<std::int32_t>(position);
-  present_ticks_[static_cast<std::size_t>(channel.joint)] = ticks;
-  feedback->position_rad = channel.TicksToJoint(ticks);
+  *ticks = static_cast<std::int32_t>(position);
+  feedback->position_rad = channel.TicksToJoint(*ticks);
   feedback->velocity_rad_s = channel.direction * SpeedRawToRadPerSecond(model, speed);
   feedback->load = channel.direction * LoadRawToFraction(model, load);
   feedback->voltage_v = voltage * 0.1;

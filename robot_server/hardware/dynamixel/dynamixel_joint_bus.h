@@ -2,7 +2,10 @@
 // serial line. Per control cycle: one SYNC WRITE per protocol for the goals; states by BULK
 // READ (1.0 MX), per-servo READ (AX-12A) and SYNC READ (2.0). When a group read loses a
 // servo, the servos after it are read one by one, so one silent servo faults only its joint.
-// Everything the cycle needs is allocated in the constructor.
+// Bring-up retries each exchange a bounded number of times (servo_bus.bring_up_retries), so a
+// noisy line still comes up, and names every servo that did not. A reading that implies a
+// speed beyond the servo's (servo_bus.reading_speed_margin) is discarded as corrupt unless the
+// next reading confirms it. Everything the cycle needs is allocated in the constructor.
 #pragma once
 
 #include <array>
@@ -34,6 +37,9 @@ class DynamixelJointBus final : public JointBusInterface {
   void Close() override;
   BusState state() const override { return state_; }
   std::string_view name() const override { return transport_->name(); }
+  std::string_view bring_up_failures() const override { return bring_up_failures_; }
+  // Exchanges repeated during bring-up because the line garbled or lost them, since Open.
+  std::uint64_t bring_up_retries_used() const { return bring_up_retries_used_; }
 
   // Wire time (µs) of the exchanges since the last ResetWireTime(): the bytes of every frame at
   // the baud rate plus the return delays; benchmarks compare it with the measured time.
@@ -55,7 +61,23 @@ class DynamixelJointBus final : public JointBusInterface {
     std::uint16_t length = 0;
   };
 
+  // The last accepted position of one joint and a reading that contradicted it, which the
+  // next reading may confirm (the arm really was moved) or not (it was corruption).
+  struct ReadingCheck {
+    bool anchored = false;
+    std::int32_t ticks = 0;
+    TransportInterface::Clock::time_point time{};
+    bool has_candidate = false;
+    std::int32_t candidate_ticks = 0;
+    TransportInterface::Clock::time_point candidate_time{};
+  };
+
   void BuildGroups();
+  template <typename Exchange>
+  BusStatus Retried(Exchange exchange);
+  void NoteBringUpFailure(const ServoChannel& channel, const std::string& what);
+  BusStatus IdentifyServo(const ServoChannel& channel);
+  BusStatus ReadEveryJoint();
   BusStatus ConfigureServo(const ServoChannel& channel);
   BusStatus WriteIfDifferent(const ServoChannel& channel, Item item, std::uint32_t value);
   BusStatus SyncWrite(Protocol protocol, Item first, Item second,
@@ -66,8 +88,14 @@ class DynamixelJointBus final : public JointBusInterface {
   void ReadTogether(ReadGroup& group);
   void ReadOne(ReadGroup& group, std::size_t index);
   void Apply(const ReadGroup& group, std::size_t index);
-  // Fills `feedback` from a reply; false when a value is impossible (undetected corruption).
-  bool Decode(const ServoChannel& channel, const ReplySlot& slot, JointFeedback* feedback);
+  void CountFailure(JointFeedback& joint, BusStatus status) const;
+  // Fills `feedback` and `ticks` from a reply; false when a value is impossible (undetected
+  // corruption).
+  bool Decode(const ServoChannel& channel, const ReplySlot& slot, JointFeedback* feedback,
+              std::int32_t* ticks) const;
+  // False when `ticks` is farther from the last accepted position than the servo can move
+  // since then and no earlier rejected reading agrees with it.
+  bool Plausible(std::size_t joint, std::int32_t ticks);
   FeedbackLayout LayoutOf(const ServoModel& model) const;
   double Track(double wire_us);
 
@@ -75,12 +103,18 @@ class DynamixelJointBus final : public JointBusInterface {
   std::uint32_t baud_;
   std::uint32_t max_consecutive_failures_;
   std::uint32_t return_delay_us_;
+  std::uint32_t bring_up_retries_;
+  double reading_speed_margin_;
   std::unique_ptr<TransportInterface> transport_;
   Transceiver link_;
   BusState state_ = BusState::kUnconfigured;
   std::array<ReadGroup, 3> groups_{};  // 1.0 bulk, 1.0 single, 2.0 sync
   JointFeedbacks feedback_{};
   std::array<std::int32_t, kJointCount> present_ticks_{};
+  std::array<ReadingCheck, kJointCount> checks_{};
+  TransportInterface::Clock::time_point read_time_{};
+  std::string bring_up_failures_;
+  std::uint64_t bring_up_retries_used_ = 0;
   double wire_time_us_ = 0;
 };
 

@@ -79,6 +79,23 @@ std::string ServoCommand(VirtualServoBus& bus, const std::vector<std::string>& w
          "wrongid ID on|off, delay ID 5ms";
 }
 
+// Faults of what a servo reports as its position: "jump ID TICKS" (once), "reversed ID on|off".
+std::string ReadingCommand(VirtualServoBus& bus, const std::vector<std::string>& w) {
+  int id = -1;
+  std::from_chars(w[1].data(), w[1].data() + w[1].size(), id);
+  VirtualServo* servo = id >= 0 && id <= 252 ? bus.Find(static_cast<std::uint8_t>(id)) : nullptr;
+  if (servo == nullptr) return "error: no servo with id " + w[1] + " on this bus";
+  bool on = false;
+  if (w[0] == "reversed" && ParseSwitch(w[2], &on)) return servo->SetReversedReading(on), "ok";
+  std::int32_t ticks = 0;
+  const auto [end, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), ticks);
+  if (w[0] == "jump" && ec == std::errc() && end == w[2].data() + w[2].size() && ticks != 0) {
+    return servo->faults().jump_ticks = ticks, "ok";
+  }
+  return "error: bad arguments; use jump ID TICKS (a non-zero tick offset on the next reading) "
+         "or reversed ID on|off";
+}
+
 }  // namespace
 
 std::string ApplyFaultCommand(VirtualServoBus& bus, std::string_view line) {
@@ -101,8 +118,9 @@ std::string ApplyFaultCommand(VirtualServoBus& bus, std::string_view line) {
       w.size() >= 3) {
     return ServoCommand(bus, w);
   }
+  if ((w[0] == "jump" || w[0] == "reversed") && w.size() == 3) return ReadingCommand(bus, w);
   return "error: unknown command \"" + std::string(line) +
-         "\"; commands: fault, silent, wrongid, delay, corrupt, clear, status";
+         "\"; commands: fault, silent, wrongid, delay, corrupt, jump, reversed, clear, status";
 }
 
 }  // namespace handpick::hardware::dynamixel

@@ -1,6 +1,7 @@
 // The virtual bus's text command language, shared by the control socket and in-process
 // tests: "fault ID overload|overheat on|off", "silent ID on|off", "wrongid ID on|off",
-// "delay ID 5ms|300us|0", "corrupt P", "clear", "status".
+// "delay ID 5ms|300us|0", "corrupt P", "jump ID TICKS" (the next position reading off by
+// TICKS), "reversed ID on|off" (the reading moves against the motion), "clear", "status".
 #pragma once
 
 #include <string>

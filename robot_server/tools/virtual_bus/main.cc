@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       "Prints the pty path on stdout, links --link to it, and serves until SIGINT/SIGTERM.\n"
       "Fault commands over --control (one per line, e.g. with `socat - UNIX-CONNECT:PATH`):\n"
       "  fault ID overload|overheat on|off   silent ID on|off   wrongid ID on|off\n"
-      "  delay ID 5ms   corrupt 0.01   clear   status",
+      "  delay ID 5ms   corrupt 0.01   jump ID TICKS   reversed ID on|off   clear   status",
       "handpick-virtual-bus"};
   handpick::app::CommonFlags common;
   handpick::app::AddCommonFlags(app, common);

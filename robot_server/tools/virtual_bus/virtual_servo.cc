@@ -56,6 +56,27 @@ bool VirtualServo::Read(std::uint16_t address, std::uint16_t length,
   return true;
 }
 
+void VirtualServo::FalsifyReading(std::uint16_t address, std::uint16_t length,
+                                  std::span<std::uint8_t> data) {
+  const ControlItem* item = model_->Find(Item::kPresentPosition);
+  if (item == nullptr || item->address < address || item->address + item->size > address + length ||
+      (faults_.jump_ticks == 0 && !faults_.reversed_reading)) {
+    return;
+  }
+  double reported = position_ticks_;
+  if (faults_.reversed_reading) reported = 2 * faults_.reversed_around_ticks - reported;
+  reported += faults_.jump_ticks;
+  faults_.jump_ticks = 0;
+  const double last = model_->position_ticks - 1;
+  WriteLe(static_cast<std::uint32_t>(std::lround(std::clamp(reported, 0.0, last))), item->size,
+          data.data() + (item->address - address));
+}
+
+void VirtualServo::SetReversedReading(bool on) {
+  faults_.reversed_reading = on;
+  faults_.reversed_around_ticks = position_ticks_;
+}
+
 std::uint8_t VirtualServo::Write(std::uint16_t address, std::span<const std::uint8_t> data) {
   const std::uint8_t refused = protocol() == Protocol::kV1 ? 0x08 : 0x07;  // range / access error
   if (address + data.size() > kTableBytes) return refused;

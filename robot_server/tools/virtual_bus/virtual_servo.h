@@ -18,6 +18,11 @@ struct ServoFaults {
   bool overload = false;             // overload error bit in every reply
   bool overheat = false;             // overheating error bit, temperature pinned above the limit
   std::uint32_t extra_delay_us = 0;  // added to the return delay
+  // Reading faults, applied to the present position a reply reports (the checksum is computed
+  // afterwards, so they pass it like bit flips that cancel out):
+  std::int32_t jump_ticks = 0;       // added to the next reading only, then cleared
+  bool reversed_reading = false;     // the reading moves against the motion (broken feedback)
+  double reversed_around_ticks = 0;  // where the reversed reading mirrors the true position
 };
 
 class VirtualServo {
@@ -34,6 +39,10 @@ class VirtualServo {
   bool Read(std::uint16_t address, std::uint16_t length, std::span<std::uint8_t> out) const;
   // Writes `data` at `address`; returns the status error byte (0 = accepted).
   std::uint8_t Write(std::uint16_t address, std::span<const std::uint8_t> data);
+  // Applies the reading faults to `data`, the bytes of `length` read at `address`.
+  void FalsifyReading(std::uint16_t address, std::uint16_t length, std::span<std::uint8_t> data);
+  // Starts (or stops) reporting the position mirrored around where the servo stands now.
+  void SetReversedReading(bool on);
   // Error byte of a reply: the instruction's own error or'ed with the hardware alarms.
   std::uint8_t StatusError(std::uint8_t instruction_error) const;
   // Advances motion, load and temperature by `dt_s` seconds.

@@ -108,6 +108,7 @@ bool VirtualServoBus::ReadReply(VirtualServo& servo, std::uint8_t instruction,
   if (!servo.Read(address, length, data)) {
     return Reply(servo, servo.id(), RangeError(servo.protocol()), {}, plan);
   }
+  servo.FalsifyReading(address, length, data);
   return Reply(servo, servo.id(), 0, {data.data(), length}, plan);
 }
 
