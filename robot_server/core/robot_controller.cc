@@ -11,6 +11,7 @@ namespace handpick::robot {
 namespace {
 
 using kinematics::DegToRad;
+using kinematics::RadToDeg;
 
 // Below this setpoint speed on every joint the arm counts as standing still.
 constexpr double kMovingRadPerS = 1e-3;
@@ -147,6 +148,7 @@ TargetVerdict RobotController::OnTarget(const TargetSample& sample, std::int64_t
   safety_.OnOperatorSample(now_us);
   if (verdict == TargetVerdict::kNoHand) {
     status_.has_target = false;  // the hand is gone: hold, never chase its last position
+    if (status_.tracking) engage_ = Engage::kPending;  // it may come back far from the arm
     return verdict;
   }
   status_.last_target_sequence = sample.sequence;
@@ -163,6 +165,7 @@ TargetVerdict RobotController::OnTarget(const TargetSample& sample, std::int64_t
   if (ik.ok()) {
     tracking_goal_ = ik.joints_rad();
     status_.has_target = true;
+    if (engage_ == Engage::kPending) EngageFirstTarget(now_us);
   } else if (target_reachable_) {
     events_.Push({EventKind::kFault, FaultCode::kUnreachableTarget, FaultSeverity::kWarning},
                  "target %.3f %.3f %.3f m not reachable (%s); holding the last reachable one",
@@ -231,6 +234,7 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
       if (!safety_.OnReArm(now_us)) return Refuse(kind, "no operator stream yet", now_us);
       status_.tracking = true;
       status_.has_target = false;
+      engage_ = Engage::kPending;
       return {true, {}};
     case CommandKind::kTrackingOff:
       status_.tracking = false;
@@ -245,6 +249,7 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
     case CommandKind::kReArm:
       if (!safety_.OnReArm(now_us)) return Refuse(kind, "the operator link is not up", now_us);
       status_.has_target = false;
+      engage_ = Engage::kPending;
       return {true, {}};
     default:
       return Refuse(kind, "not handled", now_us);
@@ -510,7 +515,7 @@ const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
   } else {
     JointVector goal;
     if (ModeGoal(decision, &goal)) {
-      limiter_.Step(goal, dt_s, status_.speed_scale);
+      limiter_.Step(goal, dt_s, SpeedScaleFor(goal, now_us));
     } else {
       limiter_.Brake(dt_s);
     }
@@ -526,6 +531,67 @@ const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
   output_.setpoint = limiter_.position();
   output_.speed_rad_s = limiter_.velocity().cwiseAbs();
   return output_;
+}
+
+namespace {
+
+// The joint farthest from `from` to `to`, and that distance (rad).
+int FarthestJoint(const JointVector& from, const JointVector& to, double* distance_rad) {
+  int joint = 0;
+  *distance_rad = (to - from).cwiseAbs().maxCoeff(&joint);
+  return joint;
+}
+
+}  // namespace
+
+void RobotController::EngageFirstTarget(std::int64_t now_us) {
+  const config::MotionConfig& motion = config_.motion();
+  double distance = 0;
+  const int joint = FarthestJoint(limiter_.position(), tracking_goal_, &distance);
+  if (distance <= DegToRad(motion.engage_distance_deg())) {
+    engage_ = Engage::kEngaged;
+    return;
+  }
+  const std::string_view name = hardware::JointName(static_cast<hardware::Joint>(joint));
+  ControllerEvent event{EventKind::kFault, FaultCode::kNone, FaultSeverity::kInfo};
+  event.joint = static_cast<std::int8_t>(joint);
+  event.time_us = now_us;
+  if (motion.engage_far() == config::ENGAGE_REFUSE) {
+    status_.tracking = false;
+    status_.has_target = false;
+    engage_ = Engage::kEngaged;
+    event.code = FaultCode::kCommandRefused;
+    event.severity = FaultSeverity::kWarning;
+    events_.Push(event,
+                 "tracking refused: target %.0f deg from the arm (%.*s, over %.0f); move "
+                 "the hand to the arm's pose, tracking on again",
+                 RadToDeg(distance), static_cast<int>(name.size()), name.data(),
+                 motion.engage_distance_deg());
+    return;
+  }
+  engage_ = Engage::kApproaching;
+  events_.Push(event,
+               "target %.0f deg from the arm (%.*s): approaching at %.0f %% speed until "
+               "within %.0f deg",
+               RadToDeg(distance), static_cast<int>(name.size()), name.data(),
+               100 * motion.engage_speed_scale(), motion.engage_distance_deg());
+}
+
+double RobotController::SpeedScaleFor(const JointVector& goal, std::int64_t now_us) {
+  const bool following = status_.tracking && status_.has_target && goal == tracking_goal_;
+  if (engage_ != Engage::kApproaching || !following) return status_.speed_scale;
+  const config::MotionConfig& motion = config_.motion();
+  double distance = 0;
+  FarthestJoint(limiter_.position(), goal, &distance);
+  if (distance > DegToRad(motion.engage_distance_deg())) {
+    return std::min(status_.speed_scale, motion.engage_speed_scale());
+  }
+  engage_ = Engage::kEngaged;
+  ControllerEvent event{EventKind::kFault, FaultCode::kNone, FaultSeverity::kInfo};
+  event.time_us = now_us;
+  events_.Push(event, "engaged: within %.0f deg of the target, following at the set speed",
+               motion.engage_distance_deg());
+  return status_.speed_scale;
 }
 
 void RobotController::RunSelfCheck(std::int64_t now_us) {

@@ -139,6 +139,11 @@ class RobotController {
   void RunPick(const SafetyDecision& decision, std::int64_t now_us, double dt_s);
   void EndPick(const HarvestStep& step, std::int64_t now_us);
   bool ModeGoal(const SafetyDecision& decision, JointVector* goal) const;
+  // A first tracking target (after tracking on, re-arm, the hand's return) was accepted: near
+  // ones are followed, far ones approached slowly or refused (motion.engage_far).
+  void EngageFirstTarget(std::int64_t now_us);
+  // This cycle's speed setting: the operator's, or the approach speed while engaging.
+  double SpeedScaleFor(const JointVector& goal, std::int64_t now_us);
   void RunSelfCheck(std::int64_t now_us);
 
   config::RobotConfig config_;
@@ -157,6 +162,10 @@ class RobotController {
   JointVector pick_goal_ = JointVector::Zero();
   JointVector measured_ = JointVector::Zero();
   bool target_reachable_ = true;
+  // Engaging a target without a jump: kPending until the first target after tracking on,
+  // kApproaching while a far one is followed at the approach speed.
+  enum class Engage : std::uint8_t { kEngaged, kPending, kApproaching };
+  Engage engage_ = Engage::kEngaged;
   bool feedback_ok_ = false;
   double max_tracking_error_rad_ = 0;
   LinkState previous_link_ = LinkState::kNever;

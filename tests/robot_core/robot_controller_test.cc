@@ -4,13 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "shared/config/config_loader.h"
 
 namespace handpick::robot {
 namespace {
+
+using kinematics::DegToRad;
+using kinematics::RadToDeg;
 
 constexpr std::int64_t kTickUs = 10'000;
 constexpr double kTickS = 0.01;
@@ -182,6 +188,97 @@ TEST_F(RobotControllerTest, ResumedStreamIsNotFollowedUntilReArmed) {
   ASSERT_TRUE(controller_->OnCommand(CommandKind::kReArm, 0, now_).applied);
   Run(3.0, &elsewhere);
   EXPECT_LT((Gripper() - elsewhere).norm(), 1e-6);
+}
+
+// Engaging without a jump: a first target far from the arm (45° of waist from the ready point)
+// is approached at motion.engage_speed_scale, said so, and followed at the set speed once
+// within motion.engage_distance_deg.
+class EngageTest : public RobotControllerTest {
+ protected:
+  // The fastest waist setpoint speed (deg/s) over `seconds` of following `target`, and how far
+  // (deg) the waist still was from where it ended when that speed was first exceeded.
+  double PeakWaistSpeedDegS(double seconds, const Eigen::Vector3d& target) {
+    double peak = 0;
+    for (int i = 0; i < static_cast<int>(seconds / kTickS); ++i) {
+      const double before = last_.setpoint[0];
+      Run(kTickS, &target);
+      peak = std::max(peak, RadToDeg(std::abs(last_.setpoint[0] - before)) / kTickS);
+    }
+    return peak;
+  }
+  static bool HasText(const std::vector<ControllerEvent>& events, const std::string& text) {
+    for (const auto& e : events) {
+      if (std::string(e.message()).find(text) != std::string::npos) return true;
+    }
+    return false;
+  }
+  const Eigen::Vector3d ready_{0, 0.34, 0.09};
+  const Eigen::Vector3d far_{0.34 * M_SQRT1_2, 0.34 * M_SQRT1_2, 0.09};  // waist 45°
+  // Full set speed of the waist (90°/s × 0.8) and the approach speed (90°/s × 0.2).
+  static constexpr double kSetWaistDegS = 72, kApproachWaistDegS = 18;
+};
+
+TEST_F(EngageTest, AFarFirstTargetIsApproachedSlowlyThenFollowedAtTheSetSpeed) {
+  TrackingOn(ready_);
+  Events();
+  const double slow_phase_s = (45.0 - 15.0) / kApproachWaistDegS - 0.1;
+  EXPECT_LE(PeakWaistSpeedDegS(slow_phase_s, far_), kApproachWaistDegS + 1e-6);
+  const auto events = Events();
+  EXPECT_TRUE(HasText(events, "target 45 deg from the arm (waist): approaching at 20 % speed"))
+      << (events.empty() ? "no event" : events.front().message());
+  EXPECT_TRUE(controller_->status().tracking);
+  EXPECT_GT(PeakWaistSpeedDegS(2.0, far_), 2 * kApproachWaistDegS) << "never full speed again";
+  EXPECT_TRUE(HasText(Events(), "engaged: within 15 deg"));
+  EXPECT_LT((Gripper() - far_).norm(), 1e-6);
+}
+
+TEST_F(EngageTest, ANearFirstTargetIsFollowedAtTheSetSpeedAtOnce) {
+  TrackingOn(ready_);
+  Events();
+  const Eigen::Vector3d near(0.34 * std::cos(DegToRad(80)), 0.34 * std::sin(DegToRad(80)), 0.09);
+  EXPECT_GT(PeakWaistSpeedDegS(0.3, near), kApproachWaistDegS * 1.5);
+  EXPECT_FALSE(HasText(Events(), "approaching"));
+}
+
+TEST_F(EngageTest, AFarTargetAfterAReArmIsApproachedSlowlyToo) {
+  TrackingOn(ready_);
+  Run(1.0, &ready_);
+  Run(0.5);  // operator lost: holds, re-arm required
+  Run(0.3, &far_);
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kReArm, 0, now_).applied);
+  Events();
+  EXPECT_LE(PeakWaistSpeedDegS(1.0, far_), kApproachWaistDegS + 1e-6);
+  EXPECT_TRUE(HasText(Events(), "approaching at 20 % speed"));
+}
+
+TEST_F(EngageTest, ConfiguredToRefuseAFarTargetTurnsTrackingOffAndHolds) {
+  config_.mutable_motion()->set_engage_far(config::ENGAGE_REFUSE);
+  Make();
+  TrackingOn(ready_);
+  const JointVector held = last_.setpoint;
+  Events();
+  Run(1.0, &far_);
+  EXPECT_FALSE(controller_->status().tracking);
+  EXPECT_TRUE(last_.setpoint.isApprox(held, 1e-9)) << "moved toward a refused target";
+  const auto events = Events();
+  ASSERT_TRUE(HasEvent(events, FaultCode::kCommandRefused));
+  EXPECT_TRUE(HasText(events, "tracking refused: target 45 deg from the arm (waist, over 15)"));
+  // Tracking on again with the hand near the arm's pose follows as usual.
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kTrackingOn, 0, now_).applied);
+  Run(3.0, &ready_);
+  EXPECT_TRUE(controller_->status().tracking);
+}
+
+TEST_F(EngageTest, TheHandsReturnFarFromTheArmIsApproachedSlowly) {
+  TrackingOn(ready_);
+  Run(1.0, &ready_);
+  TargetSample gone = Target(ready_);
+  gone.hand_present = false;
+  now_ += kTickUs;
+  controller_->OnTarget(gone, now_);
+  Events();
+  EXPECT_LE(PeakWaistSpeedDegS(1.0, far_), kApproachWaistDegS + 1e-6);
+  EXPECT_TRUE(HasText(Events(), "approaching"));
 }
 
 TEST_F(RobotControllerTest, HarvestGesturePicksAndReturnsWhereTrackingLeftOff) {

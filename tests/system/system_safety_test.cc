@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iostream>
 #include <thread>
 
 #include "shared/dds/text_field.h"
@@ -60,11 +63,12 @@ std::optional<json> NextFaultLine(ChildProcess& monitor, const std::string& code
 
 class SystemSafetyTest : public ::testing::Test {
  protected:
-  void StartRobotOn(int test_case, const std::string& robot_id) {
+  void StartRobotOn(int test_case, const std::string& robot_id,
+                    const std::filesystem::path& config = QuickRobotConfigFile()) {
     domain_ = TestDomain(test_case);
     robot_id_ = robot_id;
     observer_ = std::make_unique<RobotObserver>(domain_);
-    robot_ = StartRobot(domain_, robot_id_, {"--config", QuickRobotConfigFile().string()});
+    robot_ = StartRobot(domain_, robot_id_, {"--config", config.string()});
     ASSERT_TRUE(Status([](const auto&) { return true; }, kRobotUp))
         << "robot_server never published a status";
   }
@@ -230,6 +234,89 @@ TEST_F(SystemSafetyTest, MalformedTargetsAreRefusedWithFaultsAndNoMotion) {
       << "the valid target did not move the arm either: the check above proves nothing";
   EXPECT_TRUE(injector.WaitForLine("done", 30s));
   EXPECT_EQ(injector.WaitForExit(30s), 0);
+}
+
+// The fastest a joint's goal moved (deg/s) over any 100 ms of `states`.
+double PeakGoalSpeedDegS(const std::vector<handpick_JointState>& states, int joint) {
+  double peak = 0;
+  for (std::size_t a = 0, b = 0; b < states.size(); ++b) {
+    while (states[b].time_us - states[a].time_us > 100'000) ++a;
+    const double dt_s = static_cast<double>(states[b].time_us - states[a].time_us) / kSecondUs;
+    if (dt_s < 0.08) continue;
+    const double moved = states[b].joints[joint].goal_rad - states[a].joints[joint].goal_rad;
+    peak = std::max(peak, std::abs(moved) * 180 / M_PI / dt_s);
+  }
+  return peak;
+}
+
+// Engaging without a jump across real processes: a first target 45° of waist from the ready
+// point, beyond motion.engage_distance_deg (15°), is approached at motion.engage_speed_scale
+// (20 % of 90°/s) and said so, then followed at the set speed.
+constexpr handpick_Vec3 kFarFromReadyM = {0.34 * M_SQRT1_2, 0.34 * M_SQRT1_2, 0.09};
+
+TEST_F(SystemSafetyTest, AFarFirstTargetIsApproachedSlowlyAndSaidSo) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotOn(3, "sys-engage"));
+  dds::DdsFlags flags = handpick::testing::LoopbackFlags(domain_);
+  flags.robot_id = robot_id_;
+  TargetInjector injector(flags, 50);
+  injector.set_valid_position(kFarFromReadyM);
+  ASSERT_TRUE(injector.BringToTracking(60s));
+  const std::int64_t from_us = dds::WallClockMicros();
+  injector.StreamValid(3s);
+  const auto notice = observer_->WaitForFault(
+      robot_id_, from_us,
+      [](const handpick_Fault& f) {
+        return std::string(dds::TextOf(f.text)).find("approaching at 20 % speed") !=
+               std::string::npos;
+      },
+      5s);
+  ASSERT_TRUE(notice.has_value()) << "the slow approach was not reported";
+  EXPECT_NE(std::string(dds::TextOf(notice->text)).find("(waist)"), std::string::npos)
+      << dds::TextOf(notice->text);
+  const auto engaged = observer_->WaitForFault(
+      robot_id_, from_us,
+      [](const handpick_Fault& f) {
+        return std::string(dds::TextOf(f.text)).find("engaged") != std::string::npos;
+      },
+      5s);
+  ASSERT_TRUE(engaged.has_value()) << "the arm never came within the engage distance";
+  const auto approach = observer_->JointStates(robot_id_, from_us, engaged->time_us);
+  ASSERT_GE(approach.size(), 5u);
+  const double approach_peak = PeakGoalSpeedDegS(approach, 0);
+  const double after_peak =
+      PeakGoalSpeedDegS(observer_->JointStates(robot_id_, engaged->time_us), 0);
+  std::cout << "[figure] far target: waist goal at most " << approach_peak
+            << " deg/s while approaching (limit 18), " << after_peak << " deg/s once engaged"
+            << std::endl;
+  EXPECT_LT(approach_peak, 18 * 1.15) << "the far target was approached faster than configured";
+  EXPECT_GT(approach_peak, 18 * 0.5) << "the arm did not approach at all";
+}
+
+TEST_F(SystemSafetyTest, ConfiguredToRefuseAFarFirstTargetTheRobotHoldsAndSaysWhy) {
+  const auto config =
+      WriteTestFile("engage-refuse.pbtxt",
+                    "control { status_rate_hz: 10 }\n"
+                    "motion { default_speed_scale: 1 engage_far: ENGAGE_REFUSE }\n");
+  ASSERT_NO_FATAL_FAILURE(StartRobotOn(4, "sys-refuse", config));
+  dds::DdsFlags flags = handpick::testing::LoopbackFlags(domain_);
+  flags.robot_id = robot_id_;
+  TargetInjector injector(flags, 50);
+  injector.set_valid_position(kFarFromReadyM);
+  ASSERT_TRUE(injector.BringToTracking(60s));
+  const std::int64_t from_us = dds::WallClockMicros();
+  injector.StreamValid(1500ms);
+  const auto refused = observer_->WaitForFault(
+      robot_id_, from_us,
+      [](const handpick_Fault& f) { return f.code == handpick_FAULT_COMMAND_REFUSED; }, 5s);
+  ASSERT_TRUE(refused.has_value()) << "the far target was not refused";
+  EXPECT_NE(std::string(dds::TextOf(refused->text))
+                .find("tracking refused: target 45 deg from the arm (waist"),
+            std::string::npos)
+      << dds::TextOf(refused->text);
+  EXPECT_TRUE(Status([](const auto& s) { return !s.tracking_on; }, 5s))
+      << "tracking stayed on after the refusal";
+  EXPECT_LT(MaxDrift(observer_->JointStates(robot_id_, from_us)), kStillRad)
+      << "the arm moved toward a refused target";
 }
 
 }  // namespace

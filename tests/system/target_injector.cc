@@ -68,7 +68,7 @@ handpick_TargetPose TargetInjector::NextPose(bool hand_present) {
   pose.capture_time_us = pose.send_time_us = dds::WallClockMicros();
   pose.capture_mono_us = pose.send_mono_us = dds::MonotonicMicros();
   pose.hand_present = hand_present;
-  if (hand_present) pose.position_m = kValidPositionM;
+  if (hand_present) pose.position_m = valid_position_m_;
   return pose;
 }
 

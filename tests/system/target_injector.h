@@ -35,6 +35,9 @@ inline constexpr BadTarget kBadTargets[] = {
 // "nan", "inf", "outside", "wire-version", "duplicate-seq", "stale", "wrong-robot".
 const char* BadTargetName(BadTarget kind);
 
+// Inside the default workspace, 0.12 m from the ready point: a target the arm visibly follows.
+inline constexpr handpick_Vec3 kValidPositionM = {0.10, 0.30, 0.15};
+
 class TargetInjector {
  public:
   // `heartbeat_hz`: rate of the hand-less targets that keep the robot's link up.
@@ -47,6 +50,8 @@ class TargetInjector {
   std::uint64_t SendBad(BadTarget kind, std::chrono::milliseconds settle);
   // Streams a valid target at `valid_position_m` for `duration` (the arm should follow it).
   void StreamValid(std::chrono::milliseconds duration);
+  // Where the valid targets are (kValidPositionM unless set).
+  void set_valid_position(const handpick_Vec3& position_m) { valid_position_m_ = position_m; }
 
  private:
   handpick_TargetPose NextPose(bool hand_present);
@@ -75,9 +80,7 @@ class TargetInjector {
   std::uint64_t command_seq_ = 0;
   std::uint64_t target_seq_ = 0;
   std::uint64_t write_failures_ = 0;
+  handpick_Vec3 valid_position_m_ = kValidPositionM;
 };
-
-// Inside the default workspace, 0.12 m from the ready point: a target the arm visibly follows.
-inline constexpr handpick_Vec3 kValidPositionM = {0.10, 0.30, 0.15};
 
 }  // namespace handpick::system_testing
