@@ -88,6 +88,16 @@ TEST_F(ConfigLoaderTest, MinAboveMaxIsRefused) {
   EXPECT_THAT(error, AllOf(HasSubstr("arm.shoulder.min_deg"), HasSubstr("arm.shoulder.max_deg")));
 }
 
+TEST_F(ConfigLoaderTest, BringUpAndEngageSettingsOutsideTheirBoundsAreEachNamed) {
+  const std::string error = RobotError(
+      "servo_bus { bring_up_retries: 500 reading_speed_margin: 0.5 }\n"
+      "motion { engage_distance_deg: 0 engage_speed_scale: 1.5 }\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("config.pbtxt:1:"), HasSubstr("servo_bus.bring_up_retries"),
+                           HasSubstr("servo_bus.reading_speed_margin"),
+                           HasSubstr("config.pbtxt:2:"), HasSubstr("motion.engage_distance_deg"),
+                           HasSubstr("motion.engage_speed_scale")));
+}
+
 TEST_F(ConfigLoaderTest, NotANumberIsRefused) {
   const std::string error = RobotError("arm { correctness_tolerance_m: nan }\n");
   EXPECT_THAT(error, AllOf(HasSubstr("arm.correctness_tolerance_m"), HasSubstr("not a finite")));

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "robot_server/hardware/dynamixel/dynamixel_joint_bus.h"
 #include "robot_server/tools/virtual_bus/virtual_bus_server.h"
@@ -161,6 +163,27 @@ TEST_F(NoisyLine, AMoveTheNextReadingConfirmsIsAccepted) {
   EXPECT_FALSE(confirmed[2].stale);
   EXPECT_NEAR(std::abs(confirmed[2].position_rad - before[2].position_rad), 300 * kMx28TickRad,
               kMx28TickRad);
+}
+
+TEST_F(NoisyLine, AReversedReadingMovesAgainstTheGoal) {
+  // The virtual bus's broken-feedback fault, which a position servo's own readings cannot
+  // reveal except by moving: the reading goes the other way, at the servo's real speed, so the
+  // plausibility check rightly lets it through.
+  ASSERT_EQ(BringUp(), BusStatus::kOk);
+  const JointFeedbacks before = Read();
+  ASSERT_EQ(server_->Command("reversed 2 on"), "ok");
+  JointGoals goals{};
+  for (std::size_t i = 0; i < kJointCount; ++i) goals[i].position_rad = before[i].position_rad;
+  goals[1] = {before[1].position_rad + 0.1, 0.5};
+  ASSERT_EQ(bus_->WriteGoals(goals), BusStatus::kOk);
+  JointFeedbacks after = before;
+  const auto moved = [&] { return std::abs(after[1].position_rad - before[1].position_rad); };
+  for (int cycle = 0; cycle < 100 && moved() < 0.1 - 2 * kMx28TickRad; ++cycle) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    after = Read();
+  }
+  EXPECT_NEAR(after[1].position_rad - before[1].position_rad, -0.1, 3 * kMx28TickRad);
+  EXPECT_EQ(after[1].implausible_readings, 0u);
 }
 
 }  // namespace
