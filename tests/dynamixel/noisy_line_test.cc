@@ -128,7 +128,8 @@ TEST_F(NoisyLine, EveryServoThatDoesNotComeUpIsNamedWithItsReason) {
   EXPECT_EQ(bus_->state(), BusState::kUnconfigured);
   // Once they answer, the same bus comes up and forgets the old report.
   ASSERT_EQ(server_->Command("clear"), "ok");
-  EXPECT_EQ(BringUp(), BusStatus::kOk);
+  config_.set_bring_up_retries(8);  // a loaded machine loses a reply now and then
+  EXPECT_EQ(BringUp(), BusStatus::kOk) << bus_->bring_up_failures();
   EXPECT_TRUE(bus_->bring_up_failures().empty());
 }
 

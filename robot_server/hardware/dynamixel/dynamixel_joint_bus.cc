@@ -187,8 +187,9 @@ BusStatus DynamixelJointBus::ConfigureServo(const ServoChannel& channel) {
     status = WriteIfDifferent(channel, Item::kMaxPositionLimit,
                               static_cast<std::uint32_t>(channel.max_ticks));
   if (status != BusStatus::kOk) {
-    NoteBringUpFailure(channel, fmt::format("writing its settings failed in {} tries: {}",
-                                            bring_up_retries_ + 1, BusStatusName(status)));
+    NoteBringUpFailure(
+        channel, fmt::format("setting it up (read or write of a setting) failed in {} tries: {}",
+                             bring_up_retries_ + 1, BusStatusName(status)));
   }
   return status;
 }
