@@ -254,15 +254,23 @@ double PeakGoalSpeedDegS(const std::vector<handpick_JointState>& states, int joi
 // (20 % of 90°/s) and said so, then followed at the set speed.
 constexpr handpick_Vec3 kFarFromReadyM = {0.34 * M_SQRT1_2, 0.34 * M_SQRT1_2, 0.09};
 
-TEST_F(SystemSafetyTest, AFarFirstTargetIsApproachedSlowlyAndSaidSo) {
-  ASSERT_NO_FATAL_FAILURE(StartRobotOn(3, "sys-engage"));
-  dds::DdsFlags flags = handpick::testing::LoopbackFlags(domain_);
-  flags.robot_id = robot_id_;
+// Brings the robot to tracking through a target injector, then streams kFarFromReadyM for
+// `duration`; *from_us is when the stream began.
+void StreamFarTarget(std::uint32_t domain, const std::string& robot_id,
+                     std::chrono::milliseconds duration, std::int64_t* from_us) {
+  dds::DdsFlags flags = handpick::testing::LoopbackFlags(domain);
+  flags.robot_id = robot_id;
   TargetInjector injector(flags, 50);
   injector.set_valid_position(kFarFromReadyM);
   ASSERT_TRUE(injector.BringToTracking(60s));
-  const std::int64_t from_us = dds::WallClockMicros();
-  injector.StreamValid(3s);
+  *from_us = dds::WallClockMicros();
+  injector.StreamValid(duration);
+}
+
+TEST_F(SystemSafetyTest, AFarFirstTargetIsApproachedSlowlyAndSaidSo) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotOn(3, "sys-engage"));
+  std::int64_t from_us = 0;
+  ASSERT_NO_FATAL_FAILURE(StreamFarTarget(domain_, robot_id_, 3s, &from_us));
   const auto notice = observer_->WaitForFault(
       robot_id_, from_us,
       [](const handpick_Fault& f) {
@@ -298,13 +306,8 @@ TEST_F(SystemSafetyTest, ConfiguredToRefuseAFarFirstTargetTheRobotHoldsAndSaysWh
                     "control { status_rate_hz: 10 }\n"
                     "motion { default_speed_scale: 1 engage_far: ENGAGE_REFUSE }\n");
   ASSERT_NO_FATAL_FAILURE(StartRobotOn(4, "sys-refuse", config));
-  dds::DdsFlags flags = handpick::testing::LoopbackFlags(domain_);
-  flags.robot_id = robot_id_;
-  TargetInjector injector(flags, 50);
-  injector.set_valid_position(kFarFromReadyM);
-  ASSERT_TRUE(injector.BringToTracking(60s));
-  const std::int64_t from_us = dds::WallClockMicros();
-  injector.StreamValid(1500ms);
+  std::int64_t from_us = 0;
+  ASSERT_NO_FATAL_FAILURE(StreamFarTarget(domain_, robot_id_, 1500ms, &from_us));
   const auto refused = observer_->WaitForFault(
       robot_id_, from_us,
       [](const handpick_Fault& f) { return f.code == handpick_FAULT_COMMAND_REFUSED; }, 5s);
