@@ -390,9 +390,12 @@ void RobotController::ReportToleratedCorruption(const FeedbackVerdict& verdict,
   ControllerEvent event{EventKind::kFault, FaultCode::kServoCorrupt, FaultSeverity::kWarning};
   event.joint = static_cast<std::int8_t>(verdict.joint);
   event.time_us = now_us;
-  events_.Push(event, "%s: %.0f corrupt replies tolerated, last good reading kept (%llu in all)",
+  events_.Push(event,
+               "%s: %.0f corrupt replies tolerated, last good reading kept (%llu in all, %llu "
+               "implausible readings)",
                kinematics::JointName(verdict.joint), verdict.value,
-               static_cast<unsigned long long>(joint.corrupt_replies));
+               static_cast<unsigned long long>(joint.corrupt_replies),
+               static_cast<unsigned long long>(joint.implausible_readings));
 }
 
 void RobotController::HoldAfterInterruptedPick(std::int64_t now_us) {

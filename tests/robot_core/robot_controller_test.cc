@@ -281,6 +281,28 @@ TEST_F(EngageTest, TheHandsReturnFarFromTheArmIsApproachedSlowly) {
   EXPECT_TRUE(HasText(Events(), "approaching"));
 }
 
+TEST_F(RobotControllerTest, ToleratedCorruptionReportsTheImplausibleReadingsDiscarded) {
+  Run(0.1);
+  Events();
+  hardware::JointFeedbacks feedback = Feedback();
+  feedback[1].stale = true;
+  feedback[1].last_status = hardware::BusStatus::kCorrupt;
+  feedback[1].consecutive_failures = 1;
+  feedback[1].corrupt_replies = 3;
+  feedback[1].implausible_readings = 2;
+  now_ += kTickUs;
+  controller_->OnFeedback(feedback, now_);
+  bool reported = false;
+  for (const ControllerEvent& e : Events()) {
+    reported = reported || std::string(e.message())
+                                   .find(
+                                       "shoulder: 3 corrupt replies tolerated, "
+                                       "last good reading kept (3 in all, 2 "
+                                       "implausible readings)") != std::string::npos;
+  }
+  EXPECT_TRUE(reported);
+}
+
 TEST_F(RobotControllerTest, HarvestGesturePicksAndReturnsWhereTrackingLeftOff) {
   TrackingOn(fruit_);
   Run(3.0, &fruit_);
