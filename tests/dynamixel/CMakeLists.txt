@@ -33,3 +33,6 @@ handpick_test(dynamixel_dxl_checks_test LABEL unit SANITIZE
 handpick_test(dynamixel_virtual_bus_wiring_test LABEL unit SANITIZE
   SOURCES virtual_bus_wiring_test.cc
   DEPS handpick_virtual_bus)
+handpick_test(dynamixel_noisy_line_test LABEL integration SANITIZE
+  SOURCES noisy_line_test.cc
+  DEPS handpick_dynamixel handpick_virtual_bus TIMEOUT 300)
