@@ -23,7 +23,8 @@ set(HANDPICK_CONFIG_PROTO_ROOT ${PROTO_ROOT} CACHE INTERNAL "")
 
 handpick_embed_text(ROBOT_DEFAULTS ${PROJECT_SOURCE_DIR}/deploy/config/robot.default.pbtxt kRobotDefaultsText)
 handpick_embed_text(OPERATOR_DEFAULTS ${PROJECT_SOURCE_DIR}/deploy/config/operator.default.pbtxt kOperatorDefaultsText)
+handpick_embed_text(CAMERA_DEFAULTS ${PROJECT_SOURCE_DIR}/deploy/config/camera.default.pbtxt kCameraDefaultsText)
 
 handpick_library(handpick_config
-  SOURCES config_loader.cc ${ROBOT_DEFAULTS} ${OPERATOR_DEFAULTS}
+  SOURCES config_loader.cc ${ROBOT_DEFAULTS} ${OPERATOR_DEFAULTS} ${CAMERA_DEFAULTS}
   DEPS handpick_config_proto)

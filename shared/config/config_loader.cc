@@ -11,6 +11,7 @@
 
 extern const char kRobotDefaultsText[];
 extern const char kOperatorDefaultsText[];
+extern const char kCameraDefaultsText[];
 
 namespace handpick::config {
 namespace {
@@ -198,8 +199,62 @@ std::vector<ConfigIssue> Validate(const Message& message, const std::string& fil
   return issues;
 }
 
+namespace {
+
+// The issue of `violation`, at its field's line when `locations` knows the dotted path.
+ConfigIssue LocateViolation(const Message& root, const FieldViolation& violation,
+                            const std::string& file, const TextFormat::ParseInfoTree* locations) {
+  ConfigIssue issue{file, 0, 0, violation.field, violation.reason};
+  const google::protobuf::Descriptor* type = root.GetDescriptor();
+  std::string_view rest = violation.field;
+  while (locations != nullptr && type != nullptr) {
+    const std::size_t dot = rest.find('.');
+    const FieldDescriptor* field = type->FindFieldByName(std::string(rest.substr(0, dot)));
+    if (field == nullptr) break;
+    if (dot == std::string_view::npos) {
+      const auto where = locations->GetLocation(field, -1);
+      if (where.line >= 0) {
+        issue.line = where.line + 1;
+        issue.column = where.column + 1;
+      }
+      break;
+    }
+    locations = locations->GetTreeForNested(field, -1);
+    type = field->message_type();
+    rest.remove_prefix(dot + 1);
+  }
+  return issue;
+}
+
+std::vector<FieldViolation> CameraRules(const Message& message) {
+  const auto& camera = static_cast<const CameraConfig&>(message);
+  std::vector<FieldViolation> violations;
+  if (camera.width() % 2 != 0) {
+    violations.push_back({"width", std::to_string(camera.width()) +
+                                       " is odd; 4:2:0 video needs an even width, e.g. 640"});
+  }
+  if (camera.height() % 2 != 0) {
+    violations.push_back({"height", std::to_string(camera.height()) +
+                                        " is odd; 4:2:0 video needs an even height, e.g. 480"});
+  }
+  if (camera.source() == CAMERA_SOURCE_V4L2 && camera.device().rfind("/dev/", 0) != 0) {
+    violations.push_back({"device", "'" + camera.device() +
+                                        "' is not a device node; give the camera's /dev/videoN "
+                                        "(v4l2-ctl --list-devices lists them)"});
+  }
+  if (camera.source() == CAMERA_SOURCE_UNSPECIFIED) {
+    violations.push_back({"source", "choose CAMERA_SOURCE_TEST or CAMERA_SOURCE_V4L2"});
+  }
+  if (camera.format() == CAMERA_FORMAT_UNSPECIFIED) {
+    violations.push_back({"format", "choose CAMERA_FORMAT_YUY2, _MJPG, _I420 or _NV12"});
+  }
+  return violations;
+}
+
+}  // namespace
+
 void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
-              Message* out) {
+              Message* out, const ExtraRules& extra_rules) {
   auto issues = ParseText(defaults_text, kDefaultsName, out, nullptr);
   if (!issues.empty()) throw ConfigError(std::move(issues));
   TextFormat::ParseInfoTree locations;
@@ -212,6 +267,11 @@ void LoadOver(std::string_view defaults_text, const std::optional<std::filesyste
     out->MergeFrom(*user);
   }
   issues = Validate(*out, file, path ? &locations : nullptr);
+  if (extra_rules) {
+    for (const FieldViolation& violation : extra_rules(*out)) {
+      issues.push_back(LocateViolation(*out, violation, file, path ? &locations : nullptr));
+    }
+  }
   if (!issues.empty()) throw ConfigError(std::move(issues));
 }
 
@@ -224,6 +284,12 @@ RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path) {
 OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path) {
   OperatorConfig config;
   LoadOver(kOperatorDefaultsText, path, &config);
+  return config;
+}
+
+CameraConfig LoadCameraConfig(const std::optional<std::filesystem::path>& path) {
+  CameraConfig config;
+  LoadOver(kCameraDefaultsText, path, &config, CameraRules);
   return config;
 }
 

@@ -6,12 +6,14 @@
 #include <google/protobuf/text_format.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "handpick/config/camera.pb.h"
 #include "handpick/config/operator.pb.h"
 #include "handpick/config/robot.pb.h"
 
@@ -51,16 +53,28 @@ std::vector<ConfigIssue> ParseText(std::string_view text, const std::string& fil
 std::vector<ConfigIssue> Validate(const google::protobuf::Message& message, const std::string& file,
                                   const google::protobuf::TextFormat::ParseInfoTree* locations);
 
+// A rule the schema's bounds cannot state (evenness, a field needed by another's value).
+struct FieldViolation {
+  std::string field;   // dotted path such as "width"
+  std::string reason;  // what is wrong and what would be accepted
+};
+using ExtraRules = std::function<std::vector<FieldViolation>(const google::protobuf::Message&)>;
+
 // Fills `out` with `defaults_text`, merges the file at `path` over it when given, and
-// validates the result. Throws ConfigError listing every issue (unreadable file included).
+// validates the result (the schema's rules, then `extra_rules` when given, each violation
+// located in the file). Throws ConfigError listing every issue (unreadable file included).
 void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
-              google::protobuf::Message* out);
+              google::protobuf::Message* out, const ExtraRules& extra_rules = {});
 
 // The robot configuration: built-in defaults (the seed's arm, simulated) merged with `path`.
 RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path);
 
 // The operator-station configuration: built-in defaults (scripted operator) merged with `path`.
 OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path);
+
+// The camera process's configuration: built-in defaults (a test pattern) merged with `path`;
+// width and height must be even, a V4L2 source needs a /dev device.
+CameraConfig LoadCameraConfig(const std::optional<std::filesystem::path>& path);
 
 // The text format of `message`, every set field included: what --print-config shows.
 std::string ToText(const google::protobuf::Message& message);

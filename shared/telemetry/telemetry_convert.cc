@@ -201,6 +201,37 @@ void ToProtoInto(const handpick_Fault& in, Fault* out) {
   out->set_session_id(in.session_id);
 }
 
+void ToProtoInto(const handpick_CameraStatus& in, CameraStatus* out) {
+  out->Clear();
+  out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
+  out->set_wire_version(in.wire_version);
+  out->set_state(static_cast<CameraState>(in.state));
+  out->mutable_source()->assign(dds::TextOf(in.source));
+  out->set_width(in.width);
+  out->set_height(in.height);
+  out->set_frames_per_s(in.frames_per_s);
+  out->set_bitrate_kbps(in.bitrate_kbps);
+  out->set_viewers(in.viewers);
+  out->set_frames_sent(in.frames_sent);
+  out->set_last_frame_age_us(in.last_frame_age_us);
+  out->set_time_us(in.time_us);
+  out->mutable_message()->assign(dds::TextOf(in.message));
+}
+
+void ToProtoInto(const handpick_CameraFrame& in, CameraFrame* out) {
+  out->Clear();
+  out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
+  out->set_wire_version(in.wire_version);
+  out->set_seq(in.seq);
+  out->set_capture_time_us(in.capture_time_us);
+  out->set_capture_mono_us(in.capture_mono_us);
+  out->set_keyframe(in.keyframe);
+  out->set_width(in.width);
+  out->set_height(in.height);
+  out->mutable_format()->assign(dds::TextOf(in.format));
+  out->mutable_data()->assign(reinterpret_cast<const char*>(in.data._buffer), in.data._length);
+}
+
 #define HANDPICK_TO_PROTO_VALUE(id, c_type, dds_name, role, mirror) \
   mirror ToProto(const c_type& in) {                                \
     mirror out;                                                     \
@@ -361,6 +392,44 @@ void FromProto(const Fault& in, handpick_Fault* out) {
   dds::SetText(out->text, in.text());
   out->time_us = in.time_us();
   out->session_id = in.session_id();
+}
+
+void FromProto(const CameraStatus& in, handpick_CameraStatus* out) {
+  Zero(out);
+  dds::SetText(out->robot_id, in.robot_id());
+  out->wire_version = in.wire_version();
+  out->state = static_cast<handpick_CameraState>(in.state());
+  dds::SetText(out->source, in.source());
+  out->width = in.width();
+  out->height = in.height();
+  out->frames_per_s = in.frames_per_s();
+  out->bitrate_kbps = in.bitrate_kbps();
+  out->viewers = in.viewers();
+  out->frames_sent = in.frames_sent();
+  out->last_frame_age_us = in.last_frame_age_us();
+  out->time_us = in.time_us();
+  dds::SetText(out->message, in.message());
+}
+
+void FromProto(const CameraFrame& in, handpick_CameraFrame* out) {
+  Zero(out);
+  // A view of `in`'s bytes, not a copy: valid while `in` lives unchanged, never freed by DDS.
+  auto* bytes = reinterpret_cast<const std::uint8_t*>(in.data().data());
+  const auto size = static_cast<std::uint32_t>(
+      std::min<std::size_t>(in.data().size(), handpick_CAMERA_FRAME_BYTES_MAX));
+  out->data._buffer = const_cast<std::uint8_t*>(bytes);
+  out->data._length = size;
+  out->data._maximum = size;
+  out->data._release = false;
+  dds::SetText(out->robot_id, in.robot_id());
+  out->wire_version = in.wire_version();
+  out->seq = in.seq();
+  out->capture_time_us = in.capture_time_us();
+  out->capture_mono_us = in.capture_mono_us();
+  out->keyframe = in.keyframe();
+  out->width = in.width();
+  out->height = in.height();
+  dds::SetText(out->format, in.format());
 }
 
 namespace {

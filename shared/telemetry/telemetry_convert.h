@@ -25,7 +25,9 @@ using ProtoMirrorOf = typename ProtoMirror<WireSample>::type;
 //   void FromProto(const mirror& in, c_type* out);    protobuf -> DDS (replay): strings longer
 //                                                     than the wire bound are truncated, missing
 //                                                     array entries are zero, `out` is
-//                                                     overwritten entirely
+//                                                     overwritten entirely; a CameraFrame's
+//                                                     data is a view of `in`'s bytes (valid
+//                                                     while `in` lives unchanged)
 #define HANDPICK_TELEMETRY_CONVERSIONS(id, c_type, dds_name, role, mirror) \
   template <>                                                              \
   struct ProtoMirror<c_type> {                                             \

@@ -177,6 +177,35 @@ json ToJson(const handpick_Fault& s) {
           {"session_id", s.session_id}};
 }
 
+json ToJson(const handpick_CameraStatus& s) {
+  return {{"robot_id", Text(s.robot_id)},
+          {"wire_version", s.wire_version},
+          {"state", Name(wire::CameraStateName(s.state))},
+          {"source", Text(s.source)},
+          {"width", s.width},
+          {"height", s.height},
+          {"frames_per_s", s.frames_per_s},
+          {"bitrate_kbps", s.bitrate_kbps},
+          {"viewers", s.viewers},
+          {"frames_sent", s.frames_sent},
+          {"last_frame_age_us", s.last_frame_age_us},
+          {"time_us", s.time_us},
+          {"message", Text(s.message)}};
+}
+
+json ToJson(const handpick_CameraFrame& s) {
+  return {{"robot_id", Text(s.robot_id)},
+          {"wire_version", s.wire_version},
+          {"seq", s.seq},
+          {"capture_time_us", s.capture_time_us},
+          {"capture_mono_us", s.capture_mono_us},
+          {"keyframe", s.keyframe},
+          {"width", s.width},
+          {"height", s.height},
+          {"format", Text(s.format)},
+          {"bytes", s.data._length}};
+}
+
 std::string ToJsonLine(const json& value) {
   return value.dump(-1, ' ', false, json::error_handler_t::replace);
 }

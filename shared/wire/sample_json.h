@@ -24,6 +24,9 @@ nlohmann::json ToJson(const handpick_JointState& sample);
 nlohmann::json ToJson(const handpick_RobotStatus& sample);
 nlohmann::json ToJson(const handpick_HarvestEvent& sample);
 nlohmann::json ToJson(const handpick_Fault& sample);
+nlohmann::json ToJson(const handpick_CameraStatus& sample);
+// The frame's fields and "bytes" (its data's size); the encoded data itself is left out.
+nlohmann::json ToJson(const handpick_CameraFrame& sample);
 
 // One compact line of JSON (no newline). Text a peer sent that is not valid UTF-8 is replaced
 // (U+FFFD) instead of throwing.

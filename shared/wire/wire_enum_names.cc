@@ -70,6 +70,10 @@ constexpr std::array<std::string_view, 5> kHarvestOutcomes = {
     "OUTCOME_STARTED", "OUTCOME_COMPLETED", "OUTCOME_ABORTED", "OUTCOME_TIMEOUT",
     "OUTCOME_INTERRUPTED"};
 
+constexpr std::array<std::string_view, 6> kCameraStates = {"CAMERA_STARTING",  "CAMERA_STREAMING",
+                                                           "CAMERA_NO_DEVICE", "CAMERA_STALLED",
+                                                           "CAMERA_FAILED",    "CAMERA_STOPPED"};
+
 // A table shorter or longer than its enum fails the build instead of naming values wrongly.
 static_assert(kGestureKinds.size() == handpick_GESTURE_HARVEST + 1);
 static_assert(kRobotModes.size() == handpick_MODE_EMERGENCY_STOP + 1);
@@ -80,6 +84,7 @@ static_assert(kCommandKinds.size() == handpick_CMD_REARM + 1);
 static_assert(kLinkStates.size() == handpick_LINK_TIMED_OUT + 1);
 static_assert(kSelfCheckResults.size() == handpick_CHECK_FAILED + 1);
 static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_INTERRUPTED + 1);
+static_assert(kCameraStates.size() == handpick_CAMERA_STOPPED + 1);
 
 }  // namespace
 
@@ -115,6 +120,10 @@ std::string_view WithoutPrefix(std::string_view enum_name) {
   const std::size_t underscore = enum_name.find('_');
   if (underscore == std::string_view::npos) return enum_name;
   return enum_name.substr(underscore + 1);
+}
+
+std::string_view CameraStateName(const handpick_CameraState& value) {
+  return NameAt(kCameraStates, value);
 }
 
 }  // namespace handpick::wire

@@ -21,6 +21,7 @@ std::string_view CommandKindName(const handpick_CommandKind& value);
 std::string_view LinkStateName(const handpick_LinkState& value);
 std::string_view SelfCheckResultName(const handpick_SelfCheckResult& value);
 std::string_view HarvestOutcomeName(const handpick_HarvestOutcome& value);
+std::string_view CameraStateName(const handpick_CameraState& value);
 
 // The name without its IDL prefix, for narrow displays: "MODE_PICKING_READY" -> "PICKING_READY".
 std::string_view WithoutPrefix(std::string_view enum_name);

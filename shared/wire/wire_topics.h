@@ -22,4 +22,6 @@
   X(kJointState, handpick_JointState, "handpick_joint_state", kTelemetry, JointState)         \
   X(kRobotStatus, handpick_RobotStatus, "handpick_robot_status", kStatus, RobotStatus)        \
   X(kHarvestEvent, handpick_HarvestEvent, "handpick_harvest_event", kEvent, HarvestEvent)     \
-  X(kFault, handpick_Fault, "handpick_fault", kEvent, Fault)
+  X(kFault, handpick_Fault, "handpick_fault", kEvent, Fault)                                  \
+  X(kCameraStatus, handpick_CameraStatus, "handpick_camera_status", kStatus, CameraStatus)    \
+  X(kCameraFrame, handpick_CameraFrame, "handpick_camera_frame", kTelemetry, CameraFrame)

@@ -142,8 +142,10 @@ TEST(ShippedConfigs, EveryShippedFileLoads) {
       EXPECT_NO_THROW(LoadOperatorConfig(entry.path()));
     } else if (name.rfind("robot", 0) == 0) {
       EXPECT_NO_THROW(LoadRobotConfig(entry.path()));
+    } else if (name.rfind("camera", 0) == 0) {
+      EXPECT_NO_THROW(LoadCameraConfig(entry.path()));
     } else {
-      ADD_FAILURE() << "shipped config files start with robot or operator: " << name;
+      ADD_FAILURE() << "shipped config files start with robot, operator or camera: " << name;
     }
     ++loaded;
   }
