@@ -17,6 +17,10 @@ packages=(
   libzstd-dev liblz4-dev libgpiod-dev
   libboost1.81-dev libssl-dev
   libsqlite3-dev  # the harvest log (shared/harvest_log)
+  # The camera process (robot_server/camera): GStreamer 1.22, x264, V4L2, JPEG decoding.
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev libgstreamer-plugins-bad1.0-dev
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-bad
+  gstreamer1.0-plugins-ugly gstreamer1.0-tools
 )
 # The tests, the benchmarks and the CI jobs.
 test_packages=(
@@ -25,6 +29,7 @@ test_packages=(
   zstd lz4  # command-line tools: tests/js/mcap_validate.mjs decompresses MCAP chunks (Node 18)
   iproute2 openssl procps
   sqlite3  # the command-line shell: tests read harvest logs independently of the code
+  ffmpeg  # ffprobe/ffmpeg decode the recorded camera video (tests/camera)
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump
   faketime  # libfaketime: each program its own wall clock (tests/network/two_clocks_test.cc)

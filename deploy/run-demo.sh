@@ -2,18 +2,21 @@
 # The whole handpick system on one machine with no hardware: robot_server on the simulated
 # arm (or, with --virtual-bus, on the real Dynamixel driver talking to handpick-virtual-bus
 # over a pseudo-terminal), operator_station with the scripted operator picking a tree of
-# fruits, and handpick-monitor watching. Ends with a summary (--json: also one JSON line) and
+# fruits, handpick-camera streaming its test pattern (--no-camera: without), and
+# handpick-monitor watching. Ends with a summary (--json: also one JSON line) and
 # the run's harvest log (every pick, its phases and outcome) and its report (harvest-report.html,
 # opens offline), kept in ${XDG_STATE_HOME:-~/.local/state}/handpick/demo-runs/TIME/ with their
 # paths printed.
 #
 #   deploy/run-demo.sh [--fruits N] [--json] [--virtual-bus] [--source FILE] [--domain N]
+#                      [--no-camera]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 fruits=20
 json=()
 virtual_bus=0
+camera=1
 source_args=(--source scripted)
 domain=$(( ($$ % 150) + 50 ))
 while (($#)); do
@@ -23,12 +26,13 @@ while (($#)); do
     --virtual-bus) virtual_bus=1; shift ;;
     --source) source_args=(--source "$2"); shift 2 ;;
     --domain) domain=$2; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --no-camera) camera=0; shift ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run-demo: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
-# The four programs the demo runs, and only what they need: the packages of
+# The five programs the demo runs, and only what they need: the packages of
 # `install-deps.sh --demo` and, on a first run, a build without the tests (deploy/test.sh
 # later adds them to the same build directory and reuses every object).
 source deploy/ccache-env.sh
@@ -40,7 +44,7 @@ if [[ ! -f build/build.ninja ]]; then
 fi
 if [[ ${HANDPICK_DEMO_REBUILD:-1} == 1 ]]; then
   cmake --build build -j"$(nproc)" --target robot_server operator_station handpick-monitor \
-    handpick-virtual-bus >&2
+    handpick-virtual-bus handpick-camera >&2
 fi
 
 work=$(mktemp -d /tmp/handpick-demo-XXXX)
@@ -68,6 +72,12 @@ build/robot_server/server/robot_server "${dds[@]}" "${hardware[@]}" --log-level 
   --state-dir "$work" 2>"$work/robot.log" &
 robot_pid=$!
 pids+=("$robot_pid")
+if ((camera)); then
+  # Its own process, like on the robot: the camera cannot hold up the arm.
+  build/robot_server/camera/handpick-camera "${dds[@]}" --test-source --log-level warn \
+    2>"$work/camera.log" &
+  pids+=($!)
+fi
 build/operator_station/monitor/handpick-monitor status "${dds[@]}" >&2 2>/dev/null &
 pids+=($!)
 
@@ -86,7 +96,7 @@ kill "$robot_pid" 2>/dev/null || true
 wait "$robot_pid" 2>/dev/null || true
 run_dir="${XDG_STATE_HOME:-$HOME/.local/state}/handpick/demo-runs/$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$run_dir"
-cp "$work"/harvest-log-*.sqlite* "$work/robot.log" "$run_dir/" 2>/dev/null || true
+cp "$work"/harvest-log-*.sqlite* "$work/robot.log" "$work/camera.log" "$run_dir/" 2>/dev/null || true
 log_file=$(ls "$run_dir"/harvest-log-*.sqlite 2>/dev/null | head -n 1 || true)
 if [[ -n $log_file ]]; then
   build/operator_station/monitor/handpick-monitor log --db "$log_file" picks >&2 || true

@@ -9,7 +9,10 @@
          and the monitoring laptop).
      Each side must list the other: discovery goes both ways.
      Samples are small; MaxMessageSize below the Wi-Fi MTU avoids IP fragmentation, where one
-     lost fragment would lose a whole datagram. -->
+     lost fragment would lose a whole datagram. The exception, camera frames (up to 512 KiB,
+     typically 5-60 KB at 640x480), go as DDS fragments of this size: best-effort, so a frame
+     with a lost fragment is dropped whole (the recording skips to the next key frame); the
+     live view goes over WebRTC instead. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>

@@ -64,6 +64,12 @@ endfunction()
 handpick_package_side(robot handpick-robot.service SYSTEM_USER handpick
                       UDEV_RULE 99-handpick-dynamixel.rules)
 handpick_package_side(operator handpick-operator.service)
+# The camera process ships with the robot side; not enabled on install (its config first:
+# /usr/share/handpick/camera.example.pbtxt to /etc/handpick/camera.pbtxt).
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/handpick-camera.service
+        DESTINATION /lib/systemd/system COMPONENT robot)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/config/camera.example.pbtxt
+        DESTINATION ${HANDPICK_DATA_DESTINATION} COMPONENT robot)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME handpick)

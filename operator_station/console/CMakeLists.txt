@@ -5,6 +5,7 @@ handpick_embed_text(console_page_source ${CMAKE_CURRENT_SOURCE_DIR}/console_page
                     kConsolePageHtml)
 handpick_library(handpick_console
   SOURCES
+    camera_view.cc
     console_access.cc
     console_command.cc
     console_feed.cc

@@ -30,7 +30,8 @@ ConsoleFeed::ConsoleFeed(const dds::Participant& participant, const std::string&
       joint_reader_(participant, For(robot_id, 64)),
       status_reader_(participant, For(robot_id, 16)),
       harvest_reader_(participant, For(robot_id, 16)),
-      fault_reader_(participant, For(robot_id, 16)) {}
+      fault_reader_(participant, For(robot_id, 16)),
+      camera_reader_(participant, For(robot_id, 4)) {}
 
 std::size_t ConsoleFeed::Poll(ConsoleState& state, std::int64_t now_us) {
   std::size_t count = 0;
@@ -42,6 +43,7 @@ std::size_t ConsoleFeed::Poll(ConsoleState& state, std::int64_t now_us) {
   count += TakeAll(command_reader_, [&](const auto& s) { state.OnCommand(s); });
   count += TakeAll(harvest_reader_, [&](const auto& s) { state.OnHarvestEvent(s); });
   count += TakeAll(fault_reader_, [&](const auto& s) { state.OnFault(s); });
+  count += TakeAll(camera_reader_, [&](const auto& s) { state.OnCameraStatus(s, now_us); });
   return count;
 }
 

@@ -30,6 +30,7 @@ class ConsoleFeed {
   dds::Reader<handpick_RobotStatus> status_reader_;
   dds::Reader<handpick_HarvestEvent> harvest_reader_;
   dds::Reader<handpick_Fault> fault_reader_;
+  dds::Reader<handpick_CameraStatus> camera_reader_;
 };
 
 }  // namespace handpick::console

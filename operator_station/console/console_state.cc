@@ -253,6 +253,7 @@ json ConsoleState::Snapshot(std::int64_t now_us, std::int64_t plot_since_us) con
             {"count", latency.count}}},
           {"harvest", HarvestJson()},
           {"faults", std::move(faults)},
+          {"camera", camera_.Json(now_us)},
           {"commands", CommandsJson()},
           {"events", json(events_)},
           {"plot", std::move(plot)}};

@@ -1,7 +1,7 @@
 // The console's live model of one robot and its station, fed with DDS samples and turned into
 // the JSON snapshots the page draws: hand, mapped target, joints and their last minute, mode,
-// harvest phase, faults, link, latency, fruit count, and the recent commands and robot events.
-// Pure (no I/O, no clock: times are passed in, wall-clock microseconds); not thread-safe.
+// harvest phase, faults, link, latency, fruit count, the camera, and the recent commands and robot
+// events. Pure (no I/O, no clock: times are passed in, wall-clock microseconds); not thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +14,7 @@
 
 #include "handpick_operator.h"
 #include "handpick_robot.h"
+#include "operator_station/console/camera_view.h"
 #include "operator_station/console/joint_history.h"
 #include "operator_station/console/session_tally.h"
 #include "shared/stats/sample_stats.h"
@@ -32,6 +33,9 @@ class ConsoleState {
   void OnRobotStatus(const handpick_RobotStatus& sample, std::int64_t now_us);
   void OnHarvestEvent(const handpick_HarvestEvent& sample);
   void OnFault(const handpick_Fault& sample);
+  void OnCameraStatus(const handpick_CameraStatus& sample, std::int64_t now_us) {
+    camera_.OnCameraStatus(sample, now_us);
+  }
 
   // The page's "state" message at `now_us`, with the plot points newer than `plot_since_us`.
   nlohmann::json Snapshot(std::int64_t now_us, std::int64_t plot_since_us) const;
@@ -61,6 +65,7 @@ class ConsoleState {
   std::int64_t joints_received_us_ = 0;
   std::optional<handpick_RobotStatus> status_;
   std::int64_t status_received_us_ = 0;
+  CameraView camera_;
 
   JointHistory history_;
   std::int64_t newest_plot_us_ = 0;

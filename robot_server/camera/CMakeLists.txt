@@ -9,3 +9,8 @@ handpick_library(handpick_frame_stamp SOURCES frame_stamp.cc)
 handpick_library(handpick_camera_pipeline
   SOURCES camera_pipeline.cc
   DEPS handpick_frame_stamp handpick_config handpick_dds PkgConfig::GSTREAMER)
+
+handpick_library(handpick_camera_node
+  SOURCES camera_health.cc camera_node.cc
+  DEPS handpick_camera_pipeline handpick_app handpick_logging handpick_dds)
+handpick_program(handpick-camera SOURCES main.cc DEPS handpick_camera_node COMPONENT robot)

@@ -98,8 +98,8 @@ std::pair<std::int64_t, std::int64_t> CaptureTimes(GstElement* element, GstClock
 }  // namespace
 
 std::string CameraPipeline::Describe(const CameraConfig& config) {
-  return SourceDescription(config) + " ! videoconvert ! video/x-raw,format=I420 ! " +
-         EncoderDescription(config) +
+  return SourceDescription(config) + " ! valve name=fault_valve drop=false" +
+         " ! videoconvert ! video/x-raw,format=I420 ! " + EncoderDescription(config) +
          " ! tee name=h264 allow-not-linked=true"
          " h264. ! queue name=dds_queue leaky=downstream max-size-buffers=30"
          " ! appsink name=dds_sink sync=false max-buffers=30 drop=true emit-signals=false";
@@ -152,6 +152,12 @@ std::optional<std::string> CameraPipeline::Start(int timeout_ms) {
   gst_object_unref(bus);
   if (error) Stop();
   return error;
+}
+
+void CameraPipeline::SetSourceBlocked(bool blocked) {
+  GstElement* valve = gst_bin_get_by_name(GST_BIN(pipeline_), "fault_valve");
+  g_object_set(valve, "drop", blocked ? TRUE : FALSE, nullptr);
+  gst_object_unref(valve);
 }
 
 void CameraPipeline::Stop() { gst_element_set_state(pipeline_, GST_STATE_NULL); }

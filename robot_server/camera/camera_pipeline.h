@@ -1,6 +1,6 @@
 // The camera's GStreamer pipeline: source → I420 → frame stamp → H.264 → tee → DDS appsink.
 //
-//   videotestsrc | v4l2src [! jpegdec] ! videoconvert ! video/x-raw,format=I420
+//   videotestsrc | v4l2src [! jpegdec] ! valve ! videoconvert ! video/x-raw,format=I420
 //     ! x264enc name=encoder (stamp probe on its sink pad: frame_stamp.h)
 //     ! h264parse ! video/x-h264,stream-format=byte-stream,alignment=au
 //     ! tee name=h264 ! queue name=dds_queue ! appsink name=dds_sink
@@ -59,6 +59,9 @@ class CameraPipeline {
   std::optional<std::string> Start(int timeout_ms);
   // Stops the pipeline (state NULL); the frame callback is not called after it returns.
   void Stop();
+  // Fault injection (tests, demos): true drops every raw frame after the source, so the
+  // pipeline stays up but delivers nothing, like a camera whose driver hung.
+  void SetSourceBlocked(bool blocked);
   // The first error or end-of-stream posted since the last call (a camera unplugged while
   // streaming), or nullopt. Never blocks.
   std::optional<std::string> TakeError();

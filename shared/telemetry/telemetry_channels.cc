@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "foxglove/CompressedVideo.pb.h"
 #include "foxglove/FrameTransforms.pb.h"
 #include "foxglove/Log.pb.h"
 #include "shared/dds/topic_traits.h"
@@ -40,6 +41,9 @@ std::vector<ChannelSpec> BuildSpecs() {
   specs.push_back(ChannelSpec{"log", foxglove::Log::descriptor()->full_name(),
                               foxglove::Log::descriptor(), std::nullopt, dds::Role::kEvent,
                               nullptr});
+  specs.push_back(ChannelSpec{"video", foxglove::CompressedVideo::descriptor()->full_name(),
+                              foxglove::CompressedVideo::descriptor(), std::nullopt,
+                              dds::Role::kTelemetry, nullptr});
   return specs;
 }
 
@@ -57,6 +61,8 @@ const ChannelSpec& SpecOf(wire::TopicId topic) { return Specs()[static_cast<std:
 const ChannelSpec& TransformsSpec() { return Specs()[wire::kAllTopics.size()]; }
 
 const ChannelSpec& LogSpec() { return Specs()[wire::kAllTopics.size() + 1]; }
+
+const ChannelSpec& VideoSpec() { return Specs()[wire::kAllTopics.size() + 2]; }
 
 std::string ChannelName(std::string_view robot_id, const ChannelSpec& spec) {
   std::string name;

@@ -1,6 +1,6 @@
 // The telemetry channel catalog: for every handpick DDS topic (and the derived link
-// transforms and fault log) its channel name "/<robot>/<suffix>", protobuf schema and a
-// factory for a converting DDS reader. Recorders and the Foxglove bridge share it.
+// transforms, fault log and camera video) its channel name "/<robot>/<suffix>", protobuf schema and
+// a factory for a converting DDS reader. Recorders and the Foxglove bridge share it.
 #pragma once
 
 #include <google/protobuf/descriptor.h>
@@ -30,13 +30,16 @@ struct ChannelSpec {
                                               const TopicReaderOptions& options);
 };
 
-// Every channel kind: the eight topics in wire::kAllTopics order, then tf, then log.
+// Every channel kind: the topics in wire::kAllTopics order, then tf, log and video.
 std::span<const ChannelSpec> AllChannelSpecs();
 const ChannelSpec& SpecOf(wire::TopicId topic);
 // foxglove.FrameTransforms of the arm links, computed from joint state: "/<robot>/tf".
 const ChannelSpec& TransformsSpec();
 // foxglove.Log for faults: "/<robot>/log".
 const ChannelSpec& LogSpec();
+// foxglove.CompressedVideo of the robot's camera, from its CameraFrame samples:
+// "/<robot>/video" (recorded and served instead of the camera_frame channel).
+const ChannelSpec& VideoSpec();
 
 // "/" + robot_id + "/" + spec.suffix, e.g. "/arm1/joint_state".
 std::string ChannelName(std::string_view robot_id, const ChannelSpec& spec);

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "shared/dds/text_field.h"
+#include "shared/dds/wire_version.h"
 #include "shared/wire/wire_enum_names.h"
 
 namespace handpick::telemetry {
@@ -465,6 +466,47 @@ void FaultLogInto(const handpick_Fault& fault, foxglove::Log* out) {
   }
   if (fault.text[0] != '\0') message->append(": ").append(dds::TextOf(fault.text));
   out->mutable_name()->assign("robot_server/").append(dds::TextOf(fault.robot_id));
+}
+
+void CompressedVideoInto(const handpick_CameraFrame& frame, std::string_view frame_prefix,
+                         foxglove::CompressedVideo* out) {
+  auto* stamp = out->mutable_timestamp();
+  constexpr std::int64_t kMicrosPerSecond = 1'000'000;
+  stamp->set_seconds(frame.capture_time_us / kMicrosPerSecond);
+  stamp->set_nanos(static_cast<std::int32_t>(frame.capture_time_us % kMicrosPerSecond) * 1000);
+  out->mutable_frame_id()->assign(frame_prefix).append("camera");
+  out->mutable_data()->assign(reinterpret_cast<const char*>(frame.data._buffer),
+                              frame.data._length);
+  out->mutable_format()->assign(dds::TextOf(frame.format));
+}
+
+bool ContainsH264Idr(std::string_view annex_b) {
+  constexpr int kIdrSlice = 5;
+  for (std::size_t i = 0; i + 3 < annex_b.size(); ++i) {
+    if (annex_b[i] == 0 && annex_b[i + 1] == 0 && annex_b[i + 2] == 1 &&
+        (annex_b[i + 3] & 0x1f) == kIdrSlice) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void CameraFrameFromVideo(const foxglove::CompressedVideo& in, std::uint64_t seq,
+                          handpick_CameraFrame* out) {
+  CameraFrame mirror;  // empty: only zeroes and the data view below
+  FromProto(mirror, out);
+  const std::string_view frame_id = in.frame_id();
+  dds::SetText(out->robot_id, frame_id.substr(0, frame_id.rfind('/')));
+  out->wire_version = dds::kWireVersion;
+  out->seq = seq;
+  out->capture_time_us = in.timestamp().seconds() * 1'000'000 + in.timestamp().nanos() / 1000;
+  out->keyframe = ContainsH264Idr(in.data());
+  dds::SetText(out->format, in.format());
+  out->data._buffer = reinterpret_cast<std::uint8_t*>(const_cast<char*>(in.data().data()));
+  out->data._length = static_cast<std::uint32_t>(
+      std::min<std::size_t>(in.data().size(), handpick_CAMERA_FRAME_BYTES_MAX));
+  out->data._maximum = out->data._length;
+  out->data._release = false;
 }
 
 }  // namespace handpick::telemetry

@@ -54,11 +54,15 @@ dds::Status TelemetryTap::Drain() {
 
 void TelemetryTap::OnSample(const TakenSample& sample) {
   const ChannelSpec& spec = SpecOf(sample.topic);
-  Emit(spec, sample.robot_id, now_ns_, sample.source_time_ns, sample.message);
+  // A camera frame goes out once, as video: the same bytes twice would double the recording.
+  if (sample.topic != wire::TopicId::kCameraFrame) {
+    Emit(spec, sample.robot_id, now_ns_, sample.source_time_ns, sample.message);
+  }
   EmitDerived(sample, now_ns_);
 }
 
-// The link transforms of a joint state and the log line of a fault, on their own channels.
+// The link transforms of a joint state, the log line of a fault and the video frame of a
+// camera frame, on their own channels.
 void TelemetryTap::EmitDerived(const TakenSample& sample, std::int64_t log_time_ns) {
   if (sample.topic == wire::TopicId::kJointState && options_.arm) {
     const auto& state = *static_cast<const handpick_JointState*>(sample.wire_sample);
@@ -68,6 +72,10 @@ void TelemetryTap::EmitDerived(const TakenSample& sample, std::int64_t log_time_
   } else if (sample.topic == wire::TopicId::kFault && options_.fault_logs) {
     FaultLogInto(*static_cast<const handpick_Fault*>(sample.wire_sample), &log_);
     Emit(LogSpec(), sample.robot_id, log_time_ns, sample.source_time_ns, log_);
+  } else if (sample.topic == wire::TopicId::kCameraFrame) {
+    CompressedVideoInto(*static_cast<const handpick_CameraFrame*>(sample.wire_sample),
+                        ChannelsOf(sample.robot_id).frame_prefix, &video_);
+    Emit(VideoSpec(), sample.robot_id, log_time_ns, sample.source_time_ns, video_);
   }
 }
 

@@ -1,9 +1,11 @@
 // TelemetryTap: subscribes to every handpick topic (every robot, or one) on a participant and
 // hands each sample to a callback as a channel name, schema and serialized protobuf, plus the
 // derived "/<robot>/tf" link transforms (when given the arm; frames "<robot>/base" ...) and
-// "/<robot>/log" fault log. The MCAP recorder and the Foxglove bridge both use it. Single-threaded:
-// the owner calls Poll() in its loop; conversions and serialization reuse buffers (no allocation in
-// steady state except the first sample of a new robot).
+// "/<robot>/log" fault log, and each camera frame as "/<robot>/video" (foxglove.CompressedVideo,
+// frame "<robot>/camera", stamped with the capture time) instead of its camera_frame channel. The
+// MCAP recorder and the Foxglove bridge both use it. Single-threaded: the owner calls Poll() in its
+// loop; conversions and serialization reuse buffers (no allocation in steady state except the first
+// sample of a new robot).
 #pragma once
 
 #include <google/protobuf/message.h>
@@ -17,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "foxglove/CompressedVideo.pb.h"
 #include "foxglove/FrameTransforms.pb.h"
 #include "foxglove/Log.pb.h"
 #include "shared/dds/participant.h"
@@ -87,6 +90,7 @@ class TelemetryTap {
   std::string buffer_;
   foxglove::FrameTransforms transforms_;
   foxglove::Log log_;
+  foxglove::CompressedVideo video_;
   std::int64_t now_ns_ = 0;
   std::uint64_t delivered_ = 0;
 };

@@ -2,7 +2,7 @@
 # service over a real WebSocket on a test DDS domain (integration), and Chromium driven by
 # playwright-core against robot_server + operator_station + handpick-monitor dashboard (browser).
 handpick_test(console_unit_test LABEL unit
-  SOURCES console_state_test.cc console_command_test.cc
+  SOURCES console_state_test.cc console_command_test.cc camera_view_test.cc
   DEPS handpick_console handpick_station)
 
 handpick_test(console_service_test LABEL integration

@@ -2,9 +2,11 @@
 // waits for the expected channels, subscribes to all, decodes every message with protobufjs
 // against the advertised FileDescriptorSet, checks that joint values change and the URDF
 // parameter is served; with --slow-client a second client subscribes to everything and then
-// never reads, and the first must keep receiving at full rate.
+// never reads, and the first must keep receiving at full rate. With --no-robot (a camera
+// alone) the joint and URDF checks are left out; a video channel's frames must be h264 with
+// data and capture timestamps that increase.
 // Usage: node foxglove_check.mjs --url ws://127.0.0.1:PORT --robot arm1
-//          [--topics joint_state,tf,robot_status] [--seconds 20] [--slow-client]
+//          [--topics joint_state,tf,robot_status] [--seconds 20] [--slow-client] [--no-robot]
 // Prints one JSON summary line on stdout; exit 0 = pass, 1 = fail (reasons on stderr).
 import { createRequire } from "node:module";
 import WebSocket from "ws";
@@ -15,7 +17,8 @@ const protobuf = require("protobufjs");
 require("protobufjs/ext/descriptor");
 
 function parseArgs(argv) {
-  const args = { url: "", robot: "arm1", topics: "joint_state,tf", seconds: 20, slowClient: false };
+  const args = { url: "", robot: "arm1", topics: "joint_state,tf", seconds: 20, slowClient: false,
+                 noRobot: false };
   for (let i = 0; i < argv.length; i++) {
     const flag = argv[i];
     if (flag === "--url") args.url = argv[++i];
@@ -23,6 +26,7 @@ function parseArgs(argv) {
     else if (flag === "--topics") args.topics = argv[++i];
     else if (flag === "--seconds") args.seconds = Number(argv[++i]);
     else if (flag === "--slow-client") args.slowClient = true;
+    else if (flag === "--no-robot") args.noRobot = true;
     else throw new Error(`unknown argument ${flag}`);
   }
   if (!args.url) throw new Error("--url ws://HOST:PORT is required");
@@ -65,6 +69,8 @@ class Watcher {
     this.jointMin = [];
     this.jointMax = [];
     this.transformsSeen = 0;
+    this.videoFrames = 0;       // h264 frames with data and increasing timestamps
+    this.lastVideoNs = -1;
     this.parameters = new Map();
     this.serverInfo = null;
     this.closed = false;
@@ -113,7 +119,19 @@ class Watcher {
       });
     } else if (topic.endsWith("/tf")) {
       this.transformsSeen = Math.max(this.transformsSeen, (message.transforms ?? []).length);
+    } else if (topic.endsWith("/video")) {
+      this.inspectVideo(message);
     }
+  }
+
+  inspectVideo(message) {
+    const t = message.timestamp ?? {};
+    const ns = (t.seconds ?? 0) * 1e9 + (t.nanos ?? 0);
+    if (message.format !== "h264") this.errors.push(`video format ${message.format}, not h264`);
+    else if (!message.data || message.data.length === 0) this.errors.push("video frame without data");
+    else if (ns <= this.lastVideoNs) this.errors.push("video timestamps did not increase");
+    else this.videoFrames++;
+    this.lastVideoNs = ns;
   }
 
   total() {
@@ -160,19 +178,26 @@ async function main() {
     fastDuringSlow = watcher.total() - before;
   }
   await waitFor(() => expected.every((t) => (watcher.counts.get(t) ?? 0) >= 3) &&
-                      watcher.jointRangeRad().some((r) => r > 0.01),
+                      (args.noRobot || watcher.jointRangeRad().some((r) => r > 0.01)),
                 args.seconds * 1000);
 
   for (const topic of expected) {
     if (!((watcher.counts.get(topic) ?? 0) > 0)) failures.push(`no decoded message on ${topic}`);
   }
   const range = watcher.jointRangeRad();
-  if (!range.some((r) => r > 0.01)) failures.push(`joint values did not change: ranges ${range}`);
+  if (!args.noRobot && !range.some((r) => r > 0.01)) {
+    failures.push(`joint values did not change: ranges ${range}`);
+  }
+  if (expected.some((t) => t.endsWith("/video")) && watcher.videoFrames < 3) {
+    failures.push(`only ${watcher.videoFrames} good video frames`);
+  }
   if (expected.some((t) => t.endsWith("/tf")) && watcher.transformsSeen < 5) {
     failures.push(`tf carried ${watcher.transformsSeen} transforms, expected 5`);
   }
   const urdf = watcher.parameters.get(`/${args.robot}/robot_description`) ?? "";
-  if (!urdf.includes(`<robot name="${args.robot}">`)) failures.push("robot_description parameter missing");
+  if (!args.noRobot && !urdf.includes(`<robot name="${args.robot}">`)) {
+    failures.push("robot_description parameter missing");
+  }
   if (!watcher.serverInfo?.capabilities?.includes("parameters")) failures.push("serverInfo lacks parameters");
   if (args.slowClient && fastDuringSlow < 20) {
     failures.push(`fast client got only ${fastDuringSlow} messages in 3 s next to the slow client`);
@@ -185,6 +210,7 @@ async function main() {
     channels: topicsSeen().length,
     topics: Object.fromEntries(watcher.counts),
     joint_range_rad: range,
+    video_frames: watcher.videoFrames,
     fast_messages_during_slow_3s: fastDuringSlow,
     slow_client_subscriptions: slow?.subscribed ?? 0,
     failures,

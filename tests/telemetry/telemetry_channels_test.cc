@@ -13,7 +13,7 @@ namespace handpick::telemetry {
 namespace {
 
 TEST(TelemetryChannels, EveryTopicHasAChannelSchemaAndReaderFactory) {
-  ASSERT_EQ(AllChannelSpecs().size(), wire::kAllTopics.size() + 2);
+  ASSERT_EQ(AllChannelSpecs().size(), wire::kAllTopics.size() + 3);
   std::set<std::string_view> suffixes;
   for (wire::TopicId topic : wire::kAllTopics) {
     const ChannelSpec& spec = SpecOf(topic);
@@ -28,6 +28,8 @@ TEST(TelemetryChannels, EveryTopicHasAChannelSchemaAndReaderFactory) {
   EXPECT_EQ(SpecOf(wire::TopicId::kJointState).schema_name, "handpick.telemetry.JointState");
   EXPECT_EQ(TransformsSpec().schema_name, "foxglove.FrameTransforms");
   EXPECT_EQ(LogSpec().schema_name, "foxglove.Log");
+  EXPECT_EQ(VideoSpec().schema_name, "foxglove.CompressedVideo");
+  EXPECT_EQ(ChannelName("arm1", VideoSpec()), "/arm1/video");
 }
 
 TEST(TelemetryChannels, ChannelNamesParseBack) {

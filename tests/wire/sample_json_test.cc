@@ -214,6 +214,32 @@ TEST(SampleJson, HarvestEventAndFault) {
   EXPECT_EQ(fj["joint_index"], -1);
 }
 
+TEST(SampleJson, CameraStatusAndFrame) {
+  handpick_CameraStatus s{};
+  s.state = handpick_CAMERA_NO_DEVICE;
+  dds::SetText(s.message, "no device /dev/video2: it does not exist");
+  const json sj = ToJson(s);
+  EXPECT_EQ(KeysOf(sj),
+            (std::set<std::string>{"robot_id", "wire_version", "state", "source", "width", "height",
+                                   "frames_per_s", "bitrate_kbps", "viewers", "frames_sent",
+                                   "last_frame_age_us", "time_us", "message"}));
+  EXPECT_EQ(sj["state"], "CAMERA_NO_DEVICE");
+  EXPECT_EQ(sj["message"], "no device /dev/video2: it does not exist");
+
+  std::uint8_t bytes[5] = {0, 0, 0, 1, 0x65};
+  handpick_CameraFrame f{};
+  f.data._buffer = bytes;
+  f.data._length = 5;
+  f.keyframe = true;
+  dds::SetText(f.format, "h264");
+  const json fj = ToJson(f);
+  EXPECT_EQ(KeysOf(fj), (std::set<std::string>{"robot_id", "wire_version", "seq", "capture_time_us",
+                                               "capture_mono_us", "keyframe", "width", "height",
+                                               "format", "bytes"}));
+  EXPECT_EQ(fj["bytes"], 5);
+  EXPECT_EQ(fj["format"], "h264");
+}
+
 TEST(SampleJson, UnknownEnumValuesAreNamedUnknown) {
   handpick_Fault f{};
   const std::int32_t newer_code = 99;  // as a newer peer's bytes land in the field

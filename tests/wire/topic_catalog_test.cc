@@ -22,6 +22,8 @@ TEST(TopicCatalog, ShortNamesAreTheDdsNamesWithoutTheProjectPrefix) {
   EXPECT_EQ(ShortTopicName(TopicId::kRobotStatus), "robot_status");
   EXPECT_EQ(ShortTopicName(TopicId::kHarvestEvent), "harvest_event");
   EXPECT_EQ(ShortTopicName(TopicId::kFault), "fault");
+  EXPECT_EQ(ShortTopicName(TopicId::kCameraStatus), "camera_status");
+  EXPECT_EQ(ShortTopicName(TopicId::kCameraFrame), "camera_frame");
   for (TopicId topic : kAllTopics) {
     EXPECT_EQ(std::string(DdsTopicName(topic)), "handpick_" + std::string(ShortTopicName(topic)));
   }
@@ -44,7 +46,7 @@ TEST(TopicCatalog, ParsesShortAndDdsNames) {
     EXPECT_EQ(ParseTopicName(DdsTopicName(topic)), topic);
     parsed.insert(topic);
   }
-  EXPECT_EQ(parsed.size(), 8u);
+  EXPECT_EQ(parsed.size(), 10u);
 }
 
 TEST(TopicCatalog, RejectsOtherNames) {

@@ -77,6 +77,12 @@ TEST(WireEnumNames, HarvestOutcomes) {
                                         "OUTCOME_TIMEOUT", "OUTCOME_INTERRUPTED"});
 }
 
+TEST(WireEnumNames, CameraStates) {
+  ExpectNames<handpick_CameraState>(
+      CameraStateName, {"CAMERA_STARTING", "CAMERA_STREAMING", "CAMERA_NO_DEVICE", "CAMERA_STALLED",
+                        "CAMERA_FAILED", "CAMERA_STOPPED"});
+}
+
 TEST(WireEnumNames, WithoutPrefixDropsTheFirstWordOnly) {
   EXPECT_EQ(WithoutPrefix("MODE_PICKING_READY"), "PICKING_READY");
   EXPECT_EQ(WithoutPrefix("FAULT_SERVO_OVER_TEMPERATURE"), "SERVO_OVER_TEMPERATURE");

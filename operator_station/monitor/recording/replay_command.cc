@@ -24,8 +24,9 @@ struct ReplayCounts {
 
 std::vector<wire::TopicId> ReplayedTopics(bool with_commands) {
   using wire::TopicId;
-  std::vector<TopicId> topics = {TopicId::kHandFrame, TopicId::kJointState, TopicId::kRobotStatus,
-                                 TopicId::kHarvestEvent, TopicId::kFault};
+  std::vector<TopicId> topics = {
+      TopicId::kHandFrame, TopicId::kJointState,   TopicId::kRobotStatus, TopicId::kHarvestEvent,
+      TopicId::kFault,     TopicId::kCameraStatus, TopicId::kCameraFrame};
   if (with_commands) {
     topics.insert(topics.end(),
                   {TopicId::kTargetPose, TopicId::kGestureEvent, TopicId::kOperatorCommand});
@@ -53,7 +54,12 @@ bool ReplayOnce(mcap::McapReader& reader, const ReplayOptions& options,
     if (!first_log_time) first_log_time = message->log_time_ns;
     const auto parsed =
         message->channel ? telemetry::ParseChannelName(message->channel->topic) : std::nullopt;
-    if (!parsed || !parsed->spec->topic || !publisher.Publishes(*parsed->spec->topic)) {
+    // The video channel is the recording of the camera_frame topic (telemetry_tap.h).
+    const auto topic = parsed && parsed->spec == &telemetry::VideoSpec()
+                           ? std::optional(wire::TopicId::kCameraFrame)
+                       : parsed ? parsed->spec->topic
+                                : std::nullopt;
+    if (!topic || !publisher.Publishes(*topic)) {
       ++counts.skipped;
       continue;
     }
@@ -61,7 +67,7 @@ bool ReplayOnce(mcap::McapReader& reader, const ReplayOptions& options,
     const auto due = start + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double>(offset_s / options.rate));
     if (!WaitUntil(due, stop_requested)) return false;
-    if (publisher.Publish(*parsed->spec->topic, message->data) == PublishResult::kPublished) {
+    if (publisher.Publish(*topic, message->data) == PublishResult::kPublished) {
       ++counts.published;
     } else {
       ++counts.failed;
