@@ -49,6 +49,16 @@ void Zero(T* out) {
   std::memset(out, 0, sizeof(T));
 }
 
+// A camera frame's data as a view of `bytes` (at most the wire's bound), not a copy: valid
+// while they live unchanged, and never freed by DDS.
+void SetDataView(std::string_view bytes, handpick_CameraFrame* out) {
+  out->data._buffer = reinterpret_cast<std::uint8_t*>(const_cast<char*>(bytes.data()));
+  out->data._length = static_cast<std::uint32_t>(
+      std::min<std::size_t>(bytes.size(), handpick_CAMERA_FRAME_BYTES_MAX));
+  out->data._maximum = out->data._length;
+  out->data._release = false;
+}
+
 }  // namespace
 
 void ToProtoInto(const handpick_TargetPose& in, TargetPose* out) {
@@ -414,14 +424,7 @@ void FromProto(const CameraStatus& in, handpick_CameraStatus* out) {
 
 void FromProto(const CameraFrame& in, handpick_CameraFrame* out) {
   Zero(out);
-  // A view of `in`'s bytes, not a copy: valid while `in` lives unchanged, never freed by DDS.
-  auto* bytes = reinterpret_cast<const std::uint8_t*>(in.data().data());
-  const auto size = static_cast<std::uint32_t>(
-      std::min<std::size_t>(in.data().size(), handpick_CAMERA_FRAME_BYTES_MAX));
-  out->data._buffer = const_cast<std::uint8_t*>(bytes);
-  out->data._length = size;
-  out->data._maximum = size;
-  out->data._release = false;
+  SetDataView(in.data(), out);
   dds::SetText(out->robot_id, in.robot_id());
   out->wire_version = in.wire_version();
   out->seq = in.seq();
@@ -493,8 +496,7 @@ bool ContainsH264Idr(std::string_view annex_b) {
 
 void CameraFrameFromVideo(const foxglove::CompressedVideo& in, std::uint64_t seq,
                           handpick_CameraFrame* out) {
-  CameraFrame mirror;  // empty: only zeroes and the data view below
-  FromProto(mirror, out);
+  Zero(out);
   const std::string_view frame_id = in.frame_id();
   dds::SetText(out->robot_id, frame_id.substr(0, frame_id.rfind('/')));
   out->wire_version = dds::kWireVersion;
@@ -502,11 +504,7 @@ void CameraFrameFromVideo(const foxglove::CompressedVideo& in, std::uint64_t seq
   out->capture_time_us = in.timestamp().seconds() * 1'000'000 + in.timestamp().nanos() / 1000;
   out->keyframe = ContainsH264Idr(in.data());
   dds::SetText(out->format, in.format());
-  out->data._buffer = reinterpret_cast<std::uint8_t*>(const_cast<char*>(in.data().data()));
-  out->data._length = static_cast<std::uint32_t>(
-      std::min<std::size_t>(in.data().size(), handpick_CAMERA_FRAME_BYTES_MAX));
-  out->data._maximum = out->data._length;
-  out->data._release = false;
+  SetDataView(in.data(), out);
 }
 
 }  // namespace handpick::telemetry

@@ -9,11 +9,11 @@ handpick_test(camera_process_test LABEL integration TIMEOUT 120
   DEPS handpick_dds_test_support handpick_test_process_run)
 handpick_built_program_paths(camera_process_test PRIVATE HANDPICK_CAMERA_PROGRAM handpick-camera)
 add_dependencies(camera_process_test handpick-camera)
-# The camera in an MCAP recording, decoded by ffprobe/ffmpeg and its stamps read back.
+# The camera in an MCAP recording, decoded by ffprobe/ffmpeg and its stamps read back; replayed.
 handpick_test(camera_recording_test LABEL integration TIMEOUT 120
   SOURCES camera_recording_test.cc
   DEPS handpick_dds_test_support handpick_test_process_run handpick_mcap handpick_telemetry
-       handpick_frame_stamp)
+       handpick_frame_stamp nlohmann_json::nlohmann_json)
 handpick_built_program_paths(camera_recording_test PRIVATE
   HANDPICK_CAMERA_PROGRAM handpick-camera HANDPICK_MONITOR_PROGRAM handpick-monitor)
 add_dependencies(camera_recording_test handpick-camera handpick-monitor)

@@ -1,11 +1,14 @@
 // The camera in an MCAP recording: handpick-camera (test source) recorded by
 // `handpick-monitor record` gives a "/<robot>/video" channel of foxglove.CompressedVideo that
 // ffprobe and ffmpeg decode frame by frame: as many frames as messages, and the counter and
-// capture time read back from each decoded picture's stamp match the message's timestamp.
+// capture time read back from each decoded picture's stamp match the message's timestamp;
+// replay republishes it as camera frames.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "foxglove/CompressedVideo.pb.h"
 #include "robot_server/camera/frame_stamp.h"
@@ -47,6 +50,28 @@ std::vector<VideoMessage> VideoFrom(const std::filesystem::path& mcap, const std
         {frame.timestamp().seconds() * 1'000'000 + frame.timestamp().nanos() / 1000, frame.data()});
   }
   return video;
+}
+
+// `handpick-monitor replay` republishes the video channel as handpick_camera_frame samples
+// (seen by `echo camera_frame`), starting at the recording's first frame.
+void ExpectReplayedAsCameraFrames(const std::filesystem::path& mcap) {
+  const auto dds_args = testing::LoopbackArgs(testing::TestDomain(1));
+  auto with_dds = [&](std::vector<std::string> args) {
+    args.insert(args.end(), dds_args.begin(), dds_args.end());
+    return args;
+  };
+  const std::string monitor = testing::BuiltProgram(HANDPICK_MONITOR_PROGRAM);
+  testing::ChildProcess echo(monitor, with_dds({"echo", "camera_frame", "--json", "--count", "3"}));
+  testing::ChildProcess replay(monitor, with_dds({"replay", mcap.string(), "--loop"}));
+  for (int i = 0; i < 3; ++i) {
+    const auto line = echo.ReadLine(30s);
+    ASSERT_TRUE(line) << "no replayed camera frame";
+    const auto frame = nlohmann::json::parse(*line);
+    EXPECT_EQ(frame.value("format", ""), "h264") << *line;
+    EXPECT_EQ(frame.value("robot_id", ""), "cam1") << *line;
+    EXPECT_GT(frame.value("bytes", 0), 0) << *line;
+  }
+  replay.Signal(SIGTERM);
 }
 
 TEST(CameraRecording, TheRecordedVideoDecodesFrameByFrameWithItsStamps) {
@@ -102,6 +127,7 @@ TEST(CameraRecording, TheRecordedVideoDecodesFrameByFrameWithItsStamps) {
     }
     previous = stamp->counter;
   }
+  ExpectReplayedAsCameraFrames(mcap);
   std::filesystem::remove_all(dir);
 }
 

@@ -74,6 +74,8 @@ void Walk(const std::uint32_t* ops, std::size_t base, std::vector<NumericField>*
       i += 3;
     } else if (type == DDS_OP_VAL_ARR) {
       i += WalkArray(ops + i, base, out);
+    } else if (type == DDS_OP_VAL_BSQ && OpSubtype(op) == DDS_OP_VAL_1BY) {
+      i += 3;  // bounded octets (CameraFrame.data): on the heap, no number of the struct
     } else {
       throw std::invalid_argument("member op type " + std::to_string(type) + " not handled");
     }

@@ -36,7 +36,9 @@ handpick_benchmark(handpick_system_latency
   DEPS handpick_system_test_support CLI11::CLI11 fmt::fmt
   SMOKE_ARGS --seconds 4 --floor-seconds 1)
 handpick_built_program_paths(handpick_system_latency PRIVATE
-  HANDPICK_LATENCY_FLOOR_PROGRAM handpick_dds_latency_floor)
+  HANDPICK_LATENCY_FLOOR_PROGRAM handpick_dds_latency_floor
+  HANDPICK_CAMERA_PROGRAM handpick-camera)
 target_compile_definitions(handpick_system_latency PRIVATE
   HANDPICK_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
-add_dependencies(handpick_system_latency ${HANDPICK_SYSTEM_PROGRAMS} handpick_dds_latency_floor)
+add_dependencies(handpick_system_latency ${HANDPICK_SYSTEM_PROGRAMS} handpick_dds_latency_floor
+  handpick-camera)

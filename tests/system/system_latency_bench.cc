@@ -7,6 +7,8 @@
 //                           [--hardware sim|virtual-bus] [--json]
 // With --compare-harvest-log: the pipeline alone, robot_server without its harvest log and with
 // it, alternately twice (off, on, off, on), and the ratio of the latencies (on / off).
+// With --compare-camera: the same with handpick-camera (test source) and a recorder of its
+// frames running next to the pipeline, and without.
 #include <fmt/format.h>
 #include <signal.h>
 
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 
 #include "tests/dds/dds_test_env.h"
 #include "tests/support/built_program.h"
@@ -33,6 +36,7 @@ struct BenchOptions {
   std::string hardware = "sim";
   bool json = false;
   bool compare_harvest_log = false;
+  bool compare_camera = false;
 };
 
 // The targets of the issue, on loopback, and the seed's figure for comparison.
@@ -152,23 +156,24 @@ void Report(const BenchOptions& o, const json& summary, const Latency& pipe, con
       kTargetP50Ms, kTargetP99Ms, kTargetAddedP50Ms, met ? "met" : "NOT met", kSeedMeanMs);
 }
 
-// Latency with the robot's harvest log off and on, alternately, so drift of a noisy machine
-// falls on both.
-int CompareHarvestLog(const BenchOptions& o) {
+// The pipeline four times with a condition off, on, off, on, so drift of a noisy machine falls
+// on both, and the ratio of the latencies (on / off). `run(domain, on)` returns the station's
+// summary of one run.
+int CompareAlternately(const BenchOptions& o, const char* condition,
+                       const std::function<json(std::uint32_t, bool)>& run) {
   json runs = json::array();
   double p50[2] = {0, 0}, p99[2] = {0, 0};
   for (int round = 0; round < 4; ++round) {
     const bool on = round % 2 == 1;
-    const json summary = RunPipeline(o, handpick::testing::TestDomain(round), on);
+    const json summary = run(handpick::testing::TestDomain(round), on);
     const Latency l = PipelineLatency(summary);
     if (l.samples == 0) throw std::runtime_error("a run measured no latency");
     p50[on] += l.p50_ms / 2;
     p99[on] += l.p99_ms / 2;
-    runs.push_back({{"harvest_log", on},
-                    {"latency", ToJson(l)},
-                    {"fruits_picked", summary.at("fruits_picked")}});
+    runs.push_back(
+        {{condition, on}, {"latency", ToJson(l)}, {"fruits_picked", summary.at("fruits_picked")}});
     if (!o.json) {
-      std::printf("harvest log %-3s  p50 %.3f ms  p99 %.3f ms  (%zu samples, %d picked)\n",
+      std::printf("%s %-3s  p50 %.3f ms  p99 %.3f ms  (%zu samples, %d picked)\n", condition,
                   on ? "on" : "off", l.p50_ms, l.p99_ms, l.samples,
                   summary.at("fruits_picked").get<int>());
     }
@@ -184,6 +189,31 @@ int CompareHarvestLog(const BenchOptions& o) {
                 p99[1] / p99[0]);
   }
   return 0;
+}
+
+// Latency with the robot's harvest log off and on.
+int CompareHarvestLog(const BenchOptions& o) {
+  return CompareAlternately(
+      o, "harvest_log", [&](std::uint32_t domain, bool on) { return RunPipeline(o, domain, on); });
+}
+
+// Latency with the camera process (test source, 640x480 at 30 fps, frames on DDS and a
+// recorder taking them) off and on, on the same machine as robot_server and the station.
+int CompareCamera(const BenchOptions& o) {
+  return CompareAlternately(o, "camera", [&](std::uint32_t domain, bool on) {
+    std::unique_ptr<ChildProcess> camera, recorder;
+    if (on) {
+      camera = std::make_unique<ChildProcess>(
+          handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM),
+          WithDds({"--test-source", "--robot-id", "bench-arm", "--log-level", "warn"}, domain));
+      const auto file = TestDirectory() / ("bench-camera-" + std::to_string(domain) + ".mcap");
+      recorder = StartMonitor(domain, {"record", file.string(), "--log-level", "warn"});
+    }
+    const json summary = RunPipeline(o, domain, true);
+    if (recorder) Stop(*recorder, 10s);
+    if (camera) Stop(*camera, 10s);
+    return summary;
+  });
 }
 
 }  // namespace
@@ -203,10 +233,14 @@ int main(int argc, char** argv) {
   app.add_flag("--json", o.json, "Print the report as one JSON line");
   app.add_flag("--compare-harvest-log", o.compare_harvest_log,
                "Latency with robot_server's harvest log off and on (twice each) instead");
+  app.add_flag("--compare-camera", o.compare_camera,
+               "Latency without and with handpick-camera (test source) and a recorder of its "
+               "frames running alongside (twice each) instead");
   CLI11_PARSE(app, argc, argv);
   setenv("HANDPICK_SOURCE_DIR", HANDPICK_SOURCE_DIR_DEFAULT, 0);  // the loopback profile
   try {
     if (o.compare_harvest_log) return CompareHarvestLog(o);
+    if (o.compare_camera) return CompareCamera(o);
     const json summary = RunPipeline(o, handpick::testing::TestDomain(0));
     const json floor = RunFloor(o, handpick::testing::TestDomain(1));
     const Latency pipe = PipelineLatency(summary);

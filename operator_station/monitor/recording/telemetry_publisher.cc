@@ -13,7 +13,24 @@ class TelemetryPublisher::TopicWriter {
 
 namespace {
 
-template <class T>
+// The recorded message of a topic back to its wire sample: its protobuf mirror.
+struct FromMirror {
+  template <class Message, class T>
+  void operator()(const Message& message, T* sample) {
+    telemetry::FromProto(message, sample);
+  }
+};
+
+// Camera frames are recorded once, as foxglove.CompressedVideo on "/<robot>/video"
+// (telemetry_tap.h), so they are replayed from it, numbered in replay order.
+struct FromVideo {
+  std::uint64_t seq = 0;
+  void operator()(const foxglove::CompressedVideo& message, handpick_CameraFrame* sample) {
+    telemetry::CameraFrameFromVideo(message, seq++, sample);
+  }
+};
+
+template <class T, class Message = telemetry::ProtoMirrorOf<T>, class Conversion = FromMirror>
 class TypedWriter final : public TelemetryPublisher::TopicWriter {
  public:
   explicit TypedWriter(const dds::Participant& participant) : writer_(participant) {}
@@ -22,7 +39,7 @@ class TypedWriter final : public TelemetryPublisher::TopicWriter {
     if (!message_.ParseFromArray(data.data(), static_cast<int>(data.size()))) {
       return PublishResult::kUndecodable;
     }
-    telemetry::FromProto(message_, &sample_);
+    convert_(message_, &sample_);
     const dds::Status status = writer_.Write(sample_);
     if (status.ok()) return PublishResult::kPublished;
     error = status;
@@ -31,33 +48,12 @@ class TypedWriter final : public TelemetryPublisher::TopicWriter {
 
  private:
   dds::Writer<T> writer_;
-  telemetry::ProtoMirrorOf<T> message_;
+  Message message_;
+  Conversion convert_;
   T sample_{};
 };
 
-// Camera frames are recorded once, as foxglove.CompressedVideo on "/<robot>/video"
-// (telemetry_tap.h), so they are replayed from it, numbered in replay order.
-class VideoFrameWriter final : public TelemetryPublisher::TopicWriter {
- public:
-  explicit VideoFrameWriter(const dds::Participant& participant) : writer_(participant) {}
-
-  PublishResult Publish(std::string_view data, dds::Status& error) override {
-    if (!message_.ParseFromArray(data.data(), static_cast<int>(data.size()))) {
-      return PublishResult::kUndecodable;
-    }
-    telemetry::CameraFrameFromVideo(message_, seq_++, &sample_);
-    const dds::Status status = writer_.Write(sample_);
-    if (status.ok()) return PublishResult::kPublished;
-    error = status;
-    return PublishResult::kWriteFailed;
-  }
-
- private:
-  dds::Writer<handpick_CameraFrame> writer_;
-  foxglove::CompressedVideo message_;
-  handpick_CameraFrame sample_{};
-  std::uint64_t seq_ = 0;
-};
+using VideoFrameWriter = TypedWriter<handpick_CameraFrame, foxglove::CompressedVideo, FromVideo>;
 
 }  // namespace
 
