@@ -16,6 +16,7 @@ install(FILES ${HANDPICK_DDS_PROFILES} DESTINATION ${HANDPICK_DATA_DESTINATION}/
         COMPONENT common)
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/config/robot.default.pbtxt
               ${PROJECT_SOURCE_DIR}/deploy/config/operator.default.pbtxt
+              ${PROJECT_SOURCE_DIR}/deploy/config/camera.default.pbtxt
         DESTINATION ${HANDPICK_DATA_DESTINATION}/config COMPONENT common)
 # The DDS Security material generator (deploy/security/), for the machines that make the CA.
 if(EXISTS ${PROJECT_SOURCE_DIR}/deploy/security/make-identities.sh)
@@ -64,12 +65,13 @@ endfunction()
 handpick_package_side(robot handpick-robot.service SYSTEM_USER handpick
                       UDEV_RULE 99-handpick-dynamixel.rules)
 handpick_package_side(operator handpick-operator.service)
-# The camera process ships with the robot side; not enabled on install (its config first:
-# /usr/share/handpick/camera.example.pbtxt to /etc/handpick/camera.pbtxt).
+# The camera process ships with the robot side, its unit not enabled on install.
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/handpick-camera.service
         DESTINATION /lib/systemd/system COMPONENT robot)
-install(FILES ${PROJECT_SOURCE_DIR}/deploy/config/camera.example.pbtxt
-        DESTINATION ${HANDPICK_DATA_DESTINATION} COMPONENT robot)
+install(FILES ${HANDPICK_PACKAGING_DIR}/etc/handpick/camera.pbtxt DESTINATION /etc/handpick
+        COMPONENT robot)
+install(FILES ${HANDPICK_PACKAGING_DIR}/default/handpick-camera DESTINATION /etc/default
+        COMPONENT robot)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME handpick)

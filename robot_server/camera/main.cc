@@ -9,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include "robot_server/camera/camera_node.h"
 #include "shared/app/program.h"
@@ -75,11 +76,14 @@ int main(int argc, char** argv) {
       config.set_device(device);
     }
     if (test_source) config.set_source(config::CAMERA_SOURCE_TEST);
+    if (app.count("--robot-id") > 0 || std::getenv("HANDPICK_ROBOT_ID") != nullptr) {
+      config.set_robot_id(dds_flags.robot_id);
+    }
     if (common.print_config) return app::PrintConfig(config);
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
     options.config = config;
-    options.robot_id = dds_flags.robot_id;
+    options.robot_id = config.robot_id();
     const dds::Participant participant = dds::MakeParticipant(dds_flags);
     camera::CameraNode node(participant, std::move(options));
     const double cpu_before = CpuSeconds();

@@ -40,6 +40,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kDdsPrograms
     {"robot_server", {}},
     {"operator_station", {}},
     {"handpick-monitor", {"status", "echo", "stats"}},
+    {"handpick-camera", {}},
 };
 
 enum class Convention { kExitCodesInHelp, kPrintConfigAlone };
@@ -55,6 +56,7 @@ const std::set<std::pair<std::string, Convention>> kKnownGaps = {
     {"handpick-virtual-bus", Convention::kExitCodesInHelp},
     {"handpick-hand", Convention::kExitCodesInHelp},
     {"handpick-hand-eval", Convention::kExitCodesInHelp},
+    {"handpick-camera", Convention::kExitCodesInHelp},
     // A required subcommand / --link makes `--print-config` alone a usage error (exit 2).
     {"handpick-dxl", Convention::kPrintConfigAlone},
     {"handpick-virtual-bus", Convention::kPrintConfigAlone},

@@ -42,6 +42,11 @@ TEST(SiteFilesTest, RobotSiteConfigLoadsAndKeepsTheSimulatedBus) {
   EXPECT_EQ(config.servo_bus().device(), "/dev/handpick-dxl");
 }
 
+TEST(SiteFilesTest, CameraSiteConfigLoads) {
+  EXPECT_NO_THROW(handpick::config::LoadCameraConfig(SourceDir() /
+                                                     "deploy/packaging/etc/handpick/camera.pbtxt"));
+}
+
 TEST(SiteFilesTest, OperatorSiteConfigLoads) {
   EXPECT_NO_THROW(handpick::config::LoadOperatorConfig(
       SourceDir() / "deploy/packaging/etc/handpick/operator.pbtxt"));
