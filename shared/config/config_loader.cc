@@ -13,6 +13,7 @@
 
 extern const char kRobotDefaultsText[];
 extern const char kOperatorDefaultsText[];
+extern const char kCameraDefaultsText[];
 
 namespace handpick::config {
 namespace {
@@ -241,6 +242,36 @@ std::vector<ConfigIssue> Validate(const Message& message, const std::string& fil
   return issues;
 }
 
+namespace {
+
+// Rules of the camera's configuration its bounds cannot state.
+std::vector<ConfigIssue> CameraRules(const Message& message) {
+  const auto& camera = static_cast<const CameraConfig&>(message);
+  std::vector<ConfigIssue> violations;
+  if (camera.width() % 2 != 0) {
+    violations.push_back({.field = "width", .reason = std::to_string(camera.width()) +
+                                       " is odd; 4:2:0 video needs an even width, e.g. 640"});
+  }
+  if (camera.height() % 2 != 0) {
+    violations.push_back({.field = "height", .reason = std::to_string(camera.height()) +
+                                        " is odd; 4:2:0 video needs an even height, e.g. 480"});
+  }
+  if (camera.source() == CAMERA_SOURCE_V4L2 && camera.device().rfind("/dev/", 0) != 0) {
+    violations.push_back({.field = "device", .reason = "'" + camera.device() +
+                                        "' is not a device node; give the camera's /dev/videoN "
+                                        "(v4l2-ctl --list-devices lists them)"});
+  }
+  if (camera.source() == CAMERA_SOURCE_UNSPECIFIED) {
+    violations.push_back({.field = "source", .reason = "choose CAMERA_SOURCE_TEST or CAMERA_SOURCE_V4L2"});
+  }
+  if (camera.format() == CAMERA_FORMAT_UNSPECIFIED) {
+    violations.push_back({.field = "format", .reason = "choose CAMERA_FORMAT_YUY2, _MJPG, _I420 or _NV12"});
+  }
+  return violations;
+}
+
+}  // namespace
+
 void LocateIssues(const Message& root, const std::string& file,
                   const TextFormat::ParseInfoTree* locations, std::vector<ConfigIssue>* issues) {
   for (ConfigIssue& issue : *issues) {
@@ -290,6 +321,12 @@ RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path,
 OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path) {
   OperatorConfig config;
   LoadOver(kOperatorDefaultsText, path, &config);
+  return config;
+}
+
+CameraConfig LoadCameraConfig(const std::optional<std::filesystem::path>& path) {
+  CameraConfig config;
+  LoadOver(kCameraDefaultsText, path, &config, CameraRules);
   return config;
 }
 

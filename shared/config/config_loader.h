@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "handpick/config/camera.pb.h"
 #include "handpick/config/operator.pb.h"
 #include "handpick/config/robot.pb.h"
 
@@ -77,6 +78,10 @@ RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path,
 
 // The operator-station configuration: built-in defaults (scripted operator) merged with `path`.
 OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path);
+
+// The camera process's configuration: built-in defaults (a test pattern) merged with `path`;
+// width and height must be even, a V4L2 source needs a /dev device.
+CameraConfig LoadCameraConfig(const std::optional<std::filesystem::path>& path);
 
 // The text format of `message`, every set field included: what --print-config shows.
 std::string ToText(const google::protobuf::Message& message);

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "shared/dds/text_field.h"
+#include "shared/dds/wire_version.h"
 #include "shared/wire/wire_enum_names.h"
 
 namespace handpick::telemetry {
@@ -46,6 +47,16 @@ handpick_ServoState ServoFrom(const ServoState& in) {
 template <class T>
 void Zero(T* out) {
   std::memset(out, 0, sizeof(T));
+}
+
+// A camera frame's data as a view of `bytes` (at most the wire's bound), not a copy: valid
+// while they live unchanged, and never freed by DDS.
+void SetDataView(std::string_view bytes, handpick_CameraFrame* out) {
+  out->data._buffer = reinterpret_cast<std::uint8_t*>(const_cast<char*>(bytes.data()));
+  out->data._length = static_cast<std::uint32_t>(
+      std::min<std::size_t>(bytes.size(), handpick_CAMERA_FRAME_BYTES_MAX));
+  out->data._maximum = out->data._length;
+  out->data._release = false;
 }
 
 }  // namespace
@@ -199,6 +210,37 @@ void ToProtoInto(const handpick_Fault& in, Fault* out) {
   out->mutable_text()->assign(dds::TextOf(in.text));
   out->set_time_us(in.time_us);
   out->set_session_id(in.session_id);
+}
+
+void ToProtoInto(const handpick_CameraStatus& in, CameraStatus* out) {
+  out->Clear();
+  out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
+  out->set_wire_version(in.wire_version);
+  out->set_state(static_cast<CameraState>(in.state));
+  out->mutable_source()->assign(dds::TextOf(in.source));
+  out->set_width(in.width);
+  out->set_height(in.height);
+  out->set_frames_per_s(in.frames_per_s);
+  out->set_bitrate_kbps(in.bitrate_kbps);
+  out->set_viewers(in.viewers);
+  out->set_frames_sent(in.frames_sent);
+  out->set_last_frame_age_us(in.last_frame_age_us);
+  out->set_time_us(in.time_us);
+  out->mutable_message()->assign(dds::TextOf(in.message));
+}
+
+void ToProtoInto(const handpick_CameraFrame& in, CameraFrame* out) {
+  out->Clear();
+  out->mutable_robot_id()->assign(dds::TextOf(in.robot_id));
+  out->set_wire_version(in.wire_version);
+  out->set_seq(in.seq);
+  out->set_capture_time_us(in.capture_time_us);
+  out->set_capture_mono_us(in.capture_mono_us);
+  out->set_keyframe(in.keyframe);
+  out->set_width(in.width);
+  out->set_height(in.height);
+  out->mutable_format()->assign(dds::TextOf(in.format));
+  out->mutable_data()->assign(reinterpret_cast<const char*>(in.data._buffer), in.data._length);
 }
 
 #define HANDPICK_TO_PROTO_VALUE(id, c_type, dds_name, role, mirror) \
@@ -363,6 +405,37 @@ void FromProto(const Fault& in, handpick_Fault* out) {
   out->session_id = in.session_id();
 }
 
+void FromProto(const CameraStatus& in, handpick_CameraStatus* out) {
+  Zero(out);
+  dds::SetText(out->robot_id, in.robot_id());
+  out->wire_version = in.wire_version();
+  out->state = static_cast<handpick_CameraState>(in.state());
+  dds::SetText(out->source, in.source());
+  out->width = in.width();
+  out->height = in.height();
+  out->frames_per_s = in.frames_per_s();
+  out->bitrate_kbps = in.bitrate_kbps();
+  out->viewers = in.viewers();
+  out->frames_sent = in.frames_sent();
+  out->last_frame_age_us = in.last_frame_age_us();
+  out->time_us = in.time_us();
+  dds::SetText(out->message, in.message());
+}
+
+void FromProto(const CameraFrame& in, handpick_CameraFrame* out) {
+  Zero(out);
+  SetDataView(in.data(), out);
+  dds::SetText(out->robot_id, in.robot_id());
+  out->wire_version = in.wire_version();
+  out->seq = in.seq();
+  out->capture_time_us = in.capture_time_us();
+  out->capture_mono_us = in.capture_mono_us();
+  out->keyframe = in.keyframe();
+  out->width = in.width();
+  out->height = in.height();
+  dds::SetText(out->format, in.format());
+}
+
 namespace {
 
 foxglove::Log::Level LevelOf(handpick_FaultSeverity severity) {
@@ -396,6 +469,42 @@ void FaultLogInto(const handpick_Fault& fault, foxglove::Log* out) {
   }
   if (fault.text[0] != '\0') message->append(": ").append(dds::TextOf(fault.text));
   out->mutable_name()->assign("robot_server/").append(dds::TextOf(fault.robot_id));
+}
+
+void CompressedVideoInto(const handpick_CameraFrame& frame, std::string_view frame_prefix,
+                         foxglove::CompressedVideo* out) {
+  auto* stamp = out->mutable_timestamp();
+  constexpr std::int64_t kMicrosPerSecond = 1'000'000;
+  stamp->set_seconds(frame.capture_time_us / kMicrosPerSecond);
+  stamp->set_nanos(static_cast<std::int32_t>(frame.capture_time_us % kMicrosPerSecond) * 1000);
+  out->mutable_frame_id()->assign(frame_prefix).append("camera");
+  out->mutable_data()->assign(reinterpret_cast<const char*>(frame.data._buffer),
+                              frame.data._length);
+  out->mutable_format()->assign(dds::TextOf(frame.format));
+}
+
+bool ContainsH264Idr(std::string_view annex_b) {
+  constexpr int kIdrSlice = 5;
+  for (std::size_t i = 0; i + 3 < annex_b.size(); ++i) {
+    if (annex_b[i] == 0 && annex_b[i + 1] == 0 && annex_b[i + 2] == 1 &&
+        (annex_b[i + 3] & 0x1f) == kIdrSlice) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void CameraFrameFromVideo(const foxglove::CompressedVideo& in, std::uint64_t seq,
+                          handpick_CameraFrame* out) {
+  Zero(out);
+  const std::string_view frame_id = in.frame_id();
+  dds::SetText(out->robot_id, frame_id.substr(0, frame_id.rfind('/')));
+  out->wire_version = dds::kWireVersion;
+  out->seq = seq;
+  out->capture_time_us = in.timestamp().seconds() * 1'000'000 + in.timestamp().nanos() / 1000;
+  out->keyframe = ContainsH264Idr(in.data());
+  dds::SetText(out->format, in.format());
+  SetDataView(in.data(), out);
 }
 
 }  // namespace handpick::telemetry
