@@ -80,6 +80,12 @@ LeapJsonDecoder::Result LeapJsonDecoder::Decode(std::string_view line, hand::Han
     error_ = "not a JSON object (malformed or truncated line)";
     return Result::kMalformed;
   }
+  return DecodeParsed(parsed, frame, gestures);
+}
+
+LeapJsonDecoder::Result LeapJsonDecoder::DecodeParsed(const nlohmann::json& parsed,
+                                                      hand::HandFrame* frame,
+                                                      LeapServiceGestures* gestures) {
   if (parsed.contains("version") && !parsed.contains("timestamp")) return DecodeHeader(parsed);
   hand::HandFrame decoded;
   if (!DecodeFrame(parsed, &decoded) || !DecodeGestures(parsed, gestures)) {

@@ -33,6 +33,10 @@ class LeapJsonDecoder {
   // Decodes `line`. On kFrame, `frame` (ids, timestamp, the operator's hand or none) and
   // `gestures` are overwritten; receive_time_us is left to the caller.
   Result Decode(std::string_view line, hand::HandFrame* frame, LeapServiceGestures* gestures);
+  // The same for a line already parsed into a JSON object (a WebSocket message whose other
+  // keys the caller reads first).
+  Result DecodeParsed(const nlohmann::json& parsed, hand::HandFrame* frame,
+                      LeapServiceGestures* gestures);
 
   // Forgets per-hand history (a recording restarts).
   void Reset();

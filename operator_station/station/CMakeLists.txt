@@ -5,7 +5,7 @@ handpick_library(handpick_station_core
   DEPS handpick_idl handpick_dds handpick_hand handpick_stats nlohmann_json::nlohmann_json)
 handpick_library(handpick_station
   SOURCES console_command_inbox.cc station_node.cc
-  DEPS handpick_station_core handpick_hand_sources handpick_hand handpick_dds handpick_stats
+  DEPS handpick_station_core handpick_hand_source_factory handpick_hand handpick_dds handpick_stats
        handpick_app handpick_monitor_core handpick_console
        handpick_logging nlohmann_json::nlohmann_json)
 handpick_program(operator_station SOURCES main.cc DEPS handpick_station)

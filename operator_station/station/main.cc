@@ -41,9 +41,10 @@ int main(int argc, char** argv) {
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
   app.add_option("--source", source,
-                 "Hand source: scripted, leapc, or a recording file (.ndjson[.gz], or a handpick "
-                 ".mcap); default from "
-                 "the config (scripted)");
+                 "Hand source: scripted, leapc, the Leap tracking service's WebSocket "
+                 "(ws://HOST[:PORT][/PATH], e.g. ws://127.0.0.1:6437/v6.json; reconnects when "
+                 "the service restarts), or a recording file (.ndjson[.gz], or a handpick "
+                 ".mcap); default from the config (scripted)");
   app.add_option("--fruits", fruits, "Scripted operator: number of fruits to pick")
       ->check(CLI::Range(1, 1000));
   app.add_flag("--fast", fast, "Replay recordings as fast as possible instead of in real time");

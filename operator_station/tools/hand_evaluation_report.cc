@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "operator_station/sources/hand_source_factory.h"
+#include "operator_station/sources/hand_source_config.h"
 #include "operator_station/tools/corrupted_copy.h"
 #include "operator_station/tools/gesture_evaluation.h"
 #include "operator_station/tools/hand_replay.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "operator_station/sources/hand_source_factory.h"
+#include "operator_station/sources/hand_source_config.h"
 #include "operator_station/sources/recording_source.h"
 #include "operator_station/sources/scripted_operator.h"
 #include "operator_station/tools/hand_replay.h"

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "operator_station/sources/leap_service_source.h"
 #include "operator_station/sources/leapc_library.h"
 #include "operator_station/sources/recording_source.h"
 #include "operator_station/sources/scripted_operator.h"
@@ -105,6 +106,25 @@ TEST(HandSourceFactoryTest, WithoutALeapcLibraryPathEveryUsualPlaceIsTried) {
   } catch (const std::runtime_error& e) {
     GTEST_SKIP() << "a LeapC library is installed but its service refused: " << e.what();
   }
+}
+
+// No service needs to listen: the source retries until one does.
+TEST(HandSourceFactoryTest, AWebSocketUrlBuildsTheLeapServiceSource) {
+  config::HandPipelineConfig config = Defaults();
+  config.mutable_source()->set_source("ws://127.0.0.1:1");
+  EXPECT_TRUE(CheckHandSourceConfig(config.source()).empty());
+  const auto source = MakeHandSource(config);
+  ASSERT_NE(dynamic_cast<LeapServiceSource*>(source.get()), nullptr);
+  EXPECT_NE(source->Describe().find("Leap service ws://127.0.0.1:1/v6.json"), std::string::npos)
+      << source->Describe();
+}
+
+TEST(HandSourceFactoryTest, ABadServiceUrlIsRefusedSayingWhatIsWrong) {
+  config::HandPipelineConfig config = Defaults();
+  config.mutable_source()->set_source("ws://127.0.0.1:99999/v6.json");
+  const std::string error = ErrorOf(config);
+  EXPECT_NE(error.find("hand.source.source"), std::string::npos) << error;
+  EXPECT_NE(error.find("1 to 65535"), std::string::npos) << error;
 }
 
 TEST(HandSourceFactoryTest, UnspecifiedHandPreferenceIsRefused) {
