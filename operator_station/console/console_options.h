@@ -4,8 +4,9 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "handpick/config/operator.pb.h"
@@ -47,6 +48,9 @@ struct ConsoleOptions {
   ConsoleGeometry geometry;
   web::AccessPolicy access;          // Origin, Host and token rules (shared/web/access_setup.h)
   std::optional<web::TlsFiles> tls;  // HTTPS/WSS only when set
+  // The station's hand source state ("streaming", "service lost", ...), shown beside the hand;
+  // empty in the dashboard, which has no source. Called from the console's threads.
+  std::function<std::string()> source_state;
 };
 
 }  // namespace handpick::console

@@ -114,7 +114,7 @@ void ConsoleService::Broadcast(std::int64_t now_us) {
       std::lock_guard clients(clients_mutex_);
       if (clients_.empty()) return;  // keep the model current, build nothing
     }
-    text = wire::ToJsonLine(state_.Snapshot(now_us, state_.newest_plot_us() - kPlotOverlapUs));
+    text = wire::ToJsonLine(SnapshotLocked(now_us, state_.newest_plot_us() - kPlotOverlapUs));
   }
   ++snapshots_;
   std::lock_guard lock(clients_mutex_);
@@ -193,8 +193,15 @@ web::HttpResponse ConsoleService::ServeState() {
   response.content_type = "application/json";
   std::lock_guard lock(state_mutex_);
   // No plot points: their times are the robot's clock, which may be hours off this one's.
-  response.body = wire::ToJsonLine(state_.Snapshot(now_us, INT64_MAX));
+  response.body = wire::ToJsonLine(SnapshotLocked(now_us, INT64_MAX));
   return response;
+}
+
+nlohmann::json ConsoleService::SnapshotLocked(std::int64_t now_us,
+                                              std::int64_t plot_since_us) const {
+  nlohmann::json snapshot = state_.Snapshot(now_us, plot_since_us);
+  if (options_.source_state) snapshot["hand"]["source"] = options_.source_state();
+  return snapshot;
 }
 
 }  // namespace handpick::console

@@ -61,6 +61,8 @@ class ConsoleService {
   std::string HelloJson();
   web::HttpResponse ServePage() const;
   web::HttpResponse ServeState();
+  // The model's snapshot with what only the station knows (its source state); state_mutex_ held.
+  nlohmann::json SnapshotLocked(std::int64_t now_us, std::int64_t plot_since_us) const;
 
   ConsoleOptions options_;
   CommandSink sink_;

@@ -55,6 +55,9 @@ class HandSourceInterface {
   // The current health snapshot.
   virtual SourceHealth Health() const = 0;
 
+  // The current state alone, without copying the health's strings (read once per frame).
+  virtual SourceState State() const { return Health().state; }
+
   // A one-line human description, e.g. "recording /data/wave.ndjson.gz (realtime, loop)".
   virtual std::string Describe() const = 0;
 

@@ -56,6 +56,11 @@ SourceHealth LeapServiceSource::Health() const {
   return health_;
 }
 
+SourceState LeapServiceSource::State() const {
+  std::lock_guard lock(mutex_);
+  return health_.state;
+}
+
 std::string LeapServiceSource::service_version() const {
   std::lock_guard lock(mutex_);
   return service_version_;

@@ -46,6 +46,7 @@ class LeapServiceSource final : public HandSourceInterface {
   // loss of the device or the service; kNoFrame when nothing came within `timeout`.
   SourceStatus Next(hand::HandFrame* out, std::chrono::microseconds timeout) override;
   SourceHealth Health() const override;
+  SourceState State() const override;
   std::string Describe() const override;
 
   // The serviceVersion of the last announcement ("" before one).

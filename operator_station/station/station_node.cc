@@ -89,20 +89,26 @@ void StationNode::HandLoop() {
     }
     source_->SetRobotBusy(robot_busy_.load(std::memory_order_relaxed));
     const sources::SourceStatus status = source_->Next(&frame, std::chrono::milliseconds(100));
-    const auto health = source_->Health();
-    {
-      std::lock_guard lock(shared_mutex_);
-      source_state_ = std::string(sources::ToString(health.state));
-    }
+    NoteSourceState(source_->State());
     if (status == sources::SourceStatus::kFrame) {
       last_source_time_us_ = frame.timestamp_us;
       PublishFrame(frame, SteadyNowUs());
     } else if (status == sources::SourceStatus::kEnd || status == sources::SourceStatus::kError) {
-      if (status == sources::SourceStatus::kError) log->error("hand source: {}", health.last_error);
+      if (status == sources::SourceStatus::kError) {
+        log->error("hand source: {}", source_->Health().last_error);
+      }
       source_ended_ = true;
     }
   }
   PublishHeartbeat();  // the hand is gone: tell the robot rather than leave it to the deadline
+}
+
+// The state's name is a literal: copied for the status line and the console only on a change.
+void StationNode::NoteSourceState(sources::SourceState state) {
+  if (state == last_source_state_) return;
+  last_source_state_ = state;
+  std::lock_guard lock(shared_mutex_);
+  source_state_ = std::string(sources::ToString(state));
 }
 
 void StationNode::StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose) {
@@ -270,6 +276,10 @@ void StationNode::StartConsole() {
   console_options.geometry = console::GeometryFrom(options_.config);
   console_options.access = access.policy;
   console_options.tls = access.tls;
+  console_options.source_state = [this] {
+    std::lock_guard lock(shared_mutex_);
+    return source_state_;
+  };
   console_ = std::make_unique<console::ConsoleService>(
       participant_, console_options,
       [this](const console::ConsoleCommand& command) { return OnConsoleCommand(command); });

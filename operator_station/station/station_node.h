@@ -63,6 +63,8 @@ class StationNode final : private CommandSink {
 
  private:
   void HandLoop();
+  // Records a change of the source's state for the status line and the console.
+  void NoteSourceState(sources::SourceState state);
   void PublishFrame(const hand::HandFrame& frame, std::int64_t capture_mono_us);
   void PublishHandSample(const hand::HandFrame& frame);
   void PublishHeartbeat();
@@ -146,6 +148,7 @@ class StationNode final : private CommandSink {
   // Shared between the hand thread and the main thread.
   mutable std::mutex shared_mutex_;
   std::string source_state_ = "starting";
+  sources::SourceState last_source_state_ = sources::SourceState::kStarting;  // hand thread only
   // The newest joint state's robot stamp and when it was taken here: echoed in every target so
   // the robot can relate this machine's clock to its own (dds::LinkClock).
   std::int64_t echo_robot_mono_us_ = 0;

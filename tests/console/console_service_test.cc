@@ -39,6 +39,7 @@ class ConsoleServiceTest : public ::testing::Test {
     options.read_only = read_only;
     options.robot_id = "console-test";
     options.access.token = kToken;
+    options.source_state = source_state_;
     service_ =
         std::make_unique<ConsoleService>(*participant_, options, [this](const ConsoleCommand& c) {
           ++sink_calls_;
@@ -67,6 +68,7 @@ class ConsoleServiceTest : public ::testing::Test {
                     1ms);
   }
 
+  std::function<std::string()> source_state_;  // set before StartConsole
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<ConsoleService> service_;
   std::atomic<int> sink_calls_{0};
@@ -114,6 +116,19 @@ TEST_F(ConsoleServiceTest, RobotStatusOnTheDomainAppearsInTheSnapshot) {
   EXPECT_EQ(json::parse(state_reply.body)["robot"]["mode"], "DROP");
   const auto without_token = HttpCall(service_->port(), http::verb::get, "/state");
   EXPECT_EQ(without_token.status, 401) << without_token.body;
+}
+
+TEST_F(ConsoleServiceTest, TheStationsSourceStateIsShownBesideTheHand) {
+  source_state_ = [] { return std::string("service lost"); };
+  StartConsole(6, false);
+  const auto reply =
+      HttpCall(service_->port(), http::verb::get, std::string("/state?token=") + kToken);
+  ASSERT_EQ(reply.status, 200) << reply.body;
+  EXPECT_EQ(json::parse(reply.body)["hand"]["source"], "service lost");
+  WsTestClient client(service_->port(), kWsPath);
+  const auto state = Next(client, "state");
+  ASSERT_TRUE(state);
+  EXPECT_EQ((*state)["hand"]["source"], "service lost");
 }
 
 TEST_F(ConsoleServiceTest, CommandsReachTheSinkAndAreAnswered) {

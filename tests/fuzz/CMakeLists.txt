@@ -45,6 +45,8 @@ handpick_fuzz_target(fuzz_dynamixel_codec CORPUS dynamixel_codec
   SOURCES fuzz_dynamixel_codec.cc DEPS handpick_dynamixel_protocol)
 handpick_fuzz_target(fuzz_leap_json CORPUS leap_json
   SOURCES fuzz_leap_json.cc DEPS handpick_hand_sources)
+handpick_fuzz_target(fuzz_leap_service CORPUS leap_service
+  SOURCES fuzz_leap_service.cc DEPS handpick_hand_sources)
 handpick_fuzz_target(fuzz_ndjson_reader CORPUS ndjson_reader
   SOURCES fuzz_ndjson_reader.cc DEPS handpick_hand_sources)
 handpick_fuzz_target(fuzz_config_text CORPUS config_text

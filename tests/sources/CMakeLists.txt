@@ -31,3 +31,8 @@ handpick_library(handpick_leap_test_service SOURCES leap_test_service.cc
 handpick_test(leap_service_source_test LABEL integration TIMEOUT 120
   SOURCES leap_service_source_test.cc
   DEPS handpick_hand_source_factory handpick_leap_test_service handpick_hand handpick_config)
+# The same, with the real operator_station program as the service's client.
+handpick_test(leap_service_station_test LABEL integration TIMEOUT 180
+  SOURCES leap_service_station_test.cc
+  DEPS handpick_leap_test_service handpick_system_test_support)
+add_dependencies(leap_service_station_test operator_station)

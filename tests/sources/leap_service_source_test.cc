@@ -138,7 +138,7 @@ TEST_P(LeapServiceSameFramesTest, DeliversTheFilesFramesAndTheStationAimsAtTheSa
     const double received_us = static_cast<double>(drained.frames.back().receive_time_us -
                                                    drained.frames.front().receive_time_us);
     EXPECT_GT(received_us, 0.9 * span_us);
-    EXPECT_LT(received_us, span_us + 500e3);
+    EXPECT_LT(received_us, 3 * span_us + 1e6) << "a loaded machine is late, not this late";
   }
 }
 

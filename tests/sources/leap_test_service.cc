@@ -1,5 +1,8 @@
 #include "tests/sources/leap_test_service.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
@@ -21,7 +24,32 @@ std::vector<ServedFrame> LeapTestService::LoadFrames(const std::filesystem::path
   return frames;
 }
 
-LeapTestService::LeapTestService(std::uint16_t port) : port_(port) { Start(); }
+namespace {
+
+// Below Linux's ephemeral range (32768–60999): a client retrying a port of that range while the
+// service is down can be handed that very port for its own end and connect to itself, which
+// then keeps the service from listening there again.
+constexpr int kFirstServicePort = 20000;
+constexpr int kServicePorts = 12000;
+
+}  // namespace
+
+LeapTestService::LeapTestService(std::uint16_t port) : port_(port) {
+  if (port_ != 0) {
+    Start();
+    return;
+  }
+  static std::atomic<int> next{static_cast<int>(::getpid()) * 7919};
+  for (int attempt = 0;; ++attempt) {
+    port_ = static_cast<std::uint16_t>(kFirstServicePort + next++ % kServicePorts);
+    try {
+      Start();
+      return;
+    } catch (const std::runtime_error&) {
+      if (attempt == 50) throw;  // the port was taken: try the next
+    }
+  }
+}
 
 LeapTestService::~LeapTestService() { Stop(); }
 
@@ -73,9 +101,9 @@ web::ClientPtr LeapTestService::Client() const {
   return client_;
 }
 
-bool LeapTestService::WaitForClient(std::chrono::milliseconds timeout) {
+bool LeapTestService::WaitForConnections(int count, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!Client()) {
+  while (connections() < count) {
     if (std::chrono::steady_clock::now() > deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

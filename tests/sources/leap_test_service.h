@@ -30,7 +30,7 @@ class LeapTestService {
   // The frames of a Leap recording (its header line left out); throws if it cannot be read.
   static std::vector<ServedFrame> LoadFrames(const std::filesystem::path& recording);
 
-  // Starts on `port` (0: any free port, then kept for restarts).
+  // Starts on `port` (0: a free port below the ephemeral range, then kept for restarts).
   explicit LeapTestService(std::uint16_t port = 0);
   ~LeapTestService();
 
@@ -42,8 +42,9 @@ class LeapTestService {
   // ws://127.0.0.1:PORT/v6.json
   std::string url() const;
 
-  // Waits until a client is connected (and was greeted); false on timeout.
-  bool WaitForClient(std::chrono::milliseconds timeout);
+  // Waits until `count` clients have connected since construction (and were greeted); false on
+  // timeout.
+  bool WaitForConnections(int count, std::chrono::milliseconds timeout);
   // Sends one text message to the client; false when none is connected or it fell behind.
   bool Send(const std::string& text);
   // The service's device event (protocol 6: {"event":{"type":"deviceEvent","state":...}}).
