@@ -15,10 +15,7 @@ using handpick::sources::LeapJsonDecoder;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   handpick::fuzz::FuzzInput input({data, size});
-  constexpr handpick::sources::HandPreference kPreferences[] = {
-      handpick::sources::HandPreference::kPreferRight,
-      handpick::sources::HandPreference::kPreferLeft, handpick::sources::HandPreference::kFirst};
-  LeapJsonDecoder decoder(kPreferences[input.TakeIndex(3)]);
+  LeapJsonDecoder decoder(handpick::fuzz::TakeHandPreference(input));
   std::string_view text = input.TakeRestAsText();
   handpick::hand::HandFrame frame;
   handpick::sources::LeapServiceGestures gestures;

@@ -43,10 +43,7 @@ void CheckMessage(const LeapServiceReader& reader, LeapServiceReader::Kind kind,
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   handpick::fuzz::FuzzInput input({data, size});
-  constexpr handpick::sources::HandPreference kPreferences[] = {
-      handpick::sources::HandPreference::kPreferRight,
-      handpick::sources::HandPreference::kPreferLeft, handpick::sources::HandPreference::kFirst};
-  LeapServiceReader reader(kPreferences[input.TakeIndex(3)]);
+  LeapServiceReader reader(handpick::fuzz::TakeHandPreference(input));
   const std::size_t reset_at = input.TakeIndex(16);  // 0: never
   std::string_view text = input.TakeRestAsText();
   handpick::hand::HandFrame frame;

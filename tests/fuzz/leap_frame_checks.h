@@ -1,14 +1,24 @@
-// The invariants of a decoded Leap frame, shared by the fuzz targets that decode Leap JSON
-// (recording lines, the service's WebSocket messages).
+// What the fuzz targets that decode Leap JSON (recording lines, the service's WebSocket
+// messages) share: the hand preference drawn from the input, the invariants of a decoded frame.
 #pragma once
 
 #include <cmath>
 
+#include "operator_station/sources/hand_selection.h"
 #include "operator_station/sources/leap_service_gestures.h"
 #include "shared/hand/hand_frame.h"
 #include "tests/fuzz/fuzz_check.h"
+#include "tests/fuzz/fuzz_input.h"
 
 namespace handpick::fuzz {
+
+// One of the three hand preferences, from the next input byte.
+inline sources::HandPreference TakeHandPreference(FuzzInput& input) {
+  constexpr sources::HandPreference kPreferences[] = {sources::HandPreference::kPreferRight,
+                                                      sources::HandPreference::kPreferLeft,
+                                                      sources::HandPreference::kFirst};
+  return kPreferences[input.TakeIndex(3)];
+}
 
 // Only finite numbers, the gestures within capacity and belonging to the frame.
 inline void CheckDecodedLeapFrame(const hand::HandFrame& frame,
