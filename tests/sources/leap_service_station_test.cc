@@ -6,10 +6,10 @@
 
 #include <thread>
 
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/sources/leap_test_data.h"
 #include "tests/sources/leap_test_service.h"
-#include "tests/system/system_launch.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::sources {
 namespace {
