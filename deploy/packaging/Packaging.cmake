@@ -16,6 +16,7 @@ install(FILES ${HANDPICK_DDS_PROFILES} DESTINATION ${HANDPICK_DATA_DESTINATION}/
         COMPONENT common)
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/config/robot.default.pbtxt
               ${PROJECT_SOURCE_DIR}/deploy/config/operator.default.pbtxt
+              ${PROJECT_SOURCE_DIR}/deploy/config/camera.default.pbtxt
         DESTINATION ${HANDPICK_DATA_DESTINATION}/config COMPONENT common)
 # The DDS Security material generator (deploy/security/), for the machines that make the CA.
 if(EXISTS ${PROJECT_SOURCE_DIR}/deploy/security/make-identities.sh)
@@ -64,6 +65,13 @@ endfunction()
 handpick_package_side(robot handpick-robot.service SYSTEM_USER handpick
                       UDEV_RULE 99-handpick-dynamixel.rules)
 handpick_package_side(operator handpick-operator.service)
+# The camera process ships with the robot side, its unit not enabled on install.
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/handpick-camera.service
+        DESTINATION /lib/systemd/system COMPONENT robot)
+install(FILES ${HANDPICK_PACKAGING_DIR}/etc/handpick/camera.pbtxt DESTINATION /etc/handpick
+        COMPONENT robot)
+install(FILES ${HANDPICK_PACKAGING_DIR}/default/handpick-camera DESTINATION /etc/default
+        COMPONENT robot)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME handpick)
@@ -89,9 +97,11 @@ set(CPACK_COMPONENT_COMMON_DESCRIPTION
 
 set(handpick_common_depends "handpick-common (= ${PROJECT_VERSION})")
 set(CPACK_DEBIAN_ROBOT_PACKAGE_NAME handpick-robot)
-# The camera's WebRTC video loads these GStreamer plugins at run time (no shared-library link).
+# handpick-camera loads these GStreamer plugins at run time (no shared-library link, so
+# shlibdeps cannot see them): -base videotestsrc and videoconvert, -good v4l2src and
+# rtph264pay, -bad webrtcbin, -ugly x264enc, -nice the ICE elements.
 set(CPACK_DEBIAN_ROBOT_PACKAGE_DEPENDS
-    "${handpick_common_depends}, passwd, gstreamer1.0-plugins-good, gstreamer1.0-plugins-bad, gstreamer1.0-plugins-ugly, gstreamer1.0-nice")
+    "${handpick_common_depends}, passwd, gstreamer1.0-plugins-base, gstreamer1.0-plugins-good, gstreamer1.0-plugins-bad, gstreamer1.0-plugins-ugly, gstreamer1.0-nice")
 set(CPACK_DEBIAN_ROBOT_PACKAGE_RECOMMENDS "udev, systemd")
 set(CPACK_COMPONENT_ROBOT_DESCRIPTION
     "handpick robot server: drives the harvesting arm from the operator's hand\n"

@@ -5,6 +5,7 @@
 #include "shared/dds/wire_version.h"
 #include "shared/logging/logging.h"
 #include "shared/wire/camera_signal.h"
+#include "shared/wire/sample_check.h"
 
 namespace handpick::console {
 namespace {
@@ -95,7 +96,8 @@ void VideoRelay::RelayLoop() {
 }
 
 void VideoRelay::ToPage(const handpick_CameraSignal& signal) {
-  if (!signal.from_camera || dds::CheckWireVersion(signal) != dds::WireCheck::kMatch) return;
+  // Another version, an unknown kind or control characters: never relayed to a page.
+  if (!signal.from_camera || wire::CheckSample(signal)) return;
   web::ClientPtr page;
   {
     std::lock_guard lock(mutex_);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -89,20 +90,26 @@ void StationNode::HandLoop() {
     }
     source_->SetRobotBusy(robot_busy_.load(std::memory_order_relaxed));
     const sources::SourceStatus status = source_->Next(&frame, std::chrono::milliseconds(100));
-    const auto health = source_->Health();
-    {
-      std::lock_guard lock(shared_mutex_);
-      source_state_ = std::string(sources::ToString(health.state));
-    }
+    NoteSourceState(source_->State());
     if (status == sources::SourceStatus::kFrame) {
       last_source_time_us_ = frame.timestamp_us;
       PublishFrame(frame, SteadyNowUs());
     } else if (status == sources::SourceStatus::kEnd || status == sources::SourceStatus::kError) {
-      if (status == sources::SourceStatus::kError) log->error("hand source: {}", health.last_error);
+      if (status == sources::SourceStatus::kError) {
+        log->error("hand source: {}", source_->Health().last_error);
+      }
       source_ended_ = true;
     }
   }
   PublishHeartbeat();  // the hand is gone: tell the robot rather than leave it to the deadline
+}
+
+// The state's name is a literal: copied for the status line and the console only on a change.
+void StationNode::NoteSourceState(sources::SourceState state) {
+  if (state == last_source_state_) return;
+  last_source_state_ = state;
+  std::lock_guard lock(shared_mutex_);
+  source_state_ = std::string(sources::ToString(state));
 }
 
 void StationNode::StampTarget(std::int64_t capture_mono_us, handpick_TargetPose* pose) {
@@ -223,7 +230,9 @@ void StationNode::TakeJointStates() {
   const auto taken = joint_reader_.Take();
   if (!taken.ok()) return;
   const std::int64_t now = SteadyNowUs();
-  for (const handpick_JointState& state : taken->samples) core_.OnJointState(state, now);
+  for (const handpick_JointState& state : taken->samples) {
+    if (refused_.Admit(state, now)) core_.OnJointState(state, now);
+  }
   if (!taken->samples.empty() && core_.joint_state().mono_us != 0) {
     std::lock_guard lock(shared_mutex_);
     echo_robot_mono_us_ = core_.joint_state().mono_us;
@@ -232,24 +241,45 @@ void StationNode::TakeJointStates() {
 }
 
 void StationNode::PollRobot() {
-  if (const auto taken = status_reader_.Take(); taken.ok() && taken->latest()) {
+  const std::int64_t now = SteadyNowUs();
+  if (const auto taken = status_reader_.Take();
+      taken.ok() && taken->latest() && refused_.Admit(*taken->latest(), now)) {
     core_.OnStatus(*taken->latest());
   }
   TakeJointStates();
   if (const auto taken = harvest_reader_.Take(); taken.ok()) {
     for (const handpick_HarvestEvent& event : taken->samples) {
-      if (!core_.OnHarvestEvent(event)) continue;  // history of other sessions
+      if (!refused_.Admit(event, now) || !core_.OnHarvestEvent(event)) continue;
       logging::Get("station.robot")->info("{}", dds::TextOf(event.reason));
     }
   }
   if (const auto taken = fault_reader_.Take(); taken.ok()) {
     for (const handpick_Fault& fault : taken->samples) {
-      if (!core_.OnFault(fault)) continue;
+      if (!refused_.Admit(fault, now) || !core_.OnFault(fault)) continue;
       auto log = logging::Get("station.robot");
       log->log(fault.severity >= handpick_SEVERITY_ERROR ? spdlog::level::err : spdlog::level::warn,
                "robot fault: {}", dds::TextOf(fault.text));
     }
   }
+  ReportRefusedSamples(now);
+}
+
+// One line when the robot's samples start being refused, then at most one per interval while
+// they still are: a faulty or hostile peer must not flood the log.
+void StationNode::ReportRefusedSamples(std::int64_t now_us) {
+  constexpr std::int64_t kReportIntervalUs = 5'000'000;
+  if (refused_.count() == refused_reported_ ||
+      (refused_reported_ != 0 && now_us < next_refused_report_us_)) {
+    return;
+  }
+  logging::Get("station.robot")
+      ->error(
+          "dropped {} sample(s) from robot '{}' that cannot be believed (latest: {}); "
+          "check that robot_server runs the same handpick version and look at its log",
+          refused_.count() - refused_reported_, options_.config.robot_id(),
+          refused_.latest().text());
+  refused_reported_ = refused_.count();
+  next_refused_report_us_ = now_us + kReportIntervalUs;
 }
 
 void StationNode::StartConsole() {
@@ -271,6 +301,10 @@ void StationNode::StartConsole() {
   console_options.ice_servers = console::IceServersJson(options_.config.webrtc());
   console_options.access = access.policy;
   console_options.tls = access.tls;
+  console_options.source_state = [this] {
+    std::lock_guard lock(shared_mutex_);
+    return source_state_;
+  };
   console_ = std::make_unique<console::ConsoleService>(
       participant_, console_options,
       [this](const console::ConsoleCommand& command) { return OnConsoleCommand(command); });
@@ -419,6 +453,11 @@ void StationNode::ShowStatus(bool final_line) {
                 robot.tracking_on ? "tracking" : "-", link.c_str(),
                 static_cast<double>(round_trip_us) / 1000.0, robot.fruit_count, latency.p50,
                 latency.p99, static_cast<double>(core_.latency_uncertainty_us()) / 1000.0);
+  if (refused_.count() != 0) {
+    const std::size_t used = std::strlen(line);
+    std::snprintf(line + used, sizeof line - used, " | %llu robot samples dropped",
+                  static_cast<unsigned long long>(refused_.count()));
+  }
   if (options_.interactive && !final_line) {
     std::fprintf(stderr, "\r%s\033[K", line);
   } else {

@@ -31,6 +31,7 @@
 #include "shared/dds/writer.h"
 #include "shared/hand/hand_pipeline.h"
 #include "shared/web/access_setup.h"
+#include "shared/wire/sample_check.h"
 
 namespace handpick::station {
 
@@ -63,6 +64,8 @@ class StationNode final : private CommandSink {
 
  private:
   void HandLoop();
+  // Records a change of the source's state for the status line and the console.
+  void NoteSourceState(sources::SourceState state);
   void PublishFrame(const hand::HandFrame& frame, std::int64_t capture_mono_us);
   void PublishHandSample(const hand::HandFrame& frame);
   void PublishHeartbeat();
@@ -91,6 +94,7 @@ class StationNode final : private CommandSink {
   void WaitForRobot(std::chrono::milliseconds timeout);
   void PollRobot();
   void TakeJointStates();
+  void ReportRefusedSamples(std::int64_t now_us);
   bool CommandReaderMatched() const;
   void HandleKey(char key);
   void ShowStatus(bool final_line);
@@ -125,6 +129,9 @@ class StationNode final : private CommandSink {
   std::unique_ptr<sources::HandSourceInterface> source_;
   // The session logic; the main thread's, except NextSeq() and identity() (fixed at start).
   StationCore core_;
+  wire::RefusedSamples refused_;  // robot samples dropped as impossible (PollRobot's thread)
+  std::uint64_t refused_reported_ = 0;
+  std::int64_t next_refused_report_us_ = 0;
   // Commands whose write timed out (the reliable writer stayed full past its blocking time on
   // a lossy link), in order, retried each cycle before any later one: the robot's sequence
   // gate refuses a number below one it applied, so a later command must not overtake them.
@@ -146,6 +153,7 @@ class StationNode final : private CommandSink {
   // Shared between the hand thread and the main thread.
   mutable std::mutex shared_mutex_;
   std::string source_state_ = "starting";
+  sources::SourceState last_source_state_ = sources::SourceState::kStarting;  // hand thread only
   // The newest joint state's robot stamp and when it was taken here: echoed in every target so
   // the robot can relate this machine's clock to its own (dds::LinkClock).
   std::int64_t echo_robot_mono_us_ = 0;

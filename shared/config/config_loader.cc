@@ -3,7 +3,9 @@
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/io/tokenizer.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -12,6 +14,7 @@
 
 extern const char kRobotDefaultsText[];
 extern const char kOperatorDefaultsText[];
+extern const char kCameraDefaultsText[];
 
 namespace handpick::config {
 namespace {
@@ -174,6 +177,47 @@ void ValidateMessage(const Message& message, const FieldContext& ctx) {
   CheckOrderedPairs(message, ctx);
 }
 
+// One step of a dotted field path: "name" or "name[index]" (index -1 for a singular field).
+struct PathStep {
+  std::string name;
+  int index = -1;
+};
+
+std::vector<PathStep> SplitFieldPath(const std::string& path) {
+  std::vector<PathStep> steps;
+  std::stringstream in(path);
+  for (std::string part; std::getline(in, part, '.');) {
+    PathStep step{part, -1};
+    const std::size_t bracket = part.find('[');
+    if (bracket != std::string::npos) {
+      step.name = part.substr(0, bracket);
+      step.index = std::atoi(part.c_str() + bracket + 1);
+    }
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+// Where `path` was written in the file, or nullopt when the file does not set it.
+std::optional<TextFormat::ParseLocation> FindLocation(const google::protobuf::Descriptor* type,
+                                                      const TextFormat::ParseInfoTree* tree,
+                                                      const std::string& path) {
+  const std::vector<PathStep> steps = SplitFieldPath(path);
+  for (std::size_t i = 0; i < steps.size() && tree != nullptr && type != nullptr; ++i) {
+    const FieldDescriptor* field = type->FindFieldByName(steps[i].name);
+    if (field == nullptr) return std::nullopt;
+    const int index = field->is_repeated() ? std::max(steps[i].index, 0) : -1;
+    if (i + 1 == steps.size()) {
+      const auto where = tree->GetLocation(field, index);
+      if (where.line < 0) return std::nullopt;
+      return where;
+    }
+    tree = tree->GetTreeForNested(field, index);
+    type = field->message_type();
+  }
+  return std::nullopt;
+}
+
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -226,8 +270,50 @@ std::vector<ConfigIssue> Validate(const Message& message, const std::string& fil
   return issues;
 }
 
+namespace {
+
+// Rules of the camera's configuration its bounds cannot state.
+std::vector<ConfigIssue> CameraRules(const Message& message) {
+  const auto& camera = static_cast<const CameraConfig&>(message);
+  std::vector<ConfigIssue> violations;
+  if (camera.width() % 2 != 0) {
+    violations.push_back({.field = "width", .reason = std::to_string(camera.width()) +
+                                       " is odd; 4:2:0 video needs an even width, e.g. 640"});
+  }
+  if (camera.height() % 2 != 0) {
+    violations.push_back({.field = "height", .reason = std::to_string(camera.height()) +
+                                        " is odd; 4:2:0 video needs an even height, e.g. 480"});
+  }
+  if (camera.source() == CAMERA_SOURCE_V4L2 && camera.device().rfind("/dev/", 0) != 0) {
+    violations.push_back({.field = "device", .reason = "'" + camera.device() +
+                                        "' is not a device node; give the camera's /dev/videoN "
+                                        "(v4l2-ctl --list-devices lists them)"});
+  }
+  if (camera.source() == CAMERA_SOURCE_UNSPECIFIED) {
+    violations.push_back({.field = "source", .reason = "choose CAMERA_SOURCE_TEST or CAMERA_SOURCE_V4L2"});
+  }
+  if (camera.format() == CAMERA_FORMAT_UNSPECIFIED) {
+    violations.push_back({.field = "format", .reason = "choose CAMERA_FORMAT_YUY2, _MJPG, _I420 or _NV12"});
+  }
+  return violations;
+}
+
+}  // namespace
+
+void LocateIssues(const Message& root, const std::string& file,
+                  const TextFormat::ParseInfoTree* locations, std::vector<ConfigIssue>* issues) {
+  for (ConfigIssue& issue : *issues) {
+    issue.file = file;
+    if (locations == nullptr || issue.field.empty()) continue;
+    const auto where = FindLocation(root.GetDescriptor(), locations, issue.field);
+    if (!where) continue;
+    issue.line = where->line + 1;
+    issue.column = where->column + 1;
+  }
+}
+
 void LoadOver(std::string_view defaults_text, const std::optional<std::filesystem::path>& path,
-              Message* out) {
+              Message* out, const SemanticCheck& check) {
   auto issues = ParseText(defaults_text, kDefaultsName, out, nullptr);
   if (!issues.empty()) throw ConfigError(std::move(issues));
   TextFormat::ParseInfoTree locations;
@@ -241,17 +327,34 @@ void LoadOver(std::string_view defaults_text, const std::optional<std::filesyste
   }
   issues = Validate(*out, file, path ? &locations : nullptr);
   if (!issues.empty()) throw ConfigError(std::move(issues));
+  if (!check) return;
+  issues = check(*out);
+  LocateIssues(*out, file, path ? &locations : nullptr, &issues);
+  if (!issues.empty()) throw ConfigError(std::move(issues));
 }
 
-RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path) {
+RobotConfig LoadRobotConfig(const std::optional<std::filesystem::path>& path,
+                            const RobotConfigCheck& check) {
   RobotConfig config;
-  LoadOver(kRobotDefaultsText, path, &config);
+  SemanticCheck generic;
+  if (check) {
+    generic = [&check](const Message& message) {
+      return check(static_cast<const RobotConfig&>(message));
+    };
+  }
+  LoadOver(kRobotDefaultsText, path, &config, generic);
   return config;
 }
 
 OperatorConfig LoadOperatorConfig(const std::optional<std::filesystem::path>& path) {
   OperatorConfig config;
   LoadOver(kOperatorDefaultsText, path, &config);
+  return config;
+}
+
+CameraConfig LoadCameraConfig(const std::optional<std::filesystem::path>& path) {
+  CameraConfig config;
+  LoadOver(kCameraDefaultsText, path, &config, CameraRules);
   return config;
 }
 

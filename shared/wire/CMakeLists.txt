@@ -6,10 +6,11 @@ target_include_directories(handpick_wire_topics INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(handpick_wire_topics INTERFACE handpick_idl)
 
 # handpick_wire: the topic catalog and type dispatch, the enum names, samples as JSON and the
-# camera's signalling samples.
+# plausibility check of received samples, and the camera's signalling samples.
 handpick_library(handpick_wire
   SOURCES
     camera_signal.cc
+    sample_check.cc
     sample_json.cc
     topic_catalog.cc
     wire_enum_names.cc

@@ -23,4 +23,6 @@
   X(kRobotStatus, handpick_RobotStatus, "handpick_robot_status", kStatus, RobotStatus)        \
   X(kHarvestEvent, handpick_HarvestEvent, "handpick_harvest_event", kEvent, HarvestEvent)     \
   X(kFault, handpick_Fault, "handpick_fault", kEvent, Fault)                                  \
+  X(kCameraStatus, handpick_CameraStatus, "handpick_camera_status", kStatus, CameraStatus)    \
+  X(kCameraFrame, handpick_CameraFrame, "handpick_camera_frame", kTelemetry, CameraFrame)     \
   X(kCameraSignal, handpick_CameraSignal, "handpick_camera_signal", kCommand, CameraSignal)

@@ -1,4 +1,4 @@
-// Glass to glass on one machine: handpick-camera-webrtc stamps each frame with its capture
+// Glass to glass on one machine: handpick-camera --test-source stamps each frame with its capture
 // time, the dashboard's page in headless Chromium reads the stamp of every displayed frame
 // (requestVideoFrameCallback's expected display time) and reports the latency percentiles,
 // the frames dropped (counter gaps) and the received bitrate.
@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "tests/camera/camera_rig.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 
 namespace {
 
@@ -58,7 +58,7 @@ int Run(int seconds, bool json) {
 int main(int argc, char** argv) {
   CLI::App app{
       "Glass-to-glass latency, dropped frames and bitrate of the camera's WebRTC video "
-      "in headless Chromium (handpick-camera-webrtc -> dashboard page)",
+      "in headless Chromium (handpick-camera --test-source -> dashboard page)",
       "camera_glass_to_glass_bench"};
   int seconds = 20;
   bool json = false;

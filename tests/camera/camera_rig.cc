@@ -4,8 +4,14 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
+#include "handpick_robot.h"
+#include "shared/dds/participant.h"
+#include "shared/dds/reader.h"
+#include "shared/dds/text_field.h"
 #include "tests/support/built_program.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/js_checks.h"
 
 namespace handpick::camera_testing {
@@ -28,15 +34,34 @@ std::optional<std::string> BrowserUnavailable() {
 std::unique_ptr<ChildProcess> StartCamera(std::uint32_t domain, const std::string& robot_id,
                                           std::string* failure) {
   auto camera = std::make_unique<ChildProcess>(
-      handpick::testing::BuiltProgram(HANDPICK_CAMERA_WEBRTC_PROGRAM),
-      system_testing::WithDds({"--robot-id", robot_id, "--log-level", "warn"}, domain));
-  for (int i = 0; i < 10; ++i) {
-    const auto line = camera->ReadLine(20s);
-    if (!line) break;
-    if (line->rfind("camera: streaming", 0) == 0) return camera;
-  }
-  *failure = "handpick-camera-webrtc did not start streaming: " + camera->output();
+      handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM),
+      system_testing::WithDds({"--test-source", "--robot-id", robot_id, "--log-level", "warn"},
+                              domain));
+  const auto streaming = WaitForCameraStatus(
+      domain, robot_id, [](const auto& s) { return s.state == handpick_CAMERA_STREAMING; }, 20s,
+      camera.get());
+  if (streaming) return camera;
+  *failure = "handpick-camera --test-source did not start streaming: " + camera->output();
   return nullptr;
+}
+
+std::optional<handpick_CameraStatus> WaitForCameraStatus(
+    std::uint32_t domain, const std::string& robot_id,
+    const std::function<bool(const handpick_CameraStatus&)>& wanted,
+    std::chrono::milliseconds timeout, ChildProcess* camera) {
+  const dds::Participant participant =
+      dds::MakeParticipant(handpick::testing::LoopbackFlags(domain));
+  dds::Reader<handpick_CameraStatus> statuses(participant);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline && !(camera && camera->WaitForExit(0ms))) {
+    if (auto taken = statuses.Take(); taken.ok()) {
+      for (const auto& status : taken->samples) {
+        if (dds::TextOf(status.robot_id) == robot_id && wanted(status)) return status;
+      }
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  return std::nullopt;
 }
 
 Dashboard StartDashboard(std::uint32_t domain, const std::string& robot_id) {

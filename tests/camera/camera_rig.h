@@ -1,16 +1,18 @@
-// Starting the camera's video path for browser tests and the bench: handpick-camera-webrtc
-// (the stamped test picture over WebRTC), handpick-monitor dashboard and tests/js/camera_view.mjs
-// in headless Chromium, as real processes on a test DDS domain.
+// Starting the camera's video path for browser tests and the bench: handpick-camera
+// --test-source (the stamped test pattern, served over WebRTC), handpick-monitor dashboard and
+// tests/js/camera_view.mjs in headless Chromium, as real processes on a test DDS domain.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "tests/system/system_launch.h"
+#include "handpick_robot.h"
+#include "tests/support/system_launch.h"
 
 namespace handpick::camera_testing {
 
@@ -19,10 +21,17 @@ using handpick::testing::ChildProcess;
 // Why the browser checks cannot run here (no Chromium, node or playwright-core), or nullopt.
 std::optional<std::string> BrowserUnavailable();
 
-// handpick-camera-webrtc for `robot_id` on `domain`, once it says it streams; nullptr (with
-// its output in `failure`) when it does not within 20 s.
+// handpick-camera --test-source for `robot_id` on `domain`, once its status says it streams;
+// nullptr (with its output in `failure`) when it does not within 20 s.
 std::unique_ptr<ChildProcess> StartCamera(std::uint32_t domain, const std::string& robot_id,
                                           std::string* failure);
+
+// The first status of `robot_id`'s camera on `domain` that `wanted` accepts within `timeout`;
+// nullopt when none did, or when `camera` (if given) exited first.
+std::optional<handpick_CameraStatus> WaitForCameraStatus(
+    std::uint32_t domain, const std::string& robot_id,
+    const std::function<bool(const handpick_CameraStatus&)>& wanted,
+    std::chrono::milliseconds timeout, ChildProcess* camera = nullptr);
 
 // A read-only dashboard on a free port and the URL it printed ("" when it printed none).
 struct Dashboard {

@@ -1,15 +1,16 @@
-// The camera's live video in a real browser: handpick-camera-webrtc (stamped test picture,
-// H.264, webrtcbin) with its signalling over real DDS, relayed by operator_station's console and
-// by handpick-monitor dashboard to headless Chromium (tests/js/camera_view.mjs), which reads
-// each displayed frame's stamp back from the <video>. Checks: the console plays and its frame
+// The camera's live video in a real browser: handpick-camera --test-source (stamped test
+// pattern, H.264, webrtcbin) with its signalling over real DDS, relayed by operator_station's
+// console and by handpick-monitor dashboard to headless Chromium (tests/js/camera_view.mjs), which
+// reads each displayed frame's stamp back from the <video>. Checks: the console plays and its frame
 // counter advances; a second viewer (the dashboard) plays beside it and is view-only; the
 // console survives a page reload and a camera process restart.
 #include <gtest/gtest.h>
 
+#include <future>
 #include <iostream>
 
 #include "tests/camera/camera_rig.h"
-#include "tests/dds/dds_test_env.h"
+#include "tests/support/dds_test_env.h"
 
 namespace handpick::camera_testing {
 namespace {
@@ -70,12 +71,18 @@ TEST_F(CameraViewTest, ConsoleAndDashboardPlayAndSurviveReloadAndCameraRestart) 
   camera->WaitForExit(10s);
   camera = StartCamera(domain, "arm1", &failure);
   ASSERT_TRUE(camera) << failure;
+  // Watched while the pages join the new camera: its status counts both viewers.
+  auto two_counted = std::async(std::launch::async, [domain] {
+    return WaitForCameraStatus(
+        domain, "arm1", [](const auto& s) { return s.viewers == 2; }, 90s);
+  });
   browser->CloseStdin();
   const auto restarted = BrowserStep(*browser, "restarted", 120s, &failure);
   ASSERT_TRUE(restarted) << failure;
   std::cout << "camera restarted: " << restarted->dump() << std::endl;
   ExpectPlaying((*restarted)["console"], "the console's video after a camera restart");
   ExpectPlaying((*restarted)["dashboard"], "the dashboard's video after a camera restart");
+  EXPECT_TRUE(two_counted.get()) << "the camera's status never counted the two viewers";
 
   const auto done = BrowserStep(*browser, "done", 60s, &failure);
   ASSERT_TRUE(done) << failure;

@@ -41,8 +41,12 @@ class ConfigLoaderTest : public ::testing::Test {
     ADD_FAILURE() << "expected a ConfigError for:\n" << text;
     return "";
   }
-  std::string RobotError(const std::string& text) { return ErrorOf(LoadRobotConfig, text); }
-  std::string OperatorError(const std::string& text) { return ErrorOf(LoadOperatorConfig, text); }
+  std::string RobotError(const std::string& text) {
+    return ErrorOf([](const auto& path) { return LoadRobotConfig(path); }, text);
+  }
+  std::string OperatorError(const std::string& text) {
+    return ErrorOf([](const auto& path) { return LoadOperatorConfig(path); }, text);
+  }
 
   std::filesystem::path dir_;
 };
@@ -91,6 +95,16 @@ TEST_F(ConfigLoaderTest, MinAboveMaxIsRefused) {
   EXPECT_THAT(error, AllOf(HasSubstr("arm.shoulder.min_deg"), HasSubstr("arm.shoulder.max_deg")));
 }
 
+TEST_F(ConfigLoaderTest, BringUpAndEngageSettingsOutsideTheirBoundsAreEachNamed) {
+  const std::string error = RobotError(
+      "servo_bus { bring_up_retries: 500 reading_speed_margin: 0.5 }\n"
+      "motion { engage_distance_deg: 0 engage_speed_scale: 1.5 }\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("config.pbtxt:1:"), HasSubstr("servo_bus.bring_up_retries"),
+                           HasSubstr("servo_bus.reading_speed_margin"),
+                           HasSubstr("config.pbtxt:2:"), HasSubstr("motion.engage_distance_deg"),
+                           HasSubstr("motion.engage_speed_scale")));
+}
+
 TEST_F(ConfigLoaderTest, NotANumberIsRefused) {
   const std::string error = RobotError("arm { correctness_tolerance_m: nan }\n");
   EXPECT_THAT(error, AllOf(HasSubstr("arm.correctness_tolerance_m"), HasSubstr("not a finite")));
@@ -115,6 +129,19 @@ TEST_F(ConfigLoaderTest, TurnWithoutCredentialsIsRefused) {
   const std::string error = OperatorError("webrtc { turn { url: \"turn:relay.lan\" } }\n");
   EXPECT_THAT(error, AllOf(HasSubstr("webrtc.turn.url"), HasSubstr("needs webrtc.turn.username"),
                            HasSubstr("needs webrtc.turn.credential")));
+}
+
+TEST_F(ConfigLoaderTest, TheCameraTakesTheSameCheckedWebRtcBlock) {
+  EXPECT_EQ(LoadCameraConfig(std::nullopt).webrtc().max_viewers(), 8);
+  const CameraConfig config = LoadCameraConfig(
+      Write("webrtc { stun_url: \"stun:stun.example.org:3478\" max_viewers: 2 }\n"));
+  EXPECT_EQ(config.webrtc().stun_url(), "stun:stun.example.org:3478");
+  EXPECT_EQ(config.webrtc().max_viewers(), 2);
+  const std::string error =
+      ErrorOf([](const auto& path) { return LoadCameraConfig(path); },
+              "webrtc {\n  turn { url: \"turn:relay.lan\" }\n  max_viewers: 0\n}\n");
+  EXPECT_THAT(error, AllOf(HasSubstr("webrtc.turn.url"), HasSubstr("needs webrtc.turn.username"),
+                           HasSubstr("webrtc.max_viewers")));
 }
 
 TEST_F(ConfigLoaderTest, EveryViolationIsReportedAtOnce) {
@@ -166,12 +193,51 @@ TEST(ShippedConfigs, EveryShippedFileLoads) {
       EXPECT_NO_THROW(LoadOperatorConfig(entry.path()));
     } else if (name.rfind("robot", 0) == 0) {
       EXPECT_NO_THROW(LoadRobotConfig(entry.path()));
+    } else if (name.rfind("camera", 0) == 0) {
+      EXPECT_NO_THROW(LoadCameraConfig(entry.path()));
     } else {
-      ADD_FAILURE() << "shipped config files start with robot or operator: " << name;
+      ADD_FAILURE() << "shipped config files start with robot, operator or camera: " << name;
     }
     ++loaded;
   }
   EXPECT_GE(loaded, 2);
+}
+
+// A program's own check (LoadRobotConfig's second argument) names fields by path; the loader
+// points each at the file and at the line where the field was written.
+TEST_F(ConfigLoaderTest, SemanticCheckIssuesGetFileLineAndColumn) {
+  const auto path = Write("robot_id: \"arm7\"\nservo_bus {\n  elbow {\n    id: 9\n  }\n}\n");
+  const RobotConfigCheck check = [](const RobotConfig& config) {
+    std::vector<ConfigIssue> issues;
+    if (config.servo_bus().elbow().id() == 9)
+      issues.push_back({"", 0, 0, "servo_bus.elbow.id", "nine"});
+    issues.push_back({"", 0, 0, "servo_bus.waist.id", "only in the defaults"});
+    return issues;
+  };
+  try {
+    LoadRobotConfig(path, check);
+    FAIL() << "the check's issues were ignored";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.issues().size(), 2u);
+    EXPECT_EQ(error.issues()[0].ToString(), path.string() + ":4:5: servo_bus.elbow.id: nine");
+    EXPECT_EQ(error.issues()[1].ToString(),
+              path.string() + ": servo_bus.waist.id: only in the defaults");
+  }
+  EXPECT_EQ(LoadRobotConfig(path, [](const RobotConfig&) { return std::vector<ConfigIssue>{}; })
+                .robot_id(),
+            "arm7");
+}
+
+TEST_F(ConfigLoaderTest, SemanticCheckRunsOnlyAfterTheSchemaPasses) {
+  const auto path = Write("servo_bus { baud: 1 }\n");
+  bool called = false;
+  EXPECT_THROW(LoadRobotConfig(path,
+                               [&](const RobotConfig&) {
+                                 called = true;
+                                 return std::vector<ConfigIssue>{};
+                               }),
+               ConfigError);
+  EXPECT_FALSE(called);
 }
 
 }  // namespace

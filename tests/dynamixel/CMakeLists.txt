@@ -21,3 +21,18 @@ handpick_benchmark(dynamixel_cycle_benchmark
   SOURCES cycle_benchmark.cc
   DEPS handpick_dynamixel handpick_virtual_bus benchmark::benchmark
   SMOKE_ARGS --benchmark_min_time=0.2)
+# handpick-dxl's refusals, confirmations, setup and calibrate against the virtual bus program.
+handpick_test(dynamixel_dxl_safety_test LABEL integration
+  SOURCES dxl_safety_test.cc
+  DEPS handpick_test_process_run handpick_test_interactive_process handpick_test_built_program
+  TIMEOUT 600)
+add_dependencies(dynamixel_dxl_safety_test handpick-dxl handpick-virtual-bus robot_server)
+handpick_test(dynamixel_dxl_checks_test LABEL unit SANITIZE
+  SOURCES dxl_checks_test.cc
+  DEPS handpick_dxl_tool)
+handpick_test(dynamixel_virtual_bus_wiring_test LABEL unit SANITIZE
+  SOURCES virtual_bus_wiring_test.cc
+  DEPS handpick_virtual_bus)
+handpick_test(dynamixel_noisy_line_test LABEL integration SANITIZE
+  SOURCES noisy_line_test.cc
+  DEPS handpick_dynamixel handpick_virtual_bus TIMEOUT 300)

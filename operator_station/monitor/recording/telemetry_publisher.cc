@@ -13,7 +13,24 @@ class TelemetryPublisher::TopicWriter {
 
 namespace {
 
-template <class T>
+// The recorded message of a topic back to its wire sample: its protobuf mirror.
+struct FromMirror {
+  template <class Message, class T>
+  void operator()(const Message& message, T* sample) {
+    telemetry::FromProto(message, sample);
+  }
+};
+
+// Camera frames are recorded once, as foxglove.CompressedVideo on "/<robot>/video"
+// (telemetry_tap.h), so they are replayed from it, numbered in replay order.
+struct FromVideo {
+  std::uint64_t seq = 0;
+  void operator()(const foxglove::CompressedVideo& message, handpick_CameraFrame* sample) {
+    telemetry::CameraFrameFromVideo(message, seq++, sample);
+  }
+};
+
+template <class T, class Message = telemetry::ProtoMirrorOf<T>, class Conversion = FromMirror>
 class TypedWriter final : public TelemetryPublisher::TopicWriter {
  public:
   explicit TypedWriter(const dds::Participant& participant) : writer_(participant) {}
@@ -22,7 +39,7 @@ class TypedWriter final : public TelemetryPublisher::TopicWriter {
     if (!message_.ParseFromArray(data.data(), static_cast<int>(data.size()))) {
       return PublishResult::kUndecodable;
     }
-    telemetry::FromProto(message_, &sample_);
+    convert_(message_, &sample_);
     const dds::Status status = writer_.Write(sample_);
     if (status.ok()) return PublishResult::kPublished;
     error = status;
@@ -31,15 +48,22 @@ class TypedWriter final : public TelemetryPublisher::TopicWriter {
 
  private:
   dds::Writer<T> writer_;
-  telemetry::ProtoMirrorOf<T> message_;
+  Message message_;
+  Conversion convert_;
   T sample_{};
 };
+
+using VideoFrameWriter = TypedWriter<handpick_CameraFrame, foxglove::CompressedVideo, FromVideo>;
 
 }  // namespace
 
 TelemetryPublisher::TelemetryPublisher(const dds::Participant& participant,
                                        std::span<const wire::TopicId> topics) {
   for (wire::TopicId topic : topics) {
+    if (topic == wire::TopicId::kCameraFrame) {
+      writers_[static_cast<std::size_t>(topic)] = std::make_unique<VideoFrameWriter>(participant);
+      continue;
+    }
     writers_[static_cast<std::size_t>(topic)] =
         wire::VisitTopicType(topic, [&]<class T>(std::type_identity<T>) {
           return std::unique_ptr<TopicWriter>(std::make_unique<TypedWriter<T>>(participant));

@@ -38,6 +38,17 @@ void VirtualServo::Reboot() {
   Publish();
 }
 
+bool VirtualServo::MoveByHand(double ticks) {
+  if (Get(Item::kTorqueEnable) != 0) return false;
+  position_ticks_ = std::clamp(ticks, 0.0, model_->position_ticks - 1.0);
+  Publish();
+  return true;
+}
+
+std::uint32_t VirtualServo::baud_bps() const {
+  return BaudCodeToBps(protocol(), Get(Item::kBaudRate)).value_or(0);
+}
+
 std::uint32_t VirtualServo::Get(Item item) const {
   const ControlItem* entry = model_->Find(item);
   if (entry == nullptr) return 0;
@@ -54,6 +65,27 @@ bool VirtualServo::Read(std::uint16_t address, std::uint16_t length,
   if (address + length > kTableBytes || length > out.size()) return false;
   std::copy_n(memory_.begin() + address, length, out.begin());
   return true;
+}
+
+void VirtualServo::FalsifyReading(std::uint16_t address, std::uint16_t length,
+                                  std::span<std::uint8_t> data) {
+  const ControlItem* item = model_->Find(Item::kPresentPosition);
+  if (item == nullptr || item->address < address || item->address + item->size > address + length ||
+      (faults_.jump_ticks == 0 && !faults_.reversed_reading)) {
+    return;
+  }
+  double reported = position_ticks_;
+  if (faults_.reversed_reading) reported = 2 * faults_.reversed_around_ticks - reported;
+  reported += faults_.jump_ticks;
+  faults_.jump_ticks = 0;
+  const double last = model_->position_ticks - 1;
+  WriteLe(static_cast<std::uint32_t>(std::lround(std::clamp(reported, 0.0, last))), item->size,
+          data.data() + (item->address - address));
+}
+
+void VirtualServo::SetReversedReading(bool on) {
+  faults_.reversed_reading = on;
+  faults_.reversed_around_ticks = position_ticks_;
 }
 
 std::uint8_t VirtualServo::Write(std::uint16_t address, std::span<const std::uint8_t> data) {

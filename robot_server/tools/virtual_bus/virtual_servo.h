@@ -18,6 +18,12 @@ struct ServoFaults {
   bool overload = false;             // overload error bit in every reply
   bool overheat = false;             // overheating error bit, temperature pinned above the limit
   std::uint32_t extra_delay_us = 0;  // added to the return delay
+  bool unplugged = false;            // not on the line: hears and answers nothing
+  // Reading faults, applied to the present position a reply reports (the checksum is computed
+  // afterwards, so they pass it like bit flips that cancel out):
+  std::int32_t jump_ticks = 0;       // added to the next reading only, then cleared
+  bool reversed_reading = false;     // the reading moves against the motion (broken feedback)
+  double reversed_around_ticks = 0;  // where the reversed reading mirrors the true position
 };
 
 class VirtualServo {
@@ -34,12 +40,21 @@ class VirtualServo {
   bool Read(std::uint16_t address, std::uint16_t length, std::span<std::uint8_t> out) const;
   // Writes `data` at `address`; returns the status error byte (0 = accepted).
   std::uint8_t Write(std::uint16_t address, std::span<const std::uint8_t> data);
+  // Applies the reading faults to `data`, the bytes of `length` read at `address`.
+  void FalsifyReading(std::uint16_t address, std::uint16_t length, std::span<std::uint8_t> data);
+  // Starts (or stops) reporting the position mirrored around where the servo stands now.
+  void SetReversedReading(bool on);
   // Error byte of a reply: the instruction's own error or'ed with the hardware alarms.
   std::uint8_t StatusError(std::uint8_t instruction_error) const;
   // Advances motion, load and temperature by `dt_s` seconds.
   void Advance(double dt_s);
   // Power cycle: RAM items back to their initial values (torque off).
   void Reboot();
+  // A person turns the horn by hand to `ticks` (only possible with torque off): false, and
+  // nothing moves, while the servo holds its position.
+  bool MoveByHand(double ticks);
+  // The line rate this servo's baud_rate item selects, bit/s (0 when the code is invalid).
+  std::uint32_t baud_bps() const;
 
   ServoFaults& faults() { return faults_; }
   const ServoFaults& faults() const { return faults_; }
