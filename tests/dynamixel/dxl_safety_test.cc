@@ -263,7 +263,7 @@ TEST(ServoConfigAtLoadTest, PrintConfigRefusesUnknownModelAndBackendWithTheirLoc
   const auto path = std::filesystem::temp_directory_path() /
                     ("dxl_bad_servo_bus_" + std::to_string(::getpid()) + ".pbtxt");
   std::ofstream(path) << "servo_bus {\n  backend: \"dynamxel\"\n  waist { model: \"mx64\" }\n}\n";
-  for (const std::string program : {BuiltProgram("robot_server/server/robot_server"), Dxl()}) {
+  for (const std::string& program : {BuiltProgram("robot_server/server/robot_server"), Dxl()}) {
     const ProcessResult result =
         RunProcess(program, {"--print-config", "--config", path.string()}, 30s);
     EXPECT_EQ(result.exit_code, 2) << program;
