@@ -50,7 +50,12 @@ std::optional<Found> Probe(Link& link, const std::vector<dxl::Protocol>& protoco
 }
 
 Found Identify(Link& link, const Options& options) {
-  if (auto found = Probe(link, Protocols(options.protocol), options.id)) return *found;
+  // A few tries: a loaded machine or a busy USB adapter now and then answers after the reply
+  // timeout, and "no servo answers" must mean none did.
+  constexpr int kTries = 3;
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    if (auto found = Probe(link, Protocols(options.protocol), options.id)) return *found;
+  }
   throw std::runtime_error("no servo answers at id " + std::to_string(options.id) + " on " +
                            options.device + " at " + std::to_string(link.baud()) +
                            " bit/s; try `handpick-dxl scan`");
