@@ -50,14 +50,6 @@ std::vector<std::string> RobotOnBus(const std::filesystem::path& link,
       "--state-dir", state_dir.string()};
 }
 
-const handpick_HarvestEvent* FindOutcome(const std::vector<handpick_HarvestEvent>& events,
-                                         handpick_HarvestOutcome outcome) {
-  for (const auto& event : events) {
-    if (event.outcome == outcome) return &event;
-  }
-  return nullptr;
-}
-
 TEST(ProcessFaultTest, ARobotKilledMidPickRestartsWhereTheServosAreAndReportsThePick) {
   const std::uint32_t domain = TestDomain(0);
   const std::string robot_id = "flt-restart";
@@ -101,9 +93,9 @@ TEST(ProcessFaultTest, ARobotKilledMidPickRestartsWhereTheServosAreAndReportsThe
   EXPECT_NE(text.find("pick 1 interrupted by restart in phase to basket"), std::string::npos)
       << text;
   ASSERT_TRUE(observer.WaitForJointStates(robot_id, restart_us, 1, 10s));
-  const auto* interrupted =
-      FindOutcome(observer.HarvestEvents(robot_id), handpick_OUTCOME_INTERRUPTED);
-  ASSERT_NE(interrupted, nullptr) << "no HarvestEvent with OUTCOME_INTERRUPTED";
+  const auto interrupted = observer.WaitForHarvestEvent(
+      robot_id, [](const auto& e) { return e.outcome == handpick_OUTCOME_INTERRUPTED; }, 10s);
+  ASSERT_TRUE(interrupted.has_value()) << "no HarvestEvent with OUTCOME_INTERRUPTED";
   EXPECT_EQ(interrupted->pick_number, 1u);
   EXPECT_EQ(interrupted->phase, handpick_PHASE_MOVE_TO_BASKET);
 

@@ -121,6 +121,23 @@ std::optional<handpick_Fault> RobotObserver::WaitForFault(const std::string& rob
   return found;
 }
 
+std::optional<handpick_HarvestEvent> RobotObserver::WaitForHarvestEvent(
+    const std::string& robot_id, const HarvestTest& test, std::chrono::milliseconds timeout) const {
+  std::optional<handpick_HarvestEvent> found;
+  PollUntil(
+      [&] {
+        for (const handpick_HarvestEvent& event : harvest_events_) {
+          if (OfRobot(event, robot_id) && test(event)) {
+            found = event;
+            return true;
+          }
+        }
+        return false;
+      },
+      timeout);
+  return found;
+}
+
 bool RobotObserver::WaitForJointStates(const std::string& robot_id, std::int64_t since_us,
                                        std::size_t count, std::chrono::milliseconds timeout) const {
   return PollUntil(
@@ -170,15 +187,6 @@ std::vector<handpick_Fault> RobotObserver::Faults(const std::string& robot_id,
   std::vector<handpick_Fault> out;
   for (const auto& fault : faults_) {
     if (OfRobot(fault, robot_id) && fault.time_us >= since_us) out.push_back(fault);
-  }
-  return out;
-}
-
-std::vector<handpick_HarvestEvent> RobotObserver::HarvestEvents(const std::string& robot_id) const {
-  std::lock_guard lock(mutex_);
-  std::vector<handpick_HarvestEvent> out;
-  for (const auto& event : harvest_events_) {
-    if (OfRobot(event, robot_id)) out.push_back(event);
   }
   return out;
 }

@@ -31,6 +31,7 @@ class RobotObserver {
 
   using StatusTest = std::function<bool(const handpick_RobotStatus&)>;
   using FaultTest = std::function<bool(const handpick_Fault&)>;
+  using HarvestTest = std::function<bool(const handpick_HarvestEvent&)>;
 
   // The first status of `robot_id` received from now on (or already the latest) that passes
   // `test`, or nullopt after `timeout`.
@@ -41,6 +42,11 @@ class RobotObserver {
   std::optional<handpick_Fault> WaitForFault(const std::string& robot_id, std::int64_t since_us,
                                              const FaultTest& test,
                                              std::chrono::milliseconds timeout) const;
+  // The first harvest event of `robot_id` that passes `test`. Each topic's writer is matched on
+  // its own, so an event published just before a fault may still arrive after it.
+  std::optional<handpick_HarvestEvent> WaitForHarvestEvent(const std::string& robot_id,
+                                                           const HarvestTest& test,
+                                                           std::chrono::milliseconds timeout) const;
   // Waits until `count` joint states of `robot_id` stamped at or after `since_us` arrived.
   bool WaitForJointStates(const std::string& robot_id, std::int64_t since_us, std::size_t count,
                           std::chrono::milliseconds timeout) const;
@@ -51,7 +57,6 @@ class RobotObserver {
   std::vector<handpick_JointState> JointStates(const std::string& robot_id, std::int64_t from_us,
                                                std::int64_t to_us = INT64_MAX) const;
   std::vector<handpick_Fault> Faults(const std::string& robot_id, std::int64_t since_us) const;
-  std::vector<handpick_HarvestEvent> HarvestEvents(const std::string& robot_id) const;
 
  private:
   void Record();

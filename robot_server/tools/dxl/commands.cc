@@ -91,7 +91,9 @@ int Scan(const Options& options) {
                 << ProtocolText(protocol) << ", ids " << first << "-" << last << "\n";
       Link link(options, baud);
       for (std::uint32_t id = first; id <= last; ++id) {
-        const auto servo = Probe(link, {protocol}, static_cast<int>(id));
+        // One round per id: a survey of 253 ids stays quick; a servo it misses is found
+        // by the next scan, and every change pings again with all its rounds.
+        const auto servo = Probe(link, {protocol}, static_cast<int>(id), 1);
         if (!servo) continue;
         found.push_back({{"id", id},
                          {"protocol", ProtocolText(protocol)},

@@ -37,25 +37,23 @@ std::string ProtocolText(dxl::Protocol protocol) {
   return protocol == dxl::Protocol::kV1 ? "1.0" : "2.0";
 }
 
-std::optional<Found> Probe(Link& link, const std::vector<dxl::Protocol>& protocols, int id) {
-  for (dxl::Protocol protocol : protocols) {
-    dxl::PingInfo info;
-    const BusStatus status =
-        dxl::PingServo(link.get(), protocol, static_cast<std::uint8_t>(id), &info);
-    if (status == BusStatus::kOk || status == BusStatus::kServoError) {
-      return Found{protocol, dxl::FindModelByNumber(protocol, info.model_number), info};
+std::optional<Found> Probe(Link& link, const std::vector<dxl::Protocol>& protocols, int id,
+                           int tries) {
+  for (int attempt = 0; attempt < tries; ++attempt) {
+    for (dxl::Protocol protocol : protocols) {
+      dxl::PingInfo info;
+      const BusStatus status =
+          dxl::PingServo(link.get(), protocol, static_cast<std::uint8_t>(id), &info);
+      if (status == BusStatus::kOk || status == BusStatus::kServoError) {
+        return Found{protocol, dxl::FindModelByNumber(protocol, info.model_number), info};
+      }
     }
   }
   return std::nullopt;
 }
 
 Found Identify(Link& link, const Options& options) {
-  // A few tries: a loaded machine or a busy USB adapter now and then answers after the reply
-  // timeout, and "no servo answers" must mean none did.
-  constexpr int kTries = 3;
-  for (int attempt = 0; attempt < kTries; ++attempt) {
-    if (auto found = Probe(link, Protocols(options.protocol), options.id)) return *found;
-  }
+  if (auto found = Probe(link, Protocols(options.protocol), options.id)) return *found;
   throw std::runtime_error("no servo answers at id " + std::to_string(options.id) + " on " +
                            options.device + " at " + std::to_string(link.baud()) +
                            " bit/s; try `handpick-dxl scan`");

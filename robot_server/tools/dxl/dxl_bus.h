@@ -56,8 +56,12 @@ struct Found {
 std::vector<dxl::Protocol> Protocols(const std::string& choice);
 std::string ProtocolText(dxl::Protocol protocol);
 
-// Pings `id` in every protocol of `protocols`; nullopt when nothing answers.
-std::optional<Found> Probe(Link& link, const std::vector<dxl::Protocol>& protocols, int id);
+// Pings `id` in every protocol of `protocols`, in up to `tries` rounds; nullopt when nothing
+// answers. Several rounds by default: a loaded machine or a busy USB adapter now and then
+// answers after the reply timeout, and both "none answers" and "that id is free" must mean it.
+constexpr int kProbeTries = 3;
+std::optional<Found> Probe(Link& link, const std::vector<dxl::Protocol>& protocols, int id,
+                           int tries = kProbeTries);
 // The servo options.id, or std::runtime_error saying that nothing answers.
 Found Identify(Link& link, const Options& options);
 // `found`'s model, or std::runtime_error when this tool has no control table for it.
