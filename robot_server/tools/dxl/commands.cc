@@ -91,9 +91,9 @@ int Scan(const Options& options) {
                 << ProtocolText(protocol) << ", ids " << first << "-" << last << "\n";
       Link link(options, baud);
       for (std::uint32_t id = first; id <= last; ++id) {
-        // One round per id: a survey of 253 ids stays quick; a servo it misses is found
-        // by the next scan, and every change pings again with all its rounds.
-        const auto servo = Probe(link, {protocol}, static_cast<int>(id), 1);
+        // Two rounds per id, not three: a survey of 253 ids stays a few seconds per rate,
+        // and one late reply still does not hide a servo (seen on a loaded machine).
+        const auto servo = Probe(link, {protocol}, static_cast<int>(id), kSurveyTries);
         if (!servo) continue;
         found.push_back({{"id", id},
                          {"protocol", ProtocolText(protocol)},

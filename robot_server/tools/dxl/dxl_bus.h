@@ -60,6 +60,7 @@ std::string ProtocolText(dxl::Protocol protocol);
 // answers. Several rounds by default: a loaded machine or a busy USB adapter now and then
 // answers after the reply timeout, and both "none answers" and "that id is free" must mean it.
 constexpr int kProbeTries = 3;
+constexpr int kSurveyTries = 2;  // for sweeps over many ids (scan, setup's search)
 std::optional<Found> Probe(Link& link, const std::vector<dxl::Protocol>& protocols, int id,
                            int tries = kProbeTries);
 // The servo options.id, or std::runtime_error saying that nothing answers.

@@ -82,8 +82,8 @@ std::optional<Located> FindLoneServo(const Options& options, const Target& targe
             Taken(options, done, id, rate) != (pass == Pass::kLikelyTaken)) {
           continue;
         }
-        // The sweep over every id is a survey, one round each, as in scan.
-        const int tries = pass == Pass::kEveryId ? 1 : kProbeTries;
+        // The sweep over every id is a survey, as in scan.
+        const int tries = pass == Pass::kEveryId ? kSurveyTries : kProbeTries;
         if (auto found = Probe(link, {target.model->protocol}, id, tries)) {
           return Located{id, rate, *found};
         }
