@@ -31,7 +31,7 @@ test_packages=(
   zstd lz4  # command-line tools: tests/js/mcap_validate.mjs decompresses MCAP chunks (Node 18)
   iproute2 openssl procps
   sqlite3  # the command-line shell: tests read harvest logs independently of the code
-  ffmpeg  # ffprobe/ffmpeg decode the recorded camera video (tests/camera)
+  ffmpeg  # ffprobe/ffmpeg decode the recorded camera video (tests/robot_server/camera)
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump
   faketime  # libfaketime: each program its own wall clock (tests/network/two_clocks_test.cc)

@@ -119,6 +119,31 @@ function(handpick_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
+# handpick_proto_library(NAME ROOT dir): a static library of the C++ that protoc generates from
+# every .proto under `dir` (imports written relative to `dir`); its headers are included as
+# "handpick/config/robot.pb.h", from the build folder's gen/ (one such library per folder).
+function(handpick_proto_library name)
+  cmake_parse_arguments(ARG "" "ROOT" "" ${ARGN})
+  set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/gen)
+  file(GLOB_RECURSE protos CONFIGURE_DEPENDS ${ARG_ROOT}/*.proto)
+  set(sources)
+  foreach(proto ${protos})
+    file(RELATIVE_PATH rel ${ARG_ROOT} ${proto})
+    string(REGEX REPLACE "\\.proto$" "" stem ${rel})
+    list(APPEND sources ${gen_root}/${stem}.pb.cc)
+    add_custom_command(
+      OUTPUT ${gen_root}/${stem}.pb.cc ${gen_root}/${stem}.pb.h
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_root}
+      COMMAND protobuf::protoc --proto_path=${ARG_ROOT} --cpp_out=${gen_root} ${rel}
+      WORKING_DIRECTORY ${ARG_ROOT}
+      DEPENDS ${protos} protobuf::protoc
+      COMMENT "protoc ${rel}")
+  endforeach()
+  add_library(${name} STATIC ${sources})
+  target_link_libraries(${name} PUBLIC protobuf::libprotobuf)
+  target_include_directories(${name} PUBLIC ${gen_root})
+endfunction()
+
 # Installation layout: /usr/bin, /etc/handpick, /usr/share/handpick (deploy/packaging/).
 include(GNUInstallDirs)
 

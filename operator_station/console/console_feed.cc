@@ -52,7 +52,9 @@ std::size_t ConsoleFeed::Poll(ConsoleState& state, std::int64_t now_us) {
   count += TakeAll(fault_reader_, [&](const auto& s) {
     if (state.Believe(s, now_us)) state.OnFault(s);
   });
-  count += TakeAll(camera_reader_, [&](const auto& s) { state.OnCameraStatus(s, now_us); });
+  count += TakeAll(camera_reader_, [&](const auto& s) {
+    if (state.Believe(s, now_us)) state.OnCameraStatus(s, now_us);
+  });
   return count;
 }
 

@@ -2,7 +2,7 @@
 
 #include <variant>
 
-#include "operator_station/monitor/report/harvest_figures.h"
+#include "shared/harvest_log/harvest_figures.h"
 
 namespace handpick::console {
 
@@ -17,8 +17,8 @@ void SessionTally::Put(const harvest_log::LogRow& row) {
 
 const nlohmann::json& SessionTally::Json() {
   if (!changed_) return json_;
-  const report::HarvestFigures f = report::ComputeFigures(picks_, {}, {});
-  const auto mean = [](const report::Summary& s) {
+  const harvest_log::HarvestFigures f = harvest_log::ComputeFigures(picks_, {}, {});
+  const auto mean = [](const harvest_log::Summary& s) {
     return s.count > 0 ? nlohmann::json(s.mean) : nlohmann::json(nullptr);
   };
   json_ = {{"session_id", picks_.empty() ? 0 : picks_.back().session_id},

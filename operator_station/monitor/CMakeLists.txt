@@ -17,8 +17,14 @@ handpick_library(handpick_monitor_core
 add_subdirectory(recording)
 add_subdirectory(foxglove)
 
+# The read-only dashboard: the console's page and state model, served without controls.
+handpick_library(handpick_dashboard
+  SOURCES dashboard/dashboard_command.cc
+  DEPS handpick_console handpick_web handpick_app CLI11::CLI11)
+
 handpick_library(handpick_monitor
   SOURCES
+    believed_samples.cc
     echo_command.cc
     harvest_log_command.cc
     monitor_cli.cc
@@ -28,16 +34,16 @@ handpick_library(handpick_monitor
     status_command.cc
     stop_signal.cc
   DEPS handpick_monitor_core handpick_dds handpick_app handpick_config handpick_logging
-       CLI11::CLI11 handpick_foxglove handpick_recording handpick_console handpick_harvest_log
+       CLI11::CLI11 handpick_foxglove handpick_recording handpick_dashboard handpick_harvest_log
        handpick_harvest_report)
 
 # The harvest report: figures from a harvest log, drawn as an offline HTML page, JSON or CSV.
 handpick_library(handpick_harvest_report
   SOURCES
-    report/harvest_figures.cc
     report/harvest_figures_export.cc
     report/harvest_report_page.cc
     report/svg_plot.cc
-  DEPS handpick_harvest_log handpick_stats nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS handpick_harvest_figures handpick_harvest_log handpick_stats handpick_web
+       nlohmann_json::nlohmann_json fmt::fmt)
 
 handpick_program(handpick-monitor SOURCES main.cc DEPS handpick_monitor)

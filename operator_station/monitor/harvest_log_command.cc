@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "operator_station/monitor/believed_samples.h"
 #include "operator_station/monitor/monitor_qos.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
@@ -150,6 +151,7 @@ class LogFeed {
           harvest_log::RowSink& sink, const kinematics::ArmModel& arm)
       : sink_(sink),
         arm_(arm),
+        believed_(robot_id),
         statuses_(participant, Options<handpick_RobotStatus>(robot_id)),
         joints_(participant, Options<handpick_JointState>(robot_id)),
         harvests_(participant, Options<handpick_HarvestEvent>(robot_id)),
@@ -165,7 +167,9 @@ class LogFeed {
     const auto woke = waitset_.Wait(timeout);
     if (!woke.ok()) return Fail(woke.status());
     batch_.clear();
-    if (!Take(statuses_) || !Take(joints_) || !Take(harvests_) || !Take(faults_)) return false;
+    const bool ok = Take(statuses_) && Take(joints_) && Take(harvests_) && Take(faults_);
+    believed_.Report();
+    if (!ok) return false;
     std::stable_sort(batch_.begin(), batch_.end(),
                      [](const Sample& a, const Sample& b) { return TimeOf(a) < TimeOf(b); });
     for (const Sample& sample : batch_) {
@@ -196,7 +200,9 @@ class LogFeed {
     while (true) {
       const auto taken = reader.Take();
       if (!taken.ok()) return Fail(taken.status());
-      for (const T& sample : taken->samples) batch_.emplace_back(sample);
+      for (const T& sample : taken->samples) {
+        if (believed_.Believe(sample)) batch_.emplace_back(sample);
+      }
       if (taken->samples.empty() && taken->not_alive_notices == 0) return true;
     }
   }
@@ -212,6 +218,7 @@ class LogFeed {
 
   harvest_log::RowSink& sink_;
   kinematics::ArmModel arm_;
+  BelievedSamples believed_;
   dds::Reader<handpick_RobotStatus> statuses_;
   dds::Reader<handpick_JointState> joints_;
   dds::Reader<handpick_HarvestEvent> harvests_;

@@ -8,16 +8,16 @@
 #include <optional>
 
 #include "operator_station/console/console_access.h"
-#include "operator_station/console/dashboard_command.h"
-#include "operator_station/monitor/foxglove/foxglove_cli.h"
+#include "operator_station/monitor/dashboard/dashboard_command.h"
 #include "operator_station/monitor/echo_command.h"
+#include "operator_station/monitor/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/harvest_log_command.h"
 #include "operator_station/monitor/monitor_qos.h"
+#include "operator_station/monitor/recording/recording_cli.h"
 #include "operator_station/monitor/report/harvest_report_command.h"
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
 #include "operator_station/monitor/stop_signal.h"
-#include "operator_station/monitor/recording/recording_cli.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
@@ -39,7 +39,7 @@ struct MonitorFlags {
   StatsOptions stats;
   recording::RecordingFlags recording;
   foxglove_bridge::FoxgloveOptions foxglove;
-  console::DashboardOptions dashboard;
+  dashboard::DashboardOptions dashboard;
   HarvestLogFlags harvest_log;
   report::ReportFlags report;
 };
@@ -136,7 +136,7 @@ int RunDashboardCommand(const config::OperatorConfig& config, MonitorFlags& flag
   const dds::Participant participant = dds::MakeParticipant(flags.dds);
   InstallStopSignals();
   flags.dashboard.robot_id = flags.dds.robot_id.empty() ? config.robot_id() : flags.dds.robot_id;
-  return console::RunDashboard(participant, flags.dashboard, config, StopRequested, std::cout);
+  return dashboard::RunDashboard(participant, flags.dashboard, config, StopRequested, std::cout);
 }
 
 // Runs the parsed subcommand on a new participant.
@@ -176,8 +176,8 @@ int RunMonitorProgram(int argc, char** argv) {
       recording::AddRecordingCommands(app, flags.recording);
   CLI::App* foxglove = foxglove_bridge::AddFoxgloveCommand(app, flags.foxglove);
   AddMonitorDdsFlags(*foxglove, flags.dds);
-  CLI::App* dashboard = console::AddDashboardCommand(app, flags.dashboard);
-  AddMonitorDdsFlags(*dashboard, flags.dds);
+  CLI::App* dashboard_app = dashboard::AddDashboardCommand(app, flags.dashboard);
+  AddMonitorDdsFlags(*dashboard_app, flags.dds);
   const HarvestLogCommands log_commands = AddHarvestLogCommands(app, flags.harvest_log);
   AddMonitorDdsFlags(*log_commands.log, flags.dds);
   CLI::App* report = report::AddReportCommand(app, flags.report);
@@ -191,7 +191,7 @@ int RunMonitorProgram(int argc, char** argv) {
       return static_cast<int>(app::kExitUsage);
     }
     if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, config, flags);
-    if (dashboard->parsed()) return RunDashboardCommand(config, flags);
+    if (dashboard_app->parsed()) return RunDashboardCommand(config, flags);
     if (report->parsed()) return report::RunReportCommand(flags.report, std::cout);
     if (log_commands.parsed()) {
       InstallStopSignals();

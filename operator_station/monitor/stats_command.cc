@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "operator_station/monitor/believed_samples.h"
 #include "operator_station/monitor/monitor_qos.h"
 #include "operator_station/monitor/stats_collector.h"
 #include "operator_station/monitor/stop_signal.h"
@@ -33,7 +34,8 @@ dds::ReaderOptions WindowReaderOptions(const std::string& robot_id) {
 class StatsFeed {
  public:
   StatsFeed(const dds::Participant& participant, const std::string& robot_id)
-      : targets_(participant, WindowReaderOptions<handpick_TargetPose>(robot_id)),
+      : believed_(robot_id),
+        targets_(participant, WindowReaderOptions<handpick_TargetPose>(robot_id)),
         joint_states_(participant, WindowReaderOptions<handpick_JointState>(robot_id)),
         harvests_(participant, WindowReaderOptions<handpick_HarvestEvent>(robot_id)),
         faults_(participant, WindowReaderOptions<handpick_Fault>(robot_id)),
@@ -48,17 +50,21 @@ class StatsFeed {
   bool Poll(std::chrono::nanoseconds timeout, StatsCollector& collector) {
     const auto woke = waitset_.Wait(timeout);
     if (!woke.ok()) return Fail(woke.status());
-    return Drain(targets_, collector) && Drain(joint_states_, collector) &&
-           Drain(harvests_, collector) && Drain(faults_, collector);
+    const bool ok = Drain(targets_, collector) && Drain(joint_states_, collector) &&
+                    Drain(harvests_, collector) && Drain(faults_, collector);
+    believed_.Report();
+    return ok;
   }
 
  private:
   template <class T>
-  static bool Drain(dds::Reader<T>& reader, StatsCollector& collector) {
+  bool Drain(dds::Reader<T>& reader, StatsCollector& collector) {
     while (true) {
       const auto taken = reader.Take();
       if (!taken.ok()) return Fail(taken.status());
-      for (const T& sample : taken->samples) collector.Add(sample);
+      for (const T& sample : taken->samples) {
+        if (believed_.Believe(sample)) collector.Add(sample);
+      }
       if (taken->samples.empty() && taken->not_alive_notices == 0) return true;
     }
   }
@@ -67,6 +73,7 @@ class StatsFeed {
     return false;
   }
 
+  BelievedSamples believed_;
   dds::Reader<handpick_TargetPose> targets_;
   dds::Reader<handpick_JointState> joint_states_;
   dds::Reader<handpick_HarvestEvent> harvests_;

@@ -34,17 +34,10 @@ std::string PickDurationText(std::int64_t duration_us) {
 }
 
 std::string LastFaultText(handpick_FaultCode code) {
-  return code == handpick_FAULT_NONE ? "-" : DisplayName(wire::FaultCodeName(code));
+  return code == handpick_FAULT_NONE ? "-" : wire::DisplayName(wire::FaultCodeName(code));
 }
 
 }  // namespace
-
-std::string DisplayName(std::string_view enum_name) {
-  std::string name(wire::WithoutPrefix(enum_name));
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return name;
-}
 
 std::string StatusHeader() {
   return fmt::format(fmt::runtime(kRowFormat), "ROBOT", "MODE", "PHASE", "TRACK", "LINK", "LATCH",
@@ -55,10 +48,11 @@ std::string StatusHeader() {
 std::string StatusFields(const handpick_RobotStatus& status) {
   return fmt::format(
       fmt::runtime(kRowFormat), dds::TextOf(status.robot_id),
-      DisplayName(wire::RobotModeName(status.mode)),
-      DisplayName(wire::HarvestPhaseName(status.harvest_phase)), status.tracking_on ? "on" : "off",
-      DisplayName(wire::LinkStateName(status.operator_link)), LatchText(status), status.fruit_count,
-      PickDurationText(status.last_pick_duration_us),
+      wire::DisplayName(wire::RobotModeName(status.mode)),
+      wire::DisplayName(wire::HarvestPhaseName(status.harvest_phase)),
+      status.tracking_on ? "on" : "off",
+      wire::DisplayName(wire::LinkStateName(status.operator_link)), LatchText(status),
+      status.fruit_count, PickDurationText(status.last_pick_duration_us),
       fmt::format("{:.0f}%", status.speed_fraction * 100.0), LastFaultText(status.last_fault));
 }
 

@@ -21,9 +21,6 @@ std::string StatusFields(const handpick_RobotStatus& status);
 // StatusFields() plus the age of the status (`age_us`, shown in seconds; a negative age as 0).
 std::string StatusLine(const handpick_RobotStatus& status, std::int64_t age_us);
 
-// An IDL enum name for a narrow column: "MODE_PICKING_READY" -> "picking_ready".
-std::string DisplayName(std::string_view enum_name);
-
 class RobotStatusBoard {
  public:
   // Keeps `status`, taken at `received_us` on this machine's monotonic clock, as its robot's

@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "operator_station/monitor/believed_samples.h"
 #include "operator_station/monitor/monitor_qos.h"
 #include "operator_station/monitor/status_board.h"
 #include "operator_station/monitor/stop_signal.h"
@@ -32,7 +33,8 @@ constexpr std::string_view kClearScreen = "\x1b[H\x1b[2J";
 class StatusFeed {
  public:
   StatusFeed(const dds::Participant& participant, const std::string& robot_id)
-      : reader_(participant, {.robot_id = robot_id,
+      : believed_(robot_id),
+        reader_(participant, {.robot_id = robot_id,
                               .max_samples_per_take = 64,
                               .qos = MonitorReaderQos(dds::Role::kStatus)}),
         waitset_(participant) {
@@ -52,8 +54,10 @@ class StatusFeed {
     }
     const std::int64_t received_us = dds::MonotonicMicros();
     for (const handpick_RobotStatus& status : taken->samples) {
+      if (!believed_.Believe(status)) continue;
       if (board_.Update(status, received_us)) on_change(std::string(dds::TextOf(status.robot_id)));
     }
+    believed_.Report();
     return true;
   }
 
@@ -65,6 +69,7 @@ class StatusFeed {
   const RobotStatusBoard& board() const { return board_; }
 
  private:
+  BelievedSamples believed_;
   dds::Reader<handpick_RobotStatus> reader_;
   dds::WaitSet waitset_;
   RobotStatusBoard board_;

@@ -21,7 +21,7 @@ set(HAND_SOURCE_FILES
   leapc_source.cc
 )
 set(HAND_SOURCE_DEPS handpick_config handpick_logging Eigen3::Eigen nlohmann_json::nlohmann_json
-    ZLIB::ZLIB Threads::Threads handpick_mcap handpick_telemetry_proto ${CMAKE_DL_LIBS})
+    ZLIB::ZLIB Threads::Threads handpick_mcap handpick_wire_proto ${CMAKE_DL_LIBS})
 
 handpick_library(handpick_hand_sources SOURCES ${HAND_SOURCE_FILES} DEPS ${HAND_SOURCE_DEPS})
 

@@ -3,7 +3,7 @@
 // so the station builds without the SDK and loads libLeapC.so at run time (leapc_library.h).
 // Only the array forms of LeapC's unions are declared (LEAP_VECTOR::v, LEAP_HAND::digits,
 // LEAP_DIGIT::bones); they share the real unions' layout. The test double in
-// tests/sources/leapc_fake implements these functions under their LeapC names.
+// tests/operator_station/sources/leapc_fake implements these functions under their LeapC names.
 #pragma once
 
 #include <cstdint>

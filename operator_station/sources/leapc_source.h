@@ -1,6 +1,7 @@
 // Hand frames from an Ultraleap device through the LeapC API (Gemini 5 / 6 tracking service),
 // from the libLeapC.so found at run time (leapc_library.h); in tests the double in
-// tests/sources/leapc_fake/, opened the same way. LeapC's own types stay inside the .cc.
+// tests/operator_station/sources/leapc_fake/, opened the same way. LeapC's own types stay inside
+// the .cc.
 #pragma once
 
 #include <memory>

@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "operator_station/console/console_access.h"
-#include "operator_station/monitor/status_board.h"
 #include "operator_station/sources/hand_source_factory.h"
 #include "operator_station/station/station_wire.h"
 #include "shared/app/program.h"
@@ -264,22 +263,12 @@ void StationNode::PollRobot() {
   ReportRefusedSamples(now);
 }
 
-// One line when the robot's samples start being refused, then at most one per interval while
-// they still are: a faulty or hostile peer must not flood the log.
 void StationNode::ReportRefusedSamples(std::int64_t now_us) {
-  constexpr std::int64_t kReportIntervalUs = 5'000'000;
-  if (refused_.count() == refused_reported_ ||
-      (refused_reported_ != 0 && now_us < next_refused_report_us_)) {
-    return;
+  if (const std::uint64_t dropped = refused_.TakeReport(now_us)) {
+    logging::Get("station.robot")
+        ->error("{}", wire::RefusedReportText(dropped, "robot '" + options_.config.robot_id() + "'",
+                                              refused_.latest()));
   }
-  logging::Get("station.robot")
-      ->error(
-          "dropped {} sample(s) from robot '{}' that cannot be believed (latest: {}); "
-          "check that robot_server runs the same handpick version and look at its log",
-          refused_.count() - refused_reported_, options_.config.robot_id(),
-          refused_.latest().text());
-  refused_reported_ = refused_.count();
-  next_refused_report_us_ = now_us + kReportIntervalUs;
 }
 
 void StationNode::StartConsole() {
@@ -439,9 +428,9 @@ void StationNode::ShowStatus(bool final_line) {
   const handpick_RobotStatus& robot = core_.robot_status();
   const stats::Summary latency = core_.RecentLatencyMs();
   const std::string mode =
-      core_.robot_seen() ? monitor::DisplayName(wire::RobotModeName(robot.mode)) : "not seen";
-  const std::string phase = monitor::DisplayName(wire::HarvestPhaseName(robot.harvest_phase));
-  const std::string link = monitor::DisplayName(wire::LinkStateName(robot.operator_link));
+      core_.robot_seen() ? wire::DisplayName(wire::RobotModeName(robot.mode)) : "not seen";
+  const std::string phase = wire::DisplayName(wire::HarvestPhaseName(robot.harvest_phase));
+  const std::string link = wire::DisplayName(wire::LinkStateName(robot.operator_link));
   const std::int64_t round_trip_us =
       std::max<std::int64_t>(core_.robot_clock().latest_round_trip_us(), 0);
   char line[360];

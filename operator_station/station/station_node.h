@@ -130,8 +130,6 @@ class StationNode final : private CommandSink {
   // The session logic; the main thread's, except NextSeq() and identity() (fixed at start).
   StationCore core_;
   wire::RefusedSamples refused_;  // robot samples dropped as impossible (PollRobot's thread)
-  std::uint64_t refused_reported_ = 0;
-  std::int64_t next_refused_report_us_ = 0;
   // Commands whose write timed out (the reliable writer stayed full past its blocking time on
   // a lossy link), in order, retried each cycle before any later one: the robot's sequence
   // gate refuses a number below one it applied, so a later command must not overtake them.

@@ -5,7 +5,7 @@ set_source_files_properties(hand_evaluation_report.cc PROPERTIES COMPILE_DEFINIT
 
 # Offline hand tools: handpick-hand (the configured pipeline over recordings, JSON lines) and
 # handpick-hand-eval (filter, gesture and robustness evaluation as markdown tables). The
-# evaluation library is shared with tests/hand_eval, which asserts the shipped defaults.
+# evaluation library is shared with tests/operator_station/tools, which asserts the shipped defaults.
 handpick_library(handpick_hand_eval
   SOURCES
     captured_stream.cc

@@ -1,6 +1,7 @@
 // The evaluation of the hand pipeline as markdown sections: filters (scripted and real),
 // gestures (scripted labels, real keyTaps, no-tap recordings) and robustness (frame rates,
-// malformed input). handpick-hand-eval prints them; tests/hand_eval reuses the data helpers.
+// malformed input). handpick-hand-eval prints them; tests/operator_station/tools reuses the data
+// helpers.
 #pragma once
 
 #include <cstdint>

@@ -29,6 +29,15 @@ double Percentile(const std::vector<double>& sorted, double p) {
   return sorted[index];
 }
 
+double NiceStep(double raw) {
+  if (!(raw > 0)) return 1;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * power >= raw) return m * power;
+  }
+  return 10 * power;
+}
+
 namespace {
 
 Summary SummarizeCopy(std::vector<double> sorted) {

@@ -40,6 +40,9 @@ class SampleStats {
 // The nearest-rank percentile `p` (0–100) of sorted `values`; 0 when empty.
 double Percentile(const std::vector<double>& sorted, double p);
 
+// 1, 2 or 5 times a power of ten, at least `raw`: tick steps and bin widths people read easily.
+double NiceStep(double raw);
+
 // The last `capacity` samples only, for live displays: summarising costs the window, not the
 // whole session. Storage is reserved at construction.
 class RecentSamples {

@@ -5,8 +5,8 @@
 
 #include "shared/dds/reader.h"
 #include "shared/dds/text_field.h"
-#include "shared/telemetry/telemetry_convert.h"
 #include "shared/telemetry/topic_reader.h"
+#include "shared/wire/proto_mirror.h"
 
 namespace handpick::telemetry {
 
@@ -30,7 +30,7 @@ class ConvertingReader final : public TopicReader {
       if (!taken.ok()) return taken.status();
       for (std::size_t i = 0; i < taken->samples.size(); ++i) {
         const T& sample = taken->samples[i];
-        ToProtoInto(sample, &message_);
+        wire::ToProtoInto(sample, &message_);
         sink(TakenSample{topic_, dds::TextOf(sample.robot_id), taken->infos[i].source_timestamp,
                          message_, &sample});
       }

@@ -16,7 +16,7 @@ using wire::TopicId;
 // The catalog entry of wire type T on `kTopic`, schema its protobuf mirror.
 template <class T, TopicId kTopic>
 ChannelSpec TopicSpec() {
-  using P = ProtoMirrorOf<T>;
+  using P = wire::ProtoMirrorOf<T>;
   return ChannelSpec{
       .suffix = wire::ShortTopicName(kTopic),
       .schema_name = P::descriptor()->full_name(),

@@ -2,8 +2,8 @@
 
 #include <chrono>
 
+#include "shared/telemetry/foxglove_convert.h"
 #include "shared/telemetry/link_transforms.h"
-#include "shared/telemetry/telemetry_convert.h"
 
 namespace handpick::telemetry {
 namespace {

@@ -15,3 +15,10 @@ handpick_library(handpick_wire
     topic_catalog.cc
     wire_enum_names.cc
   DEPS handpick_wire_topics handpick_idl handpick_dds nlohmann_json::nlohmann_json)
+
+# The protobuf mirrors of the wire types (proto/handpick/telemetry, for recordings and viewers)
+# and the conversions both ways, one per row of the topic table.
+handpick_proto_library(handpick_wire_proto ROOT ${CMAKE_CURRENT_SOURCE_DIR}/proto)
+handpick_library(handpick_proto_mirror NO_UNITY
+  SOURCES proto_mirror.cc
+  DEPS handpick_wire_proto handpick_wire_topics handpick_idl handpick_dds)

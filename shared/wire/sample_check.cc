@@ -136,6 +136,7 @@ class FieldCheck {
 SampleProblem CheckSample(const handpick_JointState& s) {
   FieldCheck check("JointState");
   check.WireVersion(s.wire_version);
+  check.Text("robot_id", s.robot_id);
   for (std::size_t i = 0; i < handpick_JOINT_COUNT; ++i) check.Servo("joints", i, s.joints[i]);
   for (std::size_t i = 0; i < handpick_TOOL_COUNT; ++i) check.Servo("tools", i, s.tools[i]);
   check.Integer("time_us", s.time_us, 0, INT64_MAX);
@@ -147,6 +148,7 @@ SampleProblem CheckSample(const handpick_JointState& s) {
 SampleProblem CheckSample(const handpick_RobotStatus& s) {
   FieldCheck check("RobotStatus");
   check.WireVersion(s.wire_version);
+  check.Text("robot_id", s.robot_id);
   check.Enum("mode", RobotModeName(s.mode), s.mode);
   check.Enum("harvest_phase", HarvestPhaseName(s.harvest_phase), s.harvest_phase);
   check.Enum("last_fault", FaultCodeName(s.last_fault), s.last_fault);
@@ -170,6 +172,7 @@ SampleProblem CheckSample(const handpick_RobotStatus& s) {
 SampleProblem CheckSample(const handpick_HarvestEvent& s) {
   FieldCheck check("HarvestEvent");
   check.WireVersion(s.wire_version);
+  check.Text("robot_id", s.robot_id);
   check.Enum("phase", HarvestPhaseName(s.phase), s.phase);
   check.Enum("outcome", HarvestOutcomeName(s.outcome), s.outcome);
   check.Integer("duration_us", s.duration_us, 0, kDayUs);
@@ -183,6 +186,7 @@ SampleProblem CheckSample(const handpick_HarvestEvent& s) {
 SampleProblem CheckSample(const handpick_Fault& s) {
   FieldCheck check("Fault");
   check.WireVersion(s.wire_version);
+  check.Text("robot_id", s.robot_id);
   check.Enum("code", FaultCodeName(s.code), s.code);
   check.Enum("severity", FaultSeverityName(s.severity), s.severity);
   check.Integer("joint_index", s.joint_index, -1, handpick_JOINT_COUNT + handpick_TOOL_COUNT - 1);
@@ -191,13 +195,51 @@ SampleProblem CheckSample(const handpick_Fault& s) {
   return check.result();
 }
 
+SampleProblem CheckSample(const handpick_CameraStatus& s) {
+  // Generous bounds: far beyond any camera or link, yet no 10^300 bit/s or -5 viewers on a tile.
+  constexpr std::int64_t kMaxPixels = 16384;
+  constexpr double kMaxFramesPerS = 1000;
+  constexpr double kMaxKbps = 10'000'000;
+  constexpr std::int64_t kMaxViewers = 10'000;
+  FieldCheck check("CameraStatus");
+  check.WireVersion(s.wire_version);
+  check.Text("robot_id", s.robot_id);
+  check.Enum("state", CameraStateName(s.state), s.state);
+  check.Integer("width", s.width, 0, kMaxPixels);
+  check.Integer("height", s.height, 0, kMaxPixels);
+  check.Number("frames_per_s", s.frames_per_s, 0, kMaxFramesPerS);
+  check.Number("bitrate_kbps", s.bitrate_kbps, 0, kMaxKbps);
+  check.Integer("viewers", s.viewers, 0, kMaxViewers);
+  check.Integer("last_frame_age_us", s.last_frame_age_us, -1, INT64_MAX);
+  check.Integer("time_us", s.time_us, 0, INT64_MAX);
+  check.Text("source", s.source);
+  check.Text("message", s.message);
+  return check.result();
+}
+
 SampleProblem CheckSample(const handpick_CameraSignal& s) {
   FieldCheck check("CameraSignal");
   check.WireVersion(s.wire_version);
+  check.Text("robot_id", s.robot_id);
   check.Enum("kind", CameraSignalKindName(s.kind), s.kind);
   check.Integer("time_us", s.time_us, 0, INT64_MAX);
   check.Lines("text", s.text);
   return check.result();
+}
+
+std::uint64_t RefusedSamples::TakeReport(std::int64_t now_us) {
+  if (count_ == reported_ || (reported_ != 0 && now_us < next_report_us_)) return 0;
+  const std::uint64_t dropped = count_ - reported_;
+  reported_ = count_;
+  next_report_us_ = now_us + kReportIntervalUs;
+  return dropped;
+}
+
+std::string RefusedReportText(std::uint64_t dropped, std::string_view from,
+                              const SampleProblem& latest) {
+  return "dropped " + std::to_string(dropped) + " sample(s) from " + std::string(from) +
+         " that cannot be believed (latest: " + std::string(latest.text()) +
+         "); check that robot_server runs the same handpick version and look at its log";
 }
 
 }  // namespace handpick::wire

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "handpick_camera_signal.h"
@@ -31,6 +32,8 @@ SampleProblem CheckSample(const handpick_JointState& sample);
 SampleProblem CheckSample(const handpick_RobotStatus& sample);
 SampleProblem CheckSample(const handpick_HarvestEvent& sample);
 SampleProblem CheckSample(const handpick_Fault& sample);
+// The camera's health: a known state, sizes, rates and counts a camera can have, printable text.
+SampleProblem CheckSample(const handpick_CameraStatus& sample);
 // The camera's signalling: a known kind, and text that is printable UTF-8 line by line (an SDP's
 // CR LF line ends are allowed, nothing else below U+0020).
 SampleProblem CheckSample(const handpick_CameraSignal& sample);
@@ -57,10 +60,24 @@ class RefusedSamples {
   const SampleProblem& latest() const { return latest_; }
   std::int64_t latest_us() const { return latest_us_; }  // the receiver's clock; 0: never
 
+  // The refusals not reported yet, when a report is due at `now_us`: the first at once, then
+  // at most one report per kReportIntervalUs while they go on (a faulty or hostile peer must
+  // not flood a log); 0 when nothing is due.
+  static constexpr std::int64_t kReportIntervalUs = 5'000'000;
+  std::uint64_t TakeReport(std::int64_t now_us);
+
  private:
   std::uint64_t count_ = 0;
   SampleProblem latest_;
   std::int64_t latest_us_ = 0;
+  std::uint64_t reported_ = 0;
+  std::int64_t next_report_us_ = 0;
 };
+
+// The log line of a report: "dropped 3 sample(s) from <from> that cannot be believed (latest:
+// …); check that robot_server runs the same handpick version and look at its log", with `from`
+// as "robot 'arm1'".
+std::string RefusedReportText(std::uint64_t dropped, std::string_view from,
+                              const SampleProblem& latest);
 
 }  // namespace handpick::wire

@@ -1,6 +1,8 @@
 #include "shared/wire/wire_enum_names.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -126,6 +128,13 @@ std::string_view WithoutPrefix(std::string_view enum_name) {
   const std::size_t underscore = enum_name.find('_');
   if (underscore == std::string_view::npos) return enum_name;
   return enum_name.substr(underscore + 1);
+}
+
+std::string DisplayName(std::string_view enum_name) {
+  std::string name(WithoutPrefix(enum_name));
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return name;
 }
 
 std::string_view CameraStateName(const handpick_CameraState& value) {

@@ -3,6 +3,7 @@
 // peer) is named "UNKNOWN".
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "handpick_camera_signal.h"
@@ -27,5 +28,7 @@ std::string_view CameraSignalKindName(const handpick_CameraSignalKind& value);
 
 // The name without its IDL prefix, for narrow displays: "MODE_PICKING_READY" -> "PICKING_READY".
 std::string_view WithoutPrefix(std::string_view enum_name);
+// WithoutPrefix in lower case, for status lines: "MODE_EMERGENCY_STOP" -> "emergency_stop".
+std::string DisplayName(std::string_view enum_name);
 
 }  // namespace handpick::wire

@@ -12,7 +12,7 @@
 //   c_type    the C struct idlc generates from idl/*.idl
 //   dds_name  the DDS topic name: "handpick_" + the short name, only [a-z0-9_]
 //   role      the dds::Role enumerator choosing its QoS
-//   mirror    its protobuf message in handpick::telemetry (shared/telemetry/proto)
+//   mirror    its protobuf message in handpick::telemetry (shared/wire/proto)
 #define HANDPICK_WIRE_TOPICS(X)                                                               \
   X(kTargetPose, handpick_TargetPose, "handpick_target_pose", kTarget, TargetPose)            \
   X(kGestureEvent, handpick_GestureEvent, "handpick_gesture_event", kCommand, GestureEvent)   \

@@ -21,7 +21,7 @@ struct CdrEncoding {
 };
 
 // Cyclone 0.10.2's normaliser, swapping XCDR2 data, can write up to this many bytes past the
-// size it is given (tests/dds/cdr_normalizer_bounds_test.cc measures it). Its own reader
+// size it is given (tests/shared/dds/cdr_normalizer_bounds_test.cc measures it). Its own reader
 // never feels it: a received sample's buffer is sized for the whole payload, the 4-byte
 // encapsulation header included, and that header is kept apart. A copy checked here must
 // carry the same slack, or the stray bytes land on the next heap chunk's header.

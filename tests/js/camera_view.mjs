@@ -1,7 +1,7 @@
 // The camera's live video in Debian's Chromium (headless, playwright-core): reads each displayed
 // frame's stamp (counter + capture time, robot_server/camera's frame stamp) back from the
 // page's <video id="camera-video"> with requestVideoFrameCallback and a canvas. One JSON object
-// per line on stdout for the C++ driver (tests/camera/camera_view_test.cc):
+// per line on stdout for the C++ driver (tests/robot_server/camera/camera_view_test.cc):
 //   {"step":"console", ...}     the console page plays and its counter advances
 //   {"step":"two_viewers", ...} the dashboard plays too, alongside; it has no controls and
 //                               its command is refused

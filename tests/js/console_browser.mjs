@@ -1,6 +1,6 @@
 // Drives Debian's Chromium (headless, through playwright-core) against a running operator
 // console and a read-only dashboard. Prints one JSON object per line on stdout for the C++ test
-// driver (tests/console/console_browser_test.cc), which checks the robot's side over DDS:
+// driver (tests/operator_station/console/console_browser_test.cc), which checks the robot's side over DDS:
 //   {"step":"console", ...}            page loaded, updates, arm and plots changed, and its
 //                                      layout findings at 1280 and 390 px ("layout": [])
 //   {"step":"dashboard", ...}          dashboard has no controls and refused commands, a page

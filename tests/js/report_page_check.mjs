@@ -1,7 +1,7 @@
 // Opens a harvest report page (a local file) in Debian's headless Chromium and prints one JSON
 // object: the problems seen (console or page errors, any request that is not the file itself),
 // the number of drawn figures, and the text of the tiles by id, for the C++ test
-// (tests/monitor/harvest_report_test.cc) to compare with the figures it computed.
+// (tests/operator_station/monitor/harvest_report_test.cc) to compare with the figures it computed.
 // Usage: node report_page_check.mjs --page FILE.html
 import { chromium } from "playwright-core";
 import fs from "node:fs";

@@ -1,6 +1,6 @@
-# Packaging checks: the command-line conventions of every installed program, the data-file
-# search and sd_notify of shared/app, and the files the Debian packages install. The packages
-# themselves are built and installed by deploy/ci/package.sh.
+# Packaging checks: the command-line conventions of every installed program and the files the
+# Debian packages install. The packages themselves are built and installed by
+# deploy/ci/package.sh.
 get_property(handpick_programs GLOBAL PROPERTY HANDPICK_PROGRAMS)
 set(program_rows "")
 foreach(program ${handpick_programs})
@@ -15,6 +15,4 @@ target_compile_definitions(packaging_conventions_test PRIVATE
   HANDPICK_VERSION="${PROJECT_VERSION}")
 add_dependencies(packaging_conventions_test ${handpick_programs})
 
-handpick_test(packaging_unit_test LABEL unit
-  SOURCES data_paths_test.cc systemd_notify_test.cc site_files_test.cc
-  DEPS handpick_app handpick_config)
+handpick_test(packaging_site_files_test LABEL unit SOURCES site_files_test.cc DEPS handpick_app handpick_config)

@@ -1,7 +1,8 @@
 #include "operator_station/monitor/recording/telemetry_publisher.h"
 
 #include "shared/dds/writer.h"
-#include "shared/telemetry/telemetry_convert.h"
+#include "shared/telemetry/foxglove_convert.h"
+#include "shared/wire/proto_mirror.h"
 #include "shared/wire/topic_dispatch.h"
 
 namespace handpick::recording {
@@ -17,7 +18,7 @@ namespace {
 struct FromMirror {
   template <class Message, class T>
   void operator()(const Message& message, T* sample) {
-    telemetry::FromProto(message, sample);
+    wire::FromProto(message, sample);
   }
 };
 
@@ -30,7 +31,7 @@ struct FromVideo {
   }
 };
 
-template <class T, class Message = telemetry::ProtoMirrorOf<T>, class Conversion = FromMirror>
+template <class T, class Message = wire::ProtoMirrorOf<T>, class Conversion = FromMirror>
 class TypedWriter final : public TelemetryPublisher::TopicWriter {
  public:
   explicit TypedWriter(const dds::Participant& participant) : writer_(participant) {}

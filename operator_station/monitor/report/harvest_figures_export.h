@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "operator_station/monitor/report/harvest_figures.h"
+#include "shared/harvest_log/harvest_figures.h"
 
 namespace handpick::report {
 
-nlohmann::json FiguresToJson(const HarvestFigures& figures);
-std::string FiguresToCsv(const HarvestFigures& figures);
+nlohmann::json FiguresToJson(const harvest_log::HarvestFigures& figures);
+std::string FiguresToCsv(const harvest_log::HarvestFigures& figures);
 
 }  // namespace handpick::report

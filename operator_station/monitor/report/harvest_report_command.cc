@@ -7,11 +7,11 @@
 #include <system_error>
 
 #include "operator_station/monitor/harvest_log_command.h"
-#include "operator_station/monitor/report/harvest_figures.h"
 #include "operator_station/monitor/report/harvest_figures_export.h"
 #include "operator_station/monitor/report/harvest_report_page.h"
 #include "shared/app/program.h"
 #include "shared/dds/wall_clock.h"
+#include "shared/harvest_log/harvest_figures.h"
 #include "shared/harvest_log/harvest_log_db.h"
 
 namespace handpick::report {
@@ -89,8 +89,8 @@ int RunReportCommand(const ReportFlags& flags, std::ostream& out) {
   }
   try {
     const harvest_log::HarvestLogDb db(flags.db, harvest_log::HarvestLogDb::Mode::kReadOnly);
-    const HarvestFigures figures =
-        ComputeFigures(db.Picks(filter), db.Sessions(filter), db.Faults(filter));
+    const harvest_log::HarvestFigures figures =
+        harvest_log::ComputeFigures(db.Picks(filter), db.Sessions(filter), db.Faults(filter));
     std::string text;
     if (flags.json) {
       text = FiguresToJson(figures).dump() + "\n";

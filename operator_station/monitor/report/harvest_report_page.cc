@@ -49,8 +49,8 @@ std::string Tile(const char* id, const std::string& value, const char* what) {
                      Escape(value), what);
 }
 
-std::string Tiles(const HarvestFigures& f) {
-  const auto seconds = [](const Summary& s) {
+std::string Tiles(const harvest_log::HarvestFigures& f) {
+  const auto seconds = [](const harvest_log::Summary& s) {
     return s.count > 0 ? fmt::format("{:.1f} s", s.mean) : std::string("–");
   };
   return "<div class=\"tiles\">" +
@@ -65,15 +65,15 @@ std::string Tiles(const HarvestFigures& f) {
          "</div>";
 }
 
-std::string PerHour(const HarvestFigures& f) {
+std::string PerHour(const harvest_log::HarvestFigures& f) {
   if (f.per_hour.empty()) return "<p class=\"none\">No picks in this span.</p>";
   std::uint32_t peak = 1;
-  for (const HourCount& h : f.per_hour) peak = std::max(peak, h.completed + h.failed);
+  for (const harvest_log::HourCount& h : f.per_hour) peak = std::max(peak, h.completed + h.failed);
   const double first = static_cast<double>(f.per_hour.front().hour_start_us);
   SvgPlot plot("Picks per hour",
                {first, first + kPageHourUs * f.per_hour.size(), "hour (local)", true},
                {0, peak * 1.1, "picks"}, 1000, 280);
-  for (const HourCount& h : f.per_hour) {
+  for (const harvest_log::HourCount& h : f.per_hour) {
     const double x0 = static_cast<double>(h.hour_start_us) + kPageHourUs * 0.1;
     const double x1 = static_cast<double>(h.hour_start_us) + kPageHourUs * 0.9;
     const std::string hour = LocalTime(h.hour_start_us, "%H:%M");
@@ -85,11 +85,11 @@ std::string PerHour(const HarvestFigures& f) {
   return plot.Svg();
 }
 
-std::string FailureReasons(const HarvestFigures& f) {
+std::string FailureReasons(const harvest_log::HarvestFigures& f) {
   if (f.failure_reasons.empty()) return "<p class=\"none\">No failed picks.</p>";
   const double most = f.failure_reasons.front().picks;
   std::string rows;
-  for (const ReasonCount& r : f.failure_reasons) {
+  for (const harvest_log::ReasonCount& r : f.failure_reasons) {
     rows += fmt::format(
         R"(<tr><td>{}</td><td>{}</td><td class="n">{}</td><td><span class="bar" style="width:{:.0f}px"></span></td></tr>)",
         Escape(r.outcome), r.reason.empty() ? "<i>no reason given</i>" : Escape(r.reason), r.picks,
@@ -100,7 +100,7 @@ std::string FailureReasons(const HarvestFigures& f) {
          rows + "</table>";
 }
 
-std::string HistogramPlot(const char* title, const Histogram& h, const char* colour) {
+std::string HistogramPlot(const char* title, const harvest_log::Histogram& h, const char* colour) {
   if (h.counts.empty()) return fmt::format("<p class=\"none\">{}: no data.</p>", title);
   const std::uint32_t peak = *std::max_element(h.counts.begin(), h.counts.end());
   SvgPlot plot(title, {0, h.bin_s * h.counts.size(), "seconds per fruit"},
@@ -115,17 +115,17 @@ std::string HistogramPlot(const char* title, const Histogram& h, const char* col
   return plot.Svg();
 }
 
-std::string FruitTimesOverDay(const HarvestFigures& f) {
+std::string FruitTimesOverDay(const harvest_log::HarvestFigures& f) {
   if (f.fruit_times.empty()) return "";
   double top = 1;
-  for (const FruitTime& t : f.fruit_times) {
+  for (const harvest_log::FruitTime& t : f.fruit_times) {
     top = std::max({top, t.automatic_s, t.operator_known ? t.operator_s : 0.0});
   }
   SvgPlot plot(
       "Time per fruit over the day",
       {static_cast<double>(f.first_us), static_cast<double>(f.last_us), "time (local)", true},
       {0, top * 1.05, "seconds"}, 1000, 300);
-  for (const FruitTime& t : f.fruit_times) {
+  for (const harvest_log::FruitTime& t : f.fruit_times) {
     plot.Mark(static_cast<double>(t.end_us), t.automatic_s, kAutomatic, false);
     if (t.operator_known) plot.Mark(static_cast<double>(t.end_us), t.operator_s, kOperator, true);
   }
@@ -133,17 +133,17 @@ std::string FruitTimesOverDay(const HarvestFigures& f) {
   return plot.Svg();
 }
 
-std::string Phases(const HarvestFigures& f) {
+std::string Phases(const harvest_log::HarvestFigures& f) {
   AxisSpec x{0, static_cast<double>(f.phases.size()), "phase"};
   double top = 1;
-  for (const PhaseFigures& p : f.phases) {
+  for (const harvest_log::PhaseFigures& p : f.phases) {
     x.categories.push_back(p.name);
     top = std::max(top, p.ms.p90);
   }
   SvgPlot plot("Phase durations of completed picks: mean, bar; 10th–90th percentile, line", x,
                {0, top * 1.1, "ms"}, 1000, 280);
   for (std::size_t i = 0; i < f.phases.size(); ++i) {
-    const Summary& s = f.phases[i].ms;
+    const harvest_log::Summary& s = f.phases[i].ms;
     const double c = static_cast<double>(i);
     plot.Rect(c + 0.25, c + 0.75, 0, s.mean, kAutomatic,
               fmt::format("{}: mean {:.0f} ms, median {:.0f} ms, 10–90 % {:.0f}–{:.0f} ms",
@@ -154,14 +154,14 @@ std::string Phases(const HarvestFigures& f) {
 }
 
 // Both views share one scale so distances read the same.
-std::string Positions(const HarvestFigures& f) {
+std::string Positions(const harvest_log::HarvestFigures& f) {
   if (f.positions.empty()) {
     return "<p class=\"none\">No pick targets in this span (the log keeps them from schema 2 "
            "on).</p>";
   }
   double lo = f.positions.front().target_m[0];
   double hi = lo;
-  for (const PickPoint& p : f.positions) {
+  for (const harvest_log::PickPoint& p : f.positions) {
     for (double v : p.target_m) {
       lo = std::min(lo, v);
       hi = std::max(hi, v);
@@ -171,7 +171,7 @@ std::string Positions(const HarvestFigures& f) {
   const auto view = [&](const char* title, std::size_t vertical, const char* label) {
     SvgPlot plot(title, {lo - pad, hi + pad, "x forward (m)"}, {lo - pad, hi + pad, label}, 490,
                  460);
-    for (const PickPoint& p : f.positions) {
+    for (const harvest_log::PickPoint& p : f.positions) {
       plot.Mark(p.target_m[0], p.target_m[vertical], p.completed ? kGood : kBad, !p.completed);
     }
     plot.Legend({{"picked", kGood}, {"failed (x)", kBad}});
@@ -195,8 +195,8 @@ struct Slices {
   std::vector<double> highest;
 };
 
-Slices HighestPerSlice(const ServoTrace& s, const std::vector<double>& values, double first,
-                       double last) {
+Slices HighestPerSlice(const harvest_log::ServoTrace& s, const std::vector<double>& values,
+                       double first, double last) {
   Slices out;
   const double width = std::max(1.0, (last - first) / kServoSlices);
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -212,14 +212,14 @@ Slices HighestPerSlice(const ServoTrace& s, const std::vector<double>& values, d
   return out;
 }
 
-std::string ServoPlot(const HarvestFigures& f, bool temperature) {
+std::string ServoPlot(const harvest_log::HarvestFigures& f, bool temperature) {
   if (f.servos.empty() || f.servos.front().end_us.empty()) {
     return "<p class=\"none\">No servo readings during picks.</p>";
   }
   const auto first = static_cast<double>(f.first_us);
   const auto last = static_cast<double>(f.last_us);
   double top = temperature ? 20 : 0.1;
-  for (const ServoTrace& s : f.servos) {
+  for (const harvest_log::ServoTrace& s : f.servos) {
     for (double v : temperature ? s.peak_temperature_c : s.peak_load) top = std::max(top, v);
   }
   const double slice_min = (last - first) / kServoSlices / 60e6;
@@ -229,7 +229,7 @@ std::string ServoPlot(const HarvestFigures& f, bool temperature) {
                {0, top * 1.1, temperature ? "°C" : "fraction of maximum torque"}, 1000, 300);
   std::vector<std::pair<std::string, const char*>> legend;
   for (std::size_t i = 0; i < f.servos.size(); ++i) {
-    const ServoTrace& s = f.servos[i];
+    const harvest_log::ServoTrace& s = f.servos[i];
     const Slices slices =
         HighestPerSlice(s, temperature ? s.peak_temperature_c : s.peak_load, first, last);
     plot.Line(slices.time_us, slices.highest, kServoColours[i % 6]);
@@ -239,8 +239,8 @@ std::string ServoPlot(const HarvestFigures& f, bool temperature) {
   return plot.Svg();
 }
 
-std::string SessionsAndFaults(const HarvestFigures& f) {
-  const SessionTotals& s = f.sessions;
+std::string SessionsAndFaults(const harvest_log::HarvestFigures& f) {
+  const harvest_log::SessionTotals& s = f.sessions;
   std::string out = fmt::format(
       "<table id=\"sessions\"><tr><td>sessions</td><td class=\"n\">{}</td></tr>"
       "<tr><td>tracking (targeting), h</td><td class=\"n\">{:.2f}</td></tr>"
@@ -253,7 +253,7 @@ std::string SessionsAndFaults(const HarvestFigures& f) {
   out += "<h2>Faults raised</h2>";
   if (f.faults.empty()) return out + "<p class=\"none\">No faults.</p>";
   out += "<table id=\"faults\"><tr><th>code</th><th>raised</th></tr>";
-  for (const FaultCount& c : f.faults) {
+  for (const harvest_log::FaultCount& c : f.faults) {
     out += fmt::format("<tr><td>{}</td><td class=\"n\">{}</td></tr>", Escape(c.code), c.raised);
   }
   return out + "</table>";
@@ -261,7 +261,7 @@ std::string SessionsAndFaults(const HarvestFigures& f) {
 
 }  // namespace
 
-std::string ReportPage(const HarvestFigures& f, const ReportHeading& heading) {
+std::string ReportPage(const harvest_log::HarvestFigures& f, const ReportHeading& heading) {
   std::string robots;
   for (const std::string& r : f.robots) robots += (robots.empty() ? "" : ", ") + r;
   std::string operators;
@@ -282,7 +282,7 @@ std::string ReportPage(const HarvestFigures& f, const ReportHeading& heading) {
          HistogramPlot("Automatic pick", f.automatic_histogram, kAutomatic) + "</div>" +
          "<p class=\"none\">Operator time: from the end of the previous pick of the session to the "
          "start of this one; gaps over " +
-         fmt::format("{:g}", kBreakSeconds) +
+         fmt::format("{:g}", harvest_log::kBreakSeconds) +
          " s are breaks and the first pick of a session is not counted.</p>" +
          FruitTimesOverDay(f) + "<h2>Phases</h2>" + Phases(f) +
          "<h2>Where the picks were (arm base frame)</h2>" + Positions(f) + "<h2>Servos</h2>" +

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "operator_station/monitor/report/harvest_figures.h"
+#include "shared/harvest_log/harvest_figures.h"
 
 namespace handpick::report {
 
@@ -17,6 +17,6 @@ struct ReportHeading {
   std::int64_t generated_us = 0;
 };
 
-std::string ReportPage(const HarvestFigures& figures, const ReportHeading& heading);
+std::string ReportPage(const harvest_log::HarvestFigures& figures, const ReportHeading& heading);
 
 }  // namespace handpick::report

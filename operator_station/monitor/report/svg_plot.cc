@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "shared/stats/sample_stats.h"
 #include "shared/web/markup_escape.h"
 
 namespace handpick::report {
@@ -41,15 +42,6 @@ std::string NumberLabel(double value) {
 }
 
 }  // namespace
-
-double NiceStep(double raw) {
-  if (!(raw > 0)) return 1;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * power >= raw) return m * power;
-  }
-  return 10 * power;
-}
 
 std::string Escape(std::string_view text) { return web::MarkupEscaped(text); }
 
@@ -141,8 +133,8 @@ std::string SvgPlot::Ticks(const AxisSpec& axis, bool horizontal) const {
     }
     return out;
   }
-  const double step =
-      axis.clock ? ClockStep(axis.max - axis.min) : NiceStep((axis.max - axis.min) / kTickTarget);
+  const double step = axis.clock ? ClockStep(axis.max - axis.min)
+                                 : stats::NiceStep((axis.max - axis.min) / kTickTarget);
   for (double v = std::ceil(axis.min / step) * step; v <= axis.max + step * 1e-9; v += step) {
     tick(v, axis.clock ? ClockLabel(v) : NumberLabel(v));
   }

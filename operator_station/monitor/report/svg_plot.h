@@ -18,9 +18,6 @@ struct AxisSpec {
   std::vector<std::string> categories;  // category i spans [i, i + 1); replaces number ticks
 };
 
-// 1, 2 or 5 times a power of ten, at least `raw`: tick steps and bin widths people read easily.
-double NiceStep(double raw);
-
 // Text for HTML and SVG content and attributes.
 std::string Escape(std::string_view text);
 

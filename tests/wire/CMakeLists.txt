@@ -1,8 +1,0 @@
-# Tests of shared/wire: the topic catalog, the enum names, samples as JSON and their checks.
-handpick_test(wire_unit_test LABEL unit
-  SOURCES
-    sample_check_test.cc
-    sample_json_test.cc
-    topic_catalog_test.cc
-    wire_enum_names_test.cc
-  DEPS handpick_wire)
