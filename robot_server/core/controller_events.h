@@ -25,6 +25,7 @@ enum class FaultCode : std::uint8_t {
   kEmergencyStop,      // the operator pressed e-stop
   kCommandRefused,     // a command that is not allowed now
   kPickAborted,        // a pick ended before completion
+  kSelfCheckFailed,    // a joint failed the active self-check
 };
 std::string_view FaultCodeName(FaultCode code);
 

@@ -61,6 +61,8 @@ std::string_view FaultCodeName(FaultCode code) {
       return "command refused";
     case FaultCode::kPickAborted:
       return "pick aborted";
+    case FaultCode::kSelfCheckFailed:
+      return "self-check failed";
   }
   return "unknown";
 }

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "shared/config/config_loader.h"
@@ -25,11 +26,23 @@ JointVector PoseToJoints(const config::JointPoseDeg& pose) {
 
 Eigen::Vector3d PointToVector(const config::PointM& p) { return {p.x_m(), p.y_m(), p.z_m()}; }
 
+JointVector MaxSpeeds(const config::MotionConfig& motion) {
+  return JointVector(
+      DegToRad(motion.waist().max_speed_deg_s()), DegToRad(motion.shoulder().max_speed_deg_s()),
+      DegToRad(motion.elbow().max_speed_deg_s()), DegToRad(motion.wrist_pitch().max_speed_deg_s()));
+}
+
 AbortReason AbortReasonFor(RobotMode mode) {
   return mode == RobotMode::kEmergencyStop ? AbortReason::kEmergencyStop : AbortReason::kServoFault;
 }
 
 }  // namespace
+
+CheckResult CheckResultOf(JointCheckVerdict verdict) {
+  if (verdict == JointCheckVerdict::kNotRun) return CheckResult::kNotRun;
+  if (verdict == JointCheckVerdict::kRunning) return CheckResult::kRunning;
+  return verdict == JointCheckVerdict::kPassed ? CheckResult::kPass : CheckResult::kFail;
+}
 
 std::string_view RobotModeName(RobotMode mode) {
   switch (mode) {
@@ -87,7 +100,11 @@ RobotController::RobotController(const config::RobotConfig& config, std::uint32_
       safety_(config.safety()),
       feedback_monitor_(config.safety()),
       limiter_(MotionLimiter::FromConfig(config.motion())),
-      sequencer_(config.harvest()) {
+      sequencer_(config.harvest()),
+      joint_check_(
+          config.self_check(), ik_.model(),
+          hardware::GravityLoadModel(config.servo_bus(), hardware::GeometryOf(config.arm())),
+          MaxSpeeds(config.motion())) {
   const kinematics::IkResult ready =
       ik_.Solve(PointToVector(config.harvest().ready_position()), JointVector::Zero());
   if (!ready.ok()) {
@@ -210,15 +227,15 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
     }
     return {true, {}};
   }
-  if (kind == CommandKind::kSelfCheck) {
-    RunSelfCheck(now_us);
-    return {true, {}};
-  }
+  if (kind == CommandKind::kSelfCheck) return StartSelfCheck(now_us);
   if (mode == RobotMode::kEmergencyStop || mode == RobotMode::kSafeStop) {
     return Refuse(kind, "the arm is stopped; send fault-reset first", now_us);
   }
   if (mode == RobotMode::kPicking) {
     return Refuse(kind, "a pick is running; only emergency stop interrupts it", now_us);
+  }
+  if (joint_check_.active() && kind != CommandKind::kSetSpeed) {
+    return Refuse(kind, "the self-check is moving the arm; wait for its result or e-stop", now_us);
   }
   switch (kind) {
     case CommandKind::kZeroMode:
@@ -232,6 +249,15 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
         return Refuse(kind, "tracking needs picking-ready mode", now_us);
       }
       if (!safety_.OnReArm(now_us)) return Refuse(kind, "no operator stream yet", now_us);
+      if (config_.self_check().before_tracking() && !joint_check_passed_) {
+        const CommandResult check = StartSelfCheck(now_us);
+        return Refuse(kind,
+                      check.applied ? "the self-check runs first (self_check.before_tracking); "
+                                      "tracking on again once it passed"
+                                    : "the self-check must pass first "
+                                      "(self_check.before_tracking) and cannot run now",
+                      now_us);
+      }
       status_.tracking = true;
       status_.has_target = false;
       engage_ = Engage::kPending;
@@ -325,6 +351,7 @@ CommandResult RobotController::StartPick(std::int64_t now_us) {
 
 void RobotController::StopArm(RobotMode mode, FaultCode code, int joint, std::string_view what,
                               std::int64_t now_us) {
+  AbortJointCheck(what, now_us);
   if (sequencer_.active()) {
     EndPick(sequencer_.Abort(AbortReasonFor(mode), limiter_.position(), now_us), now_us);
   }
@@ -343,12 +370,10 @@ void RobotController::StopArm(RobotMode mode, FaultCode code, int joint, std::st
 
 void RobotController::OnFeedback(const hardware::JointFeedbacks& feedback, std::int64_t now_us) {
   feedback_ok_ = true;
-  max_tracking_error_rad_ = 0;
   for (int j = 0; j < kinematics::kJointCount; ++j) {
     measured_[j] = feedback[j].position_rad;
+    measured_load_[j] = feedback[j].load;
     feedback_ok_ = feedback_ok_ && !feedback[j].faulted && !feedback[j].stale;
-    max_tracking_error_rad_ = std::max(max_tracking_error_rad_,
-                                       std::abs(feedback[j].position_rad - limiter_.position()[j]));
   }
   FeedbackMonitor::Verdicts verdicts;
   const int count = feedback_monitor_.Check(feedback, now_us, &verdicts);
@@ -515,6 +540,9 @@ const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
   status_.safety = decision;
   if (status_.mode == RobotMode::kPicking) {
     RunPick(decision, now_us, dt_s);
+  } else if (joint_check_.active()) {
+    RunJointCheck(decision, now_us, dt_s);
+    output_.tools = sequencer_.RestTools();
   } else {
     JointVector goal;
     if (ModeGoal(decision, &goal)) {
@@ -597,8 +625,110 @@ double RobotController::SpeedScaleFor(const JointVector& goal, std::int64_t now_
   return status_.speed_scale;
 }
 
-void RobotController::RunSelfCheck(std::int64_t now_us) {
-  constexpr double kMaxFollowingErrorRad = 0.1;  // about 6°: a joint that does not follow
+std::string_view RobotController::SelfCheckBlocker(std::int64_t now_us) {
+  const RobotMode mode = status_.mode;
+  // Stopped modes keep the gripper closed on a fruit; moving would swing it.
+  if (output_.tools.gripper_deg != sequencer_.RestTools().gripper_deg) {
+    return "the gripper is closed and may hold a fruit; open it first";
+  }
+  if (mode == RobotMode::kEmergencyStop || mode == RobotMode::kSafeStop) {
+    return "the arm is stopped; send fault-reset first";
+  }
+  if (mode == RobotMode::kPicking) return "a pick is running";
+  if (joint_check_.active()) return "the self-check is already running";
+  if (status_.tracking) return "tracking is on; switch it off first";
+  if (status_.arm_moving) return "the arm is still moving; wait until it stands";
+  if (!feedback_ok_) return "servo feedback is missing or stale";
+  if (safety_.Evaluate(now_us).link != LinkState::kOk) return "the operator link is not up";
+  return joint_check_.Blocker(limiter_.position());
+}
+
+CommandResult RobotController::StartSelfCheck(std::int64_t now_us) {
+  CheckPassiveItems(now_us);
+  if (const std::string_view blocker = SelfCheckBlocker(now_us); !blocker.empty()) {
+    return Refuse(CommandKind::kSelfCheck, blocker, now_us);
+  }
+  joint_check_.Start(limiter_.position(), now_us);
+  status_.self_check.joint_motion = CheckResult::kRunning;
+  status_.self_check.joints = joint_check_.results();
+  ControllerEvent event{EventKind::kFault, FaultCode::kNone, FaultSeverity::kInfo};
+  event.time_us = now_us;
+  events_.Push(event, "self-check started: each joint steps %.1f deg at %.0f deg/s and back",
+               config_.self_check().step_deg(), config_.self_check().speed_deg_s());
+  return {true, {}};
+}
+
+void RobotController::RunJointCheck(const SafetyDecision& decision, std::int64_t now_us,
+                                    double dt_s) {
+  if (decision.link == LinkState::kLost || decision.link == LinkState::kTimedOut) {
+    AbortJointCheck("operator link lost", now_us);
+    limiter_.Brake(dt_s);
+    return;
+  }
+  const double tolerance = DegToRad(config_.motion().arrival_tolerance_deg());
+  const SelfCheckInput input{limiter_.position(), limiter_.Arrived(joint_check_.goal(), tolerance),
+                             measured_, measured_load_};
+  if (joint_check_.Update(input, now_us)) ReportJointCheck(joint_check_.last_finished(), now_us);
+  status_.self_check.joints = joint_check_.results();
+  if (!joint_check_.active()) FinishJointCheck(now_us);
+  limiter_.Step(joint_check_.goal(), dt_s, joint_check_.speed_scale());
+}
+
+void RobotController::ReportJointCheck(int joint, std::int64_t now_us) {
+  const JointCheckResult& result = joint_check_.results()[joint];
+  const bool failed = IsFailure(result.verdict);
+  ControllerEvent event{EventKind::kFault, failed ? FaultCode::kSelfCheckFailed : FaultCode::kNone,
+                        failed ? FaultSeverity::kError : FaultSeverity::kInfo};
+  event.joint = static_cast<std::int8_t>(joint);
+  event.time_us = now_us;
+  DescribeJointCheck(joint, result, event.text.data(), event.text.size());
+  events_.Push(event, "%s", event.text.data());
+  if (failed) status_.last_fault = FaultCode::kSelfCheckFailed;
+}
+
+void RobotController::FinishJointCheck(std::int64_t now_us) {
+  const bool passed = joint_check_.passed();
+  joint_check_passed_ = joint_check_passed_ || passed;
+  SelfCheck& check = status_.self_check;
+  check.joint_motion = passed ? CheckResult::kPass : CheckResult::kFail;
+  check.time_us = now_us;
+  char failed[64] = "";
+  char unjudged[64] = "";
+  for (int j = 0; j < kinematics::kJointCount; ++j) {
+    const JointCheckResult& r = check.joints[j];
+    char* list = IsFailure(r.verdict) ? failed : !r.load_judged ? unjudged : nullptr;
+    if (list == nullptr) continue;
+    const std::size_t used = std::strlen(list);
+    std::snprintf(list + used, sizeof failed - used, "%s%s", used ? ", " : "",
+                  kinematics::JointName(j));
+  }
+  ControllerEvent event{EventKind::kFault, passed ? FaultCode::kNone : FaultCode::kSelfCheckFailed,
+                        passed ? FaultSeverity::kInfo : FaultSeverity::kError};
+  event.time_us = now_us;
+  if (passed) {
+    events_.Push(event,
+                 "self-check passed: every joint followed; direction not judged by load on %s "
+                 "(confirm by eye)",
+                 unjudged[0] ? unjudged : "none");
+  } else {
+    events_.Push(event, "self-check FAILED on %s: see the joint lines; fix before tracking",
+                 failed);
+  }
+}
+
+void RobotController::AbortJointCheck(std::string_view why, std::int64_t now_us) {
+  if (!joint_check_.active()) return;
+  joint_check_.Abort();
+  status_.self_check.joints = joint_check_.results();
+  status_.self_check.joint_motion = CheckResult::kFail;
+  status_.self_check.time_us = now_us;
+  ControllerEvent event{EventKind::kFault, FaultCode::kSelfCheckFailed, FaultSeverity::kWarning};
+  event.time_us = now_us;
+  events_.Push(event, "self-check aborted (%.*s): the arm holds where it is",
+               static_cast<int>(why.size()), why.data());
+}
+
+void RobotController::CheckPassiveItems(std::int64_t now_us) {
   const auto pass = [](bool ok) { return ok ? CheckResult::kPass : CheckResult::kFail; };
   const config::WorkspaceLimitsConfig& w = config_.workspace();
   bool reachable = true;
@@ -615,7 +745,6 @@ void RobotController::RunSelfCheck(std::int64_t now_us) {
   check.communication = pass(feedback_ok_);
   check.hand_source = pass(safety_.Evaluate(now_us).link == LinkState::kOk);
   check.workspace = pass(reachable);
-  check.joint_motion = pass(feedback_ok_ && max_tracking_error_rad_ < kMaxFollowingErrorRad);
   check.time_us = now_us;
 }
 

@@ -13,6 +13,7 @@
 #include "robot_server/core/controller_events.h"
 #include "robot_server/core/feedback_monitor.h"
 #include "robot_server/core/harvest_sequencer.h"
+#include "robot_server/core/joint_self_check.h"
 #include "robot_server/core/motion_limiter.h"
 #include "robot_server/core/safety_supervisor.h"
 #include "robot_server/core/target_validator.h"
@@ -52,14 +53,16 @@ struct CommandResult {
   std::string_view reason;  // why it was refused; empty when applied
 };
 
-enum class CheckResult : std::uint8_t { kNotRun, kPass, kFail };
+enum class CheckResult : std::uint8_t { kNotRun, kRunning, kPass, kFail };
+CheckResult CheckResultOf(JointCheckVerdict verdict);
 
 // The seed's self-check items (§2.8.3).
 struct SelfCheck {
   CheckResult communication = CheckResult::kNotRun;  // every servo answers, none faulted
   CheckResult hand_source = CheckResult::kNotRun;    // operator samples arrive
   CheckResult workspace = CheckResult::kNotRun;      // every workspace corner is reachable
-  CheckResult joint_motion = CheckResult::kNotRun;   // each joint follows its setpoint
+  CheckResult joint_motion = CheckResult::kNotRun;   // every joint passed the active check
+  std::array<JointCheckResult, kinematics::kJointCount> joints{};  // the active check's
   std::int64_t time_us = 0;
 };
 
@@ -144,7 +147,15 @@ class RobotController {
   void EngageFirstTarget(std::int64_t now_us);
   // This cycle's speed setting: the operator's, or the approach speed while engaging.
   double SpeedScaleFor(const JointVector& goal, std::int64_t now_us);
-  void RunSelfCheck(std::int64_t now_us);
+  // The passive items, then the active joint check (refused with the reason when unsafe).
+  CommandResult StartSelfCheck(std::int64_t now_us);
+  std::string_view SelfCheckBlocker(std::int64_t now_us);
+  void CheckPassiveItems(std::int64_t now_us);
+  void RunJointCheck(const SafetyDecision& decision, std::int64_t now_us, double dt_s);
+  void ReportJointCheck(int joint, std::int64_t now_us);
+  // Ends a running joint check early (e-stop, fault, link loss): the arm brakes where it is.
+  void AbortJointCheck(std::string_view why, std::int64_t now_us);
+  void FinishJointCheck(std::int64_t now_us);
 
   config::RobotConfig config_;
   kinematics::InverseKinematics ik_;
@@ -153,6 +164,8 @@ class RobotController {
   FeedbackMonitor feedback_monitor_;
   MotionLimiter limiter_;
   HarvestSequencer sequencer_;
+  JointSelfCheck joint_check_;
+  bool joint_check_passed_ = false;  // since start: self_check.before_tracking is satisfied
   EventQueue events_;
 
   JointVector ready_joints_ = JointVector::Zero();
@@ -161,13 +174,13 @@ class RobotController {
   JointVector tracking_goal_ = JointVector::Zero();
   JointVector pick_goal_ = JointVector::Zero();
   JointVector measured_ = JointVector::Zero();
+  JointVector measured_load_ = JointVector::Zero();
   bool target_reachable_ = true;
   // Engaging a target without a jump: kPending until the first target after tracking on,
   // kApproaching while a far one is followed at the approach speed.
   enum class Engage : std::uint8_t { kEngaged, kPending, kApproaching };
   Engage engage_ = Engage::kEngaged;
   bool feedback_ok_ = false;
-  double max_tracking_error_rad_ = 0;
   LinkState previous_link_ = LinkState::kNever;
   std::uint32_t pick_number_ = 0;
   std::int64_t pick_requested_until_us_ = 0;  // a pick waits for the arm until then; 0 = none

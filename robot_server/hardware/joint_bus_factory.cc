@@ -31,8 +31,7 @@ std::unique_ptr<JointBusInterface> MakeJointBus(const config::ServoBusConfig& bu
 
 std::unique_ptr<JointBusInterface> MakeJointBus(const config::ServoBusConfig& bus,
                                                 const config::ArmConfig& arm) {
-  const ArmGeometry geometry{arm.shoulder().a_m(), arm.elbow().a_m(), arm.wrist_pitch().a_m()};
-  return MakeForGeometry(bus, geometry);
+  return MakeForGeometry(bus, GeometryOf(arm));
 }
 
 }  // namespace handpick::hardware

@@ -10,9 +10,10 @@ namespace {
 void SetCheck(handpick_SelfCheckItem* item, const char* name, CheckResult result,
               const char* detail) {
   dds::SetText(item->name, name);
-  item->result = result == CheckResult::kPass   ? handpick_CHECK_PASSED
-                 : result == CheckResult::kFail ? handpick_CHECK_FAILED
-                                                : handpick_CHECK_NOT_RUN;
+  item->result = result == CheckResult::kPass      ? handpick_CHECK_PASSED
+                 : result == CheckResult::kFail    ? handpick_CHECK_FAILED
+                 : result == CheckResult::kRunning ? handpick_CHECK_RUNNING
+                                                   : handpick_CHECK_NOT_RUN;
   dds::SetText(item->detail, detail);
 }
 
@@ -100,6 +101,8 @@ handpick_FaultCode ToWire(FaultCode code) {
     case FaultCode::kEmergencyStop: return handpick_FAULT_EMERGENCY_STOP;
     case FaultCode::kCommandRefused: return handpick_FAULT_COMMAND_REFUSED;
     case FaultCode::kPickAborted: return handpick_FAULT_PICK_ABORTED;
+    case FaultCode::kSelfCheckFailed:
+      return handpick_FAULT_SELF_CHECK_FAILED;
   }
   return handpick_FAULT_INTERNAL;
 }
@@ -172,8 +175,16 @@ void FillStatus(const ControllerStatus& status, handpick_GestureKind harvest_ges
   SetCheck(&out->self_check[0], "communication", check.communication, "every servo answers");
   SetCheck(&out->self_check[1], "hand_source", check.hand_source, "operator samples arrive");
   SetCheck(&out->self_check[2], "workspace", check.workspace, "workspace corners reachable");
-  SetCheck(&out->self_check[3], "joint_motion", check.joint_motion, "joints follow setpoints");
-  out->self_check_count = 4;
+  SetCheck(&out->self_check[3], "joint_motion", check.joint_motion,
+           "each joint steps out and back");
+  for (int j = 0; j < kinematics::kJointCount; ++j) {
+    const JointCheckResult& joint = check.joints[j];
+    char detail[64];
+    DescribeJointMeasurement(joint, detail, sizeof detail);
+    SetCheck(&out->self_check[4 + j], kinematics::JointName(j), CheckResultOf(joint.verdict),
+             detail);
+  }
+  out->self_check_count = 8;
 }
 
 void FillFault(const ControllerEvent& event, std::uint64_t seq, handpick_Fault* out) {

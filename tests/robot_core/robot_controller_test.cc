@@ -61,8 +61,13 @@ class RobotControllerTest : public ::testing::Test {
 
   hardware::JointFeedbacks Feedback() const {
     hardware::JointFeedbacks feedback{};
+    const hardware::GravityLoadModel gravity(config_.servo_bus(),
+                                             hardware::GeometryOf(config_.arm()));
+    const auto& q = last_.setpoint;
+    const auto loads = gravity.Loads({q[0], q[1], q[2], q[3]});
     for (int j = 0; j < 4; ++j) {
       feedback[j].position_rad = last_.setpoint[j];
+      feedback[j].load = loads[j];
       feedback[j].temperature_c = 35;
       feedback[j].voltage_v = 12;
     }
@@ -420,18 +425,115 @@ TEST_F(RobotControllerTest, LongSilenceGoesToTheConfiguredSafePose) {
   EXPECT_TRUE(last_.setpoint.isApprox(JointVector(0, M_PI / 2, 0, 0), 1e-9));
 }
 
-TEST_F(RobotControllerTest, SelfCheckReportsEachItem) {
-  TrackingOn(fruit_);
-  Run(1.0, &fruit_);
+// Events raised since the last call, as text.
+std::vector<std::string> Drain(RobotController& controller) {
+  std::vector<std::string> texts;
+  ControllerEvent event;
+  while (controller.PopEvent(&event)) texts.emplace_back(event.message());
+  return texts;
+}
+
+bool AnyContains(const std::vector<std::string>& texts, const std::string& part) {
+  return std::any_of(texts.begin(), texts.end(),
+                     [&](const std::string& t) { return t.find(part) != std::string::npos; });
+}
+
+TEST_F(RobotControllerTest, SelfCheckStepsEachJointAndReportsItByName) {
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  Run(4.0, &fruit_);
+  const JointVector ready = last_.setpoint;
+  Drain(*controller_);
   ASSERT_TRUE(controller_->OnCommand(CommandKind::kSelfCheck, 0, now_).applied);
   const SelfCheck& check = controller_->status().self_check;
   EXPECT_EQ(check.communication, CheckResult::kPass);
   EXPECT_EQ(check.hand_source, CheckResult::kPass);
   EXPECT_EQ(check.workspace, CheckResult::kPass);
+  EXPECT_EQ(check.joint_motion, CheckResult::kRunning);
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kZeroMode, 0, now_).applied)
+      << "a mode command would take the arm away mid-check";
+  double farthest = 0;
+  for (int i = 0; i < 3000 && check.joint_motion == CheckResult::kRunning; ++i) {
+    Run(kTickS, &fruit_);
+    farthest = std::max(farthest, (last_.setpoint - ready).cwiseAbs().maxCoeff());
+  }
   EXPECT_EQ(check.joint_motion, CheckResult::kPass);
+  EXPECT_NEAR(farthest, DegToRad(config_.self_check().step_deg()), 1e-6);
+  const auto events = Drain(*controller_);
+  for (const char* name : {"waist", "shoulder", "elbow", "wrist_pitch"}) {
+    EXPECT_TRUE(AnyContains(events, std::string("self-check ") + name + " passed")) << name;
+    EXPECT_EQ(check.joints[kinematics::kJointCount - 1].verdict, JointCheckVerdict::kPassed);
+  }
+  EXPECT_TRUE(AnyContains(events, "self-check passed"));
+  Run(1.0, &fruit_);
+  EXPECT_TRUE(last_.setpoint.isApprox(ready, 1e-9)) << "the arm is back at the ready pose";
   Run(1.0);  // operator silent
   controller_->OnCommand(CommandKind::kSelfCheck, 0, now_);
   EXPECT_EQ(controller_->status().self_check.hand_source, CheckResult::kFail);
+}
+
+TEST_F(RobotControllerTest, EmergencyStopDuringTheSelfCheckHoldsTheArm) {
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  Run(4.0, &fruit_);
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kSelfCheck, 0, now_).applied);
+  Run(0.7, &fruit_);  // the waist is stepping out
+  ASSERT_TRUE(controller_->status().arm_moving);
+  Drain(*controller_);
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kEmergencyStop, 0, now_).applied);
+  Run(0.5, &fruit_);
+  const JointVector held = last_.setpoint;
+  Run(2.0, &fruit_);
+  EXPECT_TRUE(last_.setpoint.isApprox(held, 1e-12)) << "the arm moved after the e-stop";
+  EXPECT_EQ(controller_->status().mode, RobotMode::kEmergencyStop);
+  EXPECT_EQ(controller_->status().self_check.joint_motion, CheckResult::kFail);
+  EXPECT_TRUE(AnyContains(Drain(*controller_), "self-check aborted (emergency stop)"));
+}
+
+TEST_F(RobotControllerTest, OperatorLinkLossDuringTheSelfCheckEndsItAndHolds) {
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  Run(4.0, &fruit_);
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kSelfCheck, 0, now_).applied);
+  Run(1.5, &fruit_);
+  Run(1.5);  // silent
+  const JointVector held = last_.setpoint;
+  Run(1.0);
+  EXPECT_TRUE(last_.setpoint.isApprox(held, 1e-12));
+  EXPECT_EQ(controller_->status().self_check.joint_motion, CheckResult::kFail);
+  EXPECT_TRUE(AnyContains(Drain(*controller_), "self-check aborted (operator link lost)"));
+}
+
+TEST_F(RobotControllerTest, SelfCheckRefusesWhileTrackingOrHoldingAFruit) {
+  TrackingOn(fruit_);
+  Run(3.0, &fruit_);
+  const CommandResult tracking = controller_->OnCommand(CommandKind::kSelfCheck, 0, now_);
+  EXPECT_FALSE(tracking.applied);
+  EXPECT_EQ(tracking.reason, "tracking is on; switch it off first");
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPick, 0, now_).applied);
+  for (int i = 0; i < 500 && controller_->status().phase != HarvestPhase::kCut; ++i) {
+    Run(kTickS, &fruit_);
+  }
+  ASSERT_EQ(controller_->status().phase, HarvestPhase::kCut) << "the gripper never closed";
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kEmergencyStop, 0, now_).applied);
+  Run(0.5, &fruit_);
+  const CommandResult holding = controller_->OnCommand(CommandKind::kSelfCheck, 0, now_);
+  EXPECT_FALSE(holding.applied);
+  EXPECT_EQ(holding.reason, "the gripper is closed and may hold a fruit; open it first");
+}
+
+TEST_F(RobotControllerTest, SelfCheckBeforeTrackingRunsOnceThenTrackingIsAllowed) {
+  config_.mutable_self_check()->set_before_tracking(true);
+  Make();
+  ASSERT_TRUE(controller_->OnCommand(CommandKind::kPickingReadyMode, 0, now_).applied);
+  Run(4.0, &fruit_);
+  const CommandResult first = controller_->OnCommand(CommandKind::kTrackingOn, 0, now_);
+  EXPECT_FALSE(first.applied);
+  EXPECT_NE(first.reason.find("the self-check runs first"), std::string_view::npos);
+  EXPECT_EQ(controller_->status().self_check.joint_motion, CheckResult::kRunning);
+  for (int i = 0;
+       i < 3000 && controller_->status().self_check.joint_motion == CheckResult::kRunning; ++i) {
+    Run(kTickS, &fruit_);
+  }
+  ASSERT_EQ(controller_->status().self_check.joint_motion, CheckResult::kPass);
+  EXPECT_TRUE(controller_->OnCommand(CommandKind::kTrackingOn, 0, now_).applied);
 }
 
 TEST(RobotControllerConfig, PoseOutsideTheJointLimitsIsRefusedAtStartUp) {

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "robot_server/hardware/joint_servo_config.h"
+#include "robot_server/hardware/sim/servo_model.h"
+
 namespace handpick::hardware {
 namespace {
 
@@ -42,6 +45,40 @@ std::array<double, kJointCount> GravityTorquesNm(const ArmGeometry& geometry,
     }
   }
   return torque;
+}
+
+ArmGeometry GeometryOf(const config::ArmConfig& arm) {
+  return {arm.shoulder().a_m(), arm.elbow().a_m(), arm.wrist_pitch().a_m()};
+}
+
+ArmMasses ArmMassesFrom(const config::ServoBusConfig& bus) {
+  const auto& sim = bus.sim();
+  ArmMasses masses;
+  masses.upper_arm_kg = sim.upper_arm_mass_kg();
+  masses.elbow_servo_kg = FindServoModel(bus.elbow().model()).value_or(ServoModelSpec{}).mass_kg;
+  masses.forearm_kg = sim.forearm_mass_kg();
+  masses.wrist_servo_kg =
+      FindServoModel(bus.wrist_pitch().model()).value_or(ServoModelSpec{}).mass_kg;
+  masses.hand_kg = sim.hand_mass_kg();
+  masses.hand_com_m = sim.hand_com_m();
+  return masses;
+}
+
+GravityLoadModel::GravityLoadModel(const config::ServoBusConfig& bus, const ArmGeometry& geometry)
+    : geometry_(geometry), masses_(ArmMassesFrom(bus)) {
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const auto spec = FindServoModel(JointServoConfigOf(bus, static_cast<Joint>(i)).model());
+    stall_torque_nm_[i] = spec ? spec->stall_torque_nm : 0;
+  }
+}
+
+std::array<double, kJointCount> GravityLoadModel::Loads(
+    const std::array<double, kJointCount>& joint_rad) const {
+  std::array<double, kJointCount> loads = GravityTorquesNm(geometry_, masses_, joint_rad);
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    loads[i] = stall_torque_nm_[i] > 0 ? loads[i] / stall_torque_nm_[i] : 0;
+  }
+  return loads;
 }
 
 }  // namespace handpick::hardware

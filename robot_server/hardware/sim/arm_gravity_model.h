@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "handpick/config/arm.pb.h"
+#include "handpick/config/servo.pb.h"
 #include "robot_server/hardware/joint_bus_interface.h"
 
 namespace handpick::hardware {
@@ -31,5 +33,26 @@ struct ArmMasses {
 std::array<double, kJointCount> GravityTorquesNm(const ArmGeometry& geometry,
                                                  const ArmMasses& masses,
                                                  const std::array<double, kJointCount>& joint_rad);
+
+// The pitching chain of `arm` (its shoulder, elbow and wrist link lengths).
+ArmGeometry GeometryOf(const config::ArmConfig& arm);
+// The masses of servo_bus.sim and of the elbow and wrist servos' models (no payload).
+ArmMasses ArmMassesFrom(const config::ServoBusConfig& bus);
+
+// The load each joint's servo reports at rest under gravity, a signed fraction of its stall
+// torque as in JointFeedback::load: one model for the sim bus's arm, the virtual bus's emulated
+// arm and the self-check's expectation. Cheap to copy; no allocation after construction.
+class GravityLoadModel {
+ public:
+  // `bus` must have passed the load-time checks (known servo models).
+  GravityLoadModel(const config::ServoBusConfig& bus, const ArmGeometry& geometry);
+
+  std::array<double, kJointCount> Loads(const std::array<double, kJointCount>& joint_rad) const;
+
+ private:
+  ArmGeometry geometry_;
+  ArmMasses masses_;
+  std::array<double, kJointCount> stall_torque_nm_{};
+};
 
 }  // namespace handpick::hardware

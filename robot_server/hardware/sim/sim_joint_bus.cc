@@ -24,18 +24,6 @@ void RequireUsable(const config::ServoBusConfig& config) {
   throw std::invalid_argument(text);
 }
 
-ArmMasses MassesFrom(const config::ServoBusConfig& config) {
-  const auto& sim = config.sim();
-  ArmMasses masses;
-  masses.upper_arm_kg = sim.upper_arm_mass_kg();
-  masses.elbow_servo_kg = FindServoModel(config.elbow().model())->mass_kg;
-  masses.forearm_kg = sim.forearm_mass_kg();
-  masses.wrist_servo_kg = FindServoModel(config.wrist_pitch().model())->mass_kg;
-  masses.hand_kg = sim.hand_mass_kg();
-  masses.hand_com_m = sim.hand_com_m();
-  return masses;
-}
-
 }  // namespace
 
 double SteadyClockSeconds() {
@@ -52,7 +40,7 @@ SimJointBus::SimJointBus(const config::ServoBusConfig& config, const ArmGeometry
       rng_(config.sim().seed()),
       voltage_noise_(0.0, config.sim().voltage_noise_v()) {
   RequireUsable(config);
-  masses_ = MassesFrom(config);
+  masses_ = ArmMassesFrom(config);
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const auto& servo = JointServoConfigOf(config, static_cast<Joint>(i));
     ModelJoint& joint = joints_[i];

@@ -129,9 +129,9 @@ void VirtualServo::Advance(double dt_s) {
   speed_rad_s_ = dt_s > 0 ? (position_ticks_ - before) * model_->radians_per_tick() / dt_s : 0;
   const double angle =
       (position_ticks_ - model_->position_ticks / 2.0) * model_->radians_per_tick();
-  load_ = torque ? kGravityLoad * std::sin(angle) + kMotionLoad * (speed_rad_s_ > 0) -
-                       kMotionLoad * (speed_rad_s_ < 0)
-                 : 0;
+  const double gravity = has_gravity_load_ ? gravity_load_ : kGravityLoad * std::sin(angle);
+  load_ =
+      torque ? gravity + kMotionLoad * (speed_rad_s_ > 0) - kMotionLoad * (speed_rad_s_ < 0) : 0;
   const double target_c = kAmbientC + kFullLoadRiseC * std::abs(load_);
   temperature_c_ += (target_c - temperature_c_) * std::min(1.0, dt_s / kThermalTimeConstantS);
   Publish();

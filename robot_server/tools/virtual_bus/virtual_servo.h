@@ -46,6 +46,12 @@ class VirtualServo {
   void SetReversedReading(bool on);
   // Error byte of a reply: the instruction's own error or'ed with the hardware alarms.
   std::uint8_t StatusError(std::uint8_t instruction_error) const;
+  // The gravity part of the load from now on (signed fraction, the servo's own sense), as the
+  // arm the servo carries sets it; without, a generic sine of the horn angle.
+  void SetGravityLoad(double load) {
+    gravity_load_ = load;
+    has_gravity_load_ = true;
+  }
   // Advances motion, load and temperature by `dt_s` seconds.
   void Advance(double dt_s);
   // Power cycle: RAM items back to their initial values (torque off).
@@ -73,6 +79,8 @@ class VirtualServo {
   double position_ticks_ = 0;
   double speed_rad_s_ = 0;
   double load_ = 0;
+  double gravity_load_ = 0;
+  bool has_gravity_load_ = false;
   double temperature_c_ = 30;
   ServoFaults faults_;
 };

@@ -107,7 +107,31 @@ VirtualServo* VirtualServoBus::Find(std::uint8_t id) {
   return nullptr;
 }
 
+void VirtualServoBus::CarryArm(const config::ServoBusConfig& mounting,
+                               const ArmGeometry& geometry) {
+  gravity_.emplace(mounting, geometry);
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const config::JointServoConfig& joint = JointServoConfigOf(mounting, static_cast<Joint>(j));
+    mounts_[j] = {static_cast<double>(joint.zero_offset_ticks()), joint.direction()};
+  }
+}
+
+void VirtualServoBus::ApplyArmGravity() {
+  if (!gravity_ || servos_.size() < kJointCount) return;
+  std::array<double, kJointCount> joint_rad{};
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const VirtualServo& servo = servos_[j];
+    joint_rad[j] = mounts_[j].direction * (servo.position_ticks() - mounts_[j].zero_ticks) *
+                   servo.model().radians_per_tick();
+  }
+  const auto loads = gravity_->Loads(joint_rad);
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    servos_[j].SetGravityLoad(mounts_[j].direction * loads[j]);  // in the servo's own sense
+  }
+}
+
 void VirtualServoBus::Advance(double dt_s) {
+  ApplyArmGravity();
   for (VirtualServo& servo : servos_) servo.Advance(dt_s);
 }
 

@@ -6,12 +6,15 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "handpick/config/servo.pb.h"
 #include "robot_server/hardware/dynamixel/protocol.h"
+#include "robot_server/hardware/sim/arm_gravity_model.h"
 #include "robot_server/tools/virtual_bus/virtual_servo.h"
 
 namespace handpick::hardware::dynamixel {
@@ -51,6 +54,10 @@ class VirtualServoBus {
   explicit VirtualServoBus(const std::vector<ServoSpec>& servos, std::uint32_t seed = 1,
                            std::uint32_t baud = 1000000);
 
+  // The first four servos of the chain carry an arm (waist, shoulder, elbow, wrist pitch),
+  // mounted as `mounting`'s zero offsets and directions say (the physical truth, whatever a
+  // host configures): each reports its joint's gravity load by the arm's model.
+  void CarryArm(const config::ServoBusConfig& mounting, const ArmGeometry& geometry);
   // Plans the replies to `instruction` (and applies its writes).
   void Handle(const Packet& instruction, ReplyPlan* plan);
   // Advances every servo's physics.
@@ -79,7 +86,14 @@ class VirtualServoBus {
   bool ReadReply(VirtualServo& servo, std::uint8_t instruction, std::uint16_t address,
                  std::uint16_t length, ReplyPlan* plan);
 
+  struct Mount {
+    double zero_ticks = 0;
+    int direction = 1;
+  };
+  void ApplyArmGravity();
   std::vector<VirtualServo> servos_;
+  std::optional<GravityLoadModel> gravity_;
+  std::array<Mount, kJointCount> mounts_{};
   std::uint32_t line_baud_ = 0;
   double corrupt_probability_ = 0;
   std::mt19937 rng_;

@@ -1,0 +1,223 @@
+#include "robot_server/core/joint_self_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace handpick::robot {
+namespace {
+
+using kinematics::DegToRad;
+using kinematics::RadToDeg;
+
+std::int64_t MsToUs(std::uint32_t ms) { return static_cast<std::int64_t>(ms) * 1000; }
+
+std::array<double, hardware::kJointCount> ToArray(const JointVector& v) {
+  return {v[0], v[1], v[2], v[3]};
+}
+
+}  // namespace
+
+std::string_view JointCheckVerdictName(JointCheckVerdict verdict) {
+  switch (verdict) {
+    case JointCheckVerdict::kNotRun:
+      return "not run";
+    case JointCheckVerdict::kRunning:
+      return "running";
+    case JointCheckVerdict::kPassed:
+      return "passed";
+    case JointCheckVerdict::kNoFollow:
+      return "reading did not follow";
+    case JointCheckVerdict::kReversed:
+      return "reading moved the opposite way";
+    case JointCheckVerdict::kFellShort:
+      return "fell short of the goal";
+    case JointCheckVerdict::kLagging:
+      return "lagged too far";
+    case JointCheckVerdict::kLoadDisagrees:
+      return "load disagrees with gravity (direction or id?)";
+    case JointCheckVerdict::kAborted:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+bool IsFailure(JointCheckVerdict verdict) {
+  return verdict != JointCheckVerdict::kNotRun && verdict != JointCheckVerdict::kRunning &&
+         verdict != JointCheckVerdict::kPassed;
+}
+
+JointSelfCheck::JointSelfCheck(const config::SelfCheckConfig& config,
+                               const kinematics::ArmModel& arm,
+                               const hardware::GravityLoadModel& gravity,
+                               const JointVector& max_speed_rad_s)
+    : config_(config), arm_(arm), gravity_(gravity), max_speed_rad_s_(max_speed_rad_s) {}
+
+std::string_view JointSelfCheck::Blocker(const JointVector& pose) {
+  const double step = DegToRad(config_.step_deg());
+  const double margin = DegToRad(config_.limit_margin_deg());
+  for (int j = 0; j < kinematics::kJointCount; ++j) {
+    const kinematics::JointModel& limits = arm_.joint(j);
+    const bool up = pose[j] + step <= limits.max_rad - margin;
+    const bool down = pose[j] - step >= limits.min_rad + margin;
+    if (up || down) continue;
+    std::snprintf(reason_.data(), reason_.size(),
+                  "%s at %.1f deg is too near its limits %.0f..%.0f deg for a %.1f deg step",
+                  kinematics::JointName(j), RadToDeg(pose[j]), RadToDeg(limits.min_rad),
+                  RadToDeg(limits.max_rad), config_.step_deg());
+    return reason_.data();
+  }
+  return {};
+}
+
+void JointSelfCheck::Start(const JointVector& pose, std::int64_t now_us) {
+  start_ = pose;
+  goal_ = pose;
+  results_.fill({});
+  last_finished_ = -1;
+  BeginJoint(0, now_us);
+}
+
+void JointSelfCheck::BeginJoint(int joint, std::int64_t now_us) {
+  joint_ = joint;
+  const double step = DegToRad(config_.step_deg());
+  const double margin = DegToRad(config_.limit_margin_deg());
+  JointCheckResult& result = results_[joint];
+  result = {};
+  result.verdict = JointCheckVerdict::kRunning;
+  // Upward where there is room: the same sign every run makes results comparable.
+  result.step_rad = start_[joint] + step <= arm_.joint(joint).max_rad - margin ? step : -step;
+  speed_scale_ = std::min(1.0, DegToRad(config_.speed_deg_s()) / max_speed_rad_s_[joint]);
+  goal_ = start_;
+  Enter(Phase::kRestBefore, now_us);
+}
+
+void JointSelfCheck::Enter(Phase phase, std::int64_t now_us) {
+  phase_ = phase;
+  phase_start_us_ = now_us;
+  load_sum_ = 0;
+  load_samples_ = 0;
+}
+
+bool JointSelfCheck::Update(const SelfCheckInput& input, std::int64_t now_us) {
+  if (phase_ == Phase::kIdle) return false;
+  JointCheckResult& result = results_[joint_];
+  const std::int64_t elapsed_us = now_us - phase_start_us_;
+  const std::int64_t dwell_us = MsToUs(config_.dwell_ms());
+  const double reading = input.position[joint_];
+  switch (phase_) {
+    case Phase::kRestBefore:
+      if (elapsed_us < dwell_us) return false;
+      reading_before_ = reading;
+      goal_[joint_] = start_[joint_] + result.step_rad;
+      Enter(Phase::kOut, now_us);
+      return false;
+    case Phase::kOut:
+    case Phase::kBack:
+      result.max_lag_rad = std::max(result.max_lag_rad, std::abs(input.setpoint[joint_] - reading));
+      if (input.arrived) Enter(phase_ == Phase::kOut ? Phase::kHoldOut : Phase::kHoldBack, now_us);
+      return false;
+    case Phase::kHoldOut: {
+      // The servo catches up during the first half of the dwell; the load is averaged after.
+      if (2 * elapsed_us >= dwell_us) {
+        load_sum_ += input.load[joint_];
+        ++load_samples_;
+      }
+      const bool there =
+          std::abs(goal_[joint_] - reading) <= DegToRad(config_.follow_tolerance_deg());
+      const std::int64_t timeout_us = std::max(dwell_us, MsToUs(config_.settle_timeout_ms()));
+      if (elapsed_us < dwell_us || (!there && elapsed_us < timeout_us)) return false;
+      JudgeOut(input);
+      goal_[joint_] = start_[joint_];
+      Enter(Phase::kBack, now_us);
+      return false;
+    }
+    case Phase::kHoldBack:
+      if (elapsed_us < dwell_us) return false;
+      return FinishJoint(now_us);
+    case Phase::kIdle:
+      break;
+  }
+  return false;
+}
+
+void JointSelfCheck::JudgeOut(const SelfCheckInput& input) {
+  JointCheckResult& result = results_[joint_];
+  const double tolerance = DegToRad(config_.follow_tolerance_deg());
+  result.moved_rad = input.position[joint_] - reading_before_;
+  result.load = load_samples_ > 0 ? load_sum_ / load_samples_ : input.load[joint_];
+  JudgeLoad(&result);
+  const double along = result.step_rad > 0 ? result.moved_rad : -result.moved_rad;
+  if (along <= -tolerance) {
+    result.verdict = JointCheckVerdict::kReversed;
+  } else if (std::abs(result.moved_rad) < tolerance) {
+    result.verdict = JointCheckVerdict::kNoFollow;
+  } else if (std::abs(result.moved_rad - result.step_rad) > tolerance) {
+    result.verdict = JointCheckVerdict::kFellShort;
+  } else if (result.max_lag_rad > DegToRad(config_.max_lag_deg())) {
+    result.verdict = JointCheckVerdict::kLagging;
+  } else if (result.load_judged && !(result.load * result.expected_load > 0 &&
+                                     std::abs(result.load) >= config_.min_load_share() *
+                                                                  std::abs(result.expected_load))) {
+    result.verdict = JointCheckVerdict::kLoadDisagrees;
+  } else {
+    result.verdict = JointCheckVerdict::kPassed;
+  }
+}
+
+void JointSelfCheck::JudgeLoad(JointCheckResult* result) const {
+  result->expected_load = gravity_.Loads(ToArray(goal_))[joint_];
+  result->load_judged = std::abs(result->expected_load) >= config_.min_gravity_load();
+}
+
+bool JointSelfCheck::FinishJoint(std::int64_t now_us) {
+  last_finished_ = joint_;
+  if (joint_ + 1 < kinematics::kJointCount) {
+    BeginJoint(joint_ + 1, now_us);
+  } else {
+    goal_ = start_;
+    phase_ = Phase::kIdle;
+  }
+  return true;
+}
+
+void JointSelfCheck::Abort() {
+  if (phase_ == Phase::kIdle) return;
+  for (int j = joint_; j < kinematics::kJointCount; ++j) {
+    results_[j].verdict = JointCheckVerdict::kAborted;
+  }
+  phase_ = Phase::kIdle;
+}
+
+bool JointSelfCheck::passed() const {
+  return std::all_of(results_.begin(), results_.end(), [](const JointCheckResult& r) {
+    return r.verdict == JointCheckVerdict::kPassed;
+  });
+}
+
+void DescribeJointMeasurement(const JointCheckResult& result, char* out, std::size_t size) {
+  if (result.verdict == JointCheckVerdict::kNotRun ||
+      result.verdict == JointCheckVerdict::kRunning ||
+      result.verdict == JointCheckVerdict::kAborted) {
+    const std::string_view verdict = JointCheckVerdictName(result.verdict);
+    std::snprintf(out, size, "%.*s", static_cast<int>(verdict.size()), verdict.data());
+    return;
+  }
+  char gravity[24] = "grav too small";
+  if (result.load_judged) {
+    std::snprintf(gravity, sizeof gravity, "grav %+.2f", result.expected_load);
+  }
+  std::snprintf(out, size, "moved %+.1f/%+.1f deg, lag %.1f, load %+.2f (%s)",
+                RadToDeg(result.moved_rad), RadToDeg(result.step_rad), RadToDeg(result.max_lag_rad),
+                result.load, gravity);
+}
+
+void DescribeJointCheck(int joint, const JointCheckResult& result, char* out, std::size_t size) {
+  const std::string_view verdict = JointCheckVerdictName(result.verdict);
+  char measured[64];
+  DescribeJointMeasurement(result, measured, sizeof measured);
+  std::snprintf(out, size, "self-check %s %.*s: %s", kinematics::JointName(joint),
+                static_cast<int>(verdict.size()), verdict.data(), measured);
+}
+
+}  // namespace handpick::robot
