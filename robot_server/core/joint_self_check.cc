@@ -27,15 +27,15 @@ std::string_view JointCheckVerdictName(JointCheckVerdict verdict) {
     case JointCheckVerdict::kPassed:
       return "passed";
     case JointCheckVerdict::kNoFollow:
-      return "reading did not follow";
+      return "reading stayed";
     case JointCheckVerdict::kReversed:
-      return "reading moved the opposite way";
+      return "reading moved opposite";
     case JointCheckVerdict::kFellShort:
-      return "fell short of the goal";
+      return "fell short";
     case JointCheckVerdict::kLagging:
-      return "lagged too far";
+      return "lagged";
     case JointCheckVerdict::kLoadDisagrees:
-      return "load disagrees with gravity (direction or id?)";
+      return "load vs gravity wrong";
     case JointCheckVerdict::kAborted:
       return "aborted";
   }
@@ -203,21 +203,25 @@ void DescribeJointMeasurement(const JointCheckResult& result, char* out, std::si
     std::snprintf(out, size, "%.*s", static_cast<int>(verdict.size()), verdict.data());
     return;
   }
-  char gravity[24] = "grav too small";
-  if (result.load_judged) {
-    std::snprintf(gravity, sizeof gravity, "grav %+.2f", result.expected_load);
-  }
-  std::snprintf(out, size, "moved %+.1f/%+.1f deg, lag %.1f, load %+.2f (%s)",
-                RadToDeg(result.moved_rad), RadToDeg(result.step_rad), RadToDeg(result.max_lag_rad),
-                result.load, gravity);
+  // Clamped so the worst line still fits; 99.9 reads as "that far or more".
+  const double moved_deg = std::clamp(RadToDeg(result.moved_rad), -99.9, 99.9);
+  const double lag_deg = std::min(RadToDeg(result.max_lag_rad), 99.9);
+  char gravity[16] = "~0";  // too small to tell a direction
+  if (result.load_judged) std::snprintf(gravity, sizeof gravity, "%+.2f", result.expected_load);
+  std::snprintf(out, size, "%+.1f/%+.1f deg lag %.1f load %+.2f grav %s", moved_deg,
+                RadToDeg(result.step_rad), lag_deg, result.load, gravity);
 }
 
 void DescribeJointCheck(int joint, const JointCheckResult& result, char* out, std::size_t size) {
   const std::string_view verdict = JointCheckVerdictName(result.verdict);
-  char measured[64];
-  DescribeJointMeasurement(result, measured, sizeof measured);
-  std::snprintf(out, size, "self-check %s %.*s: %s", kinematics::JointName(joint),
-                static_cast<int>(verdict.size()), verdict.data(), measured);
+  const bool measured = result.verdict != JointCheckVerdict::kNotRun &&
+                        result.verdict != JointCheckVerdict::kRunning &&
+                        result.verdict != JointCheckVerdict::kAborted;
+  char measurement[64] = "";
+  if (measured) DescribeJointMeasurement(result, measurement, sizeof measurement);
+  std::snprintf(out, size, "self-check %s: %.*s%s%s", kinematics::JointName(joint),
+                static_cast<int>(verdict.size()), verdict.data(), measured ? ": " : "",
+                measurement);
 }
 
 }  // namespace handpick::robot

@@ -109,11 +109,12 @@ class JointSelfCheck {
   std::array<char, 96> reason_{};
 };
 
-// What was measured, e.g. "moved +5.0/+5.0 deg, lag 1.2, load +0.21 (grav +0.20)" (fits a
-// status item's 63 characters), or the verdict's name when nothing was measured.
+// What was measured, e.g. "+5.0/+5.0 deg lag 1.2 load +0.21 grav +0.20" (moved/step; "grav
+// ~0" when gravity is too small to tell a direction; fits a status item's 63 characters), or
+// the verdict's name when nothing was measured.
 void DescribeJointMeasurement(const JointCheckResult& result, char* out, std::size_t size);
-// One line about one joint's result, e.g. "shoulder passed: moved +5.0/+5.0 deg, ..."; fits
-// ControllerEvent::text.
+// One line about one joint's result, e.g. "self-check shoulder: passed: +5.0/+5.0 deg lag 1.2
+// load +0.21 grav +0.20"; at most 95 characters (a Fault's text).
 void DescribeJointCheck(int joint, const JointCheckResult& result, char* out, std::size_t size);
 
 }  // namespace handpick::robot

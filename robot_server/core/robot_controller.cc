@@ -706,10 +706,12 @@ void RobotController::FinishJointCheck(std::int64_t now_us) {
                         passed ? FaultSeverity::kInfo : FaultSeverity::kError};
   event.time_us = now_us;
   if (passed) {
-    events_.Push(event,
-                 "self-check passed: every joint followed; direction not judged by load on %s "
-                 "(confirm by eye)",
-                 unjudged[0] ? unjudged : "none");
+    if (unjudged[0] != 0) {
+      events_.Push(event, "self-check passed; the load cannot tell the direction of %s: watch it",
+                   unjudged);
+    } else {
+      events_.Push(event, "self-check passed");
+    }
   } else {
     events_.Push(event, "self-check FAILED on %s: see the joint lines; fix before tracking",
                  failed);

@@ -501,7 +501,11 @@ void RobotNode::PublishEvents() {
       fault_.time_us = wall;
       fault_.session_id = served_session_id_;
       Send(fault_writer_, fault_);
-      log->warn("fault {}: {}", FaultCodeName(event.code), event.message());
+      if (event.code == FaultCode::kNone) {
+        log->info("{}", event.message());  // a notice (self-check line, engaging)
+      } else {
+        log->warn("fault {}: {}", FaultCodeName(event.code), event.message());
+      }
     } else {
       FillHarvestEvent(event, &harvest_);
       harvest_.time_us = wall;

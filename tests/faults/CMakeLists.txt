@@ -18,3 +18,8 @@ handpick_test(faults_process_test LABEL fault COST 26 TIMEOUT 600
   SOURCES process_fault_test.cc
   DEPS handpick_fault_test_support)
 add_dependencies(faults_process_test robot_server operator_station handpick-monitor handpick-virtual-bus)
+
+handpick_test(faults_self_check_test LABEL fault COST 8 TIMEOUT 300
+  SOURCES self_check_process_test.cc
+  DEPS handpick_fault_test_support)
+add_dependencies(faults_self_check_test robot_server handpick-virtual-bus)

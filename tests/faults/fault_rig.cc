@@ -119,11 +119,12 @@ std::vector<double> TicksToJointRad(const std::map<int, ServoTruth>& truth, bool
 }
 
 std::unique_ptr<ChildProcess> StartControlledBus(const std::filesystem::path& link,
-                                                 const std::filesystem::path& control) {
+                                                 const std::filesystem::path& control,
+                                                 const std::vector<std::string>& extra) {
   std::filesystem::remove(link);
-  auto bus = std::make_unique<ChildProcess>(
-      system_testing::VirtualBusProgram(),
-      std::vector<std::string>{"--link", link.string(), "--control", control.string()});
+  std::vector<std::string> args{"--link", link.string(), "--control", control.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto bus = std::make_unique<ChildProcess>(system_testing::VirtualBusProgram(), args);
   if (!bus->ReadLine(30s) || !std::filesystem::exists(link)) {
     throw std::runtime_error("handpick-virtual-bus did not create " + link.string());
   }

@@ -53,8 +53,10 @@ std::map<int, ServoTruth> ParseBusStatus(const std::string& status);
 std::vector<double> TicksToJointRad(const std::map<int, ServoTruth>& truth, bool goals);
 
 // handpick-virtual-bus at `link` with a control socket at `control`; waits until it serves.
+// `extra` are further handpick-virtual-bus arguments (e.g. "--arm-gravity").
 std::unique_ptr<ChildProcess> StartControlledBus(const std::filesystem::path& link,
-                                                 const std::filesystem::path& control);
+                                                 const std::filesystem::path& control,
+                                                 const std::vector<std::string>& extra = {});
 
 // Sends operator commands as one station session, like operator_station does.
 class CommandSender {

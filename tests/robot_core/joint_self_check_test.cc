@@ -125,7 +125,8 @@ TEST_F(JointSelfCheckTest, AReadingThatMovesAgainstItsGoalIsCaught) {
   EXPECT_EQ(check.results()[1].verdict, JointCheckVerdict::kPassed);
   char text[128];
   DescribeJointCheck(2, r, text, sizeof text);
-  EXPECT_NE(std::string(text).find("elbow reading moved the opposite way"), std::string::npos)
+  EXPECT_NE(std::string(text).find("self-check elbow: reading moved opposite: -"),
+            std::string::npos)
       << text;
 }
 
@@ -192,6 +193,29 @@ TEST_F(JointSelfCheckTest, AbortMarksTheRestAndStops) {
   for (const auto& r : check.results()) aborted += r.verdict == JointCheckVerdict::kAborted;
   EXPECT_GE(aborted, 1);
   EXPECT_EQ(check.results()[3].verdict, JointCheckVerdict::kAborted);
+}
+
+TEST(JointCheckText, EveryLineFitsAFaultText) {
+  JointCheckResult worst;
+  worst.step_rad = -DegToRad(20);
+  worst.moved_rad = DegToRad(-180);
+  worst.max_lag_rad = DegToRad(360);
+  worst.load = -1;
+  worst.expected_load = -1.5;
+  for (auto verdict : {JointCheckVerdict::kNoFollow, JointCheckVerdict::kReversed,
+                       JointCheckVerdict::kFellShort, JointCheckVerdict::kLagging,
+                       JointCheckVerdict::kLoadDisagrees, JointCheckVerdict::kPassed}) {
+    worst.verdict = verdict;
+    for (bool judged : {false, true}) {
+      worst.load_judged = judged;
+      char line[128];
+      DescribeJointCheck(3, worst, line, sizeof line);
+      EXPECT_LE(std::string(line).size(), 95u) << line;  // handpick_Fault::text
+      char detail[128];
+      DescribeJointMeasurement(worst, detail, sizeof detail);
+      EXPECT_LE(std::string(detail).size(), 63u) << detail;  // handpick_SelfCheckItem::detail
+    }
+  }
 }
 
 }  // namespace

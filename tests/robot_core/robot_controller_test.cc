@@ -460,8 +460,7 @@ TEST_F(RobotControllerTest, SelfCheckStepsEachJointAndReportsItByName) {
   EXPECT_NEAR(farthest, DegToRad(config_.self_check().step_deg()), 1e-6);
   const auto events = Drain(*controller_);
   for (const char* name : {"waist", "shoulder", "elbow", "wrist_pitch"}) {
-    EXPECT_TRUE(AnyContains(events, std::string("self-check ") + name + " passed")) << name;
-    EXPECT_EQ(check.joints[kinematics::kJointCount - 1].verdict, JointCheckVerdict::kPassed);
+    EXPECT_TRUE(AnyContains(events, std::string("self-check ") + name + ": passed: +")) << name;
   }
   EXPECT_TRUE(AnyContains(events, "self-check passed"));
   Run(1.0, &fruit_);

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   app.add_option("--control", options.control_path, "Unix socket for fault commands");
   app.add_flag("--no-wire-pacing", no_pacing, "Reply without emulating the frames' wire time");
   app.add_flag("--echo", options.echo, "Echo received bytes like a half-duplex adapter");
+  app.add_flag("--arm-gravity", options.arm_gravity,
+               "The first four servos carry the default robot configuration's arm (waist, "
+               "shoulder, elbow, wrist pitch) and report its gravity load");
   app.add_flag("--emulate-baud", options.emulate_baud,
                "A servo answers only when the host's line rate matches its baud_rate item");
   return handpick::app::RunProgram(app, argc, argv, common, [&] {

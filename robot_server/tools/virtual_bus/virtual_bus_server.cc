@@ -18,6 +18,7 @@
 
 #include "robot_server/tools/virtual_bus/fault_commands.h"
 #include "robot_server/tools/virtual_bus/pty_line_rate.h"
+#include "shared/config/config_loader.h"
 
 namespace handpick::hardware::dynamixel {
 namespace {
@@ -52,7 +53,12 @@ void WriteAll(int fd, std::span<const std::uint8_t> bytes) {
 VirtualBusServer::VirtualBusServer(VirtualBusOptions options)
     : options_(std::move(options)),
       bus_(options_.servos, options_.seed, options_.baud),
-      decoder_(PacketKind::kInstruction, ProtocolFilter::kBoth) {}
+      decoder_(PacketKind::kInstruction, ProtocolFilter::kBoth) {
+  if (options_.arm_gravity) {
+    const config::RobotConfig arm = config::LoadRobotConfig(std::nullopt);
+    bus_.CarryArm(arm.servo_bus(), GeometryOf(arm.arm()));
+  }
+}
 
 VirtualBusServer::~VirtualBusServer() { Stop(); }
 

@@ -26,6 +26,9 @@ struct VirtualBusOptions {
   // Servos hear only the rate their baud_rate item selects, read from the host's pty
   // settings (so a servo moved to another rate by set-baud goes quiet until the host follows).
   bool emulate_baud = false;
+  // The first four servos carry the default configuration's arm and report its gravity load
+  // (see VirtualServoBus::CarryArm), so a host configured otherwise sees loads that disagree.
+  bool arm_gravity = false;
   std::vector<ServoSpec> servos = DefaultChain();
   std::uint32_t seed = 1;  // corruption randomness
 };

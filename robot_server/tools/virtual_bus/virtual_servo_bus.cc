@@ -8,6 +8,7 @@
 
 #include "robot_server/hardware/dynamixel/instructions.h"
 #include "robot_server/hardware/dynamixel/packet_codec.h"
+#include "robot_server/hardware/joint_servo_config.h"
 
 namespace handpick::hardware::dynamixel {
 namespace {
