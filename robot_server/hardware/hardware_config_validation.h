@@ -13,7 +13,8 @@ namespace handpick::hardware {
 
 // Every issue of the servo bus and tool drivers of `config`: unknown backend, unknown servo
 // model, an id used twice, direction, zero offset or limits outside the model's ticks, a baud
-// rate the servos cannot use, and the simulated bus's and tool drivers' own rules. Fields are
+// rate the servos cannot use, the simulated bus's and tool drivers' own rules, and the
+// self-check's tolerance against its step and its speed against the joints'. Fields are
 // named by dotted path; file and line are left to the loader.
 std::vector<config::ConfigIssue> CheckRobotHardwareConfig(const config::RobotConfig& config);
 

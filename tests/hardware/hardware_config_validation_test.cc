@@ -202,7 +202,13 @@ INSTANTIATE_TEST_SUITE_P(
                      ":4:5: servo_bus.shoulder.zero_offset_ticks:", "0 … 4095 ticks"},
         BadServoFile{"servo_bus {\n  waist {\n    direction: 0\n  }\n}\n",
                      ":3:5: servo_bus.waist.direction:", "1 or -1"},
-        BadServoFile{"tools {\n  backend: \"gpio\"\n}\n", ":2:3: tools.backend:", "gpio"}));
+        BadServoFile{"tools {\n  backend: \"gpio\"\n}\n", ":2:3: tools.backend:", "gpio"},
+        BadServoFile{"self_check {\n  step_deg: 2\n  follow_tolerance_deg: 1.5\n}\n",
+                     ":3:3: self_check.follow_tolerance_deg:", "below half of self_check.step_deg"},
+        BadServoFile{
+            "motion {\n  elbow { max_speed_deg_s: 20 }\n}\nself_check {\n  speed_deg_s: "
+            "30\n}\n",
+            ":5:3: self_check.speed_deg_s:", "slowest joint's motion max_speed_deg_s (20"}));
 
 TEST(ServoBusFileTest, ShippedRobotConfigsPassTheLoadTimeChecks) {
   EXPECT_TRUE(CheckRobotHardwareConfig(Defaults()).empty());
