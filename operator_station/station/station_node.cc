@@ -14,6 +14,7 @@
 #include "operator_station/console/console_access.h"
 #include "operator_station/monitor/status_board.h"
 #include "operator_station/sources/hand_source_factory.h"
+#include "operator_station/station/self_check_line.h"
 #include "operator_station/station/station_wire.h"
 #include "shared/app/program.h"
 #include "shared/dds/session_history.h"
@@ -444,7 +445,7 @@ void StationNode::ShowStatus(bool final_line) {
   const std::string link = monitor::DisplayName(wire::LinkStateName(robot.operator_link));
   const std::int64_t round_trip_us =
       std::max<std::int64_t>(core_.robot_clock().latest_round_trip_us(), 0);
-  char line[360];
+  char line[448];
   std::snprintf(line, sizeof line,
                 "src %-9s hand %-3s target %+.3f %+.3f %+.3f m | robot %s%s %s/%s link %s rtt "
                 "%.1f ms | picked %u | latency (last 512) p50 %.2f ms p99 %.2f ms ±%.2f",
@@ -453,6 +454,10 @@ void StationNode::ShowStatus(bool final_line) {
                 robot.tracking_on ? "tracking" : "-", link.c_str(),
                 static_cast<double>(round_trip_us) / 1000.0, robot.fruit_count, latency.p50,
                 latency.p99, static_cast<double>(core_.latency_uncertainty_us()) / 1000.0);
+  if (const std::string check = SelfCheckLine(robot); !check.empty()) {
+    const std::size_t used = std::strlen(line);
+    std::snprintf(line + used, sizeof line - used, " | %s", check.c_str());
+  }
   if (refused_.count() != 0) {
     const std::size_t used = std::strlen(line);
     std::snprintf(line + used, sizeof line - used, " | %llu robot samples dropped",

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "operator_station/sources/scripted_operator.h"
+#include "operator_station/station/self_check_line.h"
+#include "shared/dds/text_field.h"
 
 namespace handpick::station {
 namespace {
@@ -319,6 +321,31 @@ TEST(HandSourceHooks, SetRobotBusyHoldsTheScriptedOperatorStill) {
   source.Next(&frame, std::chrono::milliseconds(100));
   source.Next(&frame, std::chrono::milliseconds(100));
   EXPECT_GT(scripted.truth().script_time_us, held);
+}
+
+TEST(SelfCheckLineTest, NamesEachJointsResultOnlyOnceTheActiveCheckRan) {
+  handpick_RobotStatus status{};
+  const char* names[] = {"communication", "joint_motion", "waist",
+                         "shoulder",      "elbow",        "wrist_pitch"};
+  for (std::size_t i = 0; i < std::size(names); ++i)
+    dds::SetText(status.self_check[i].name, names[i]);
+  status.self_check_count = std::size(names);
+  status.self_check[0].result = handpick_CHECK_PASSED;  // a passive item alone: not shown
+  EXPECT_EQ(SelfCheckLine(status), "");
+  status.self_check[2].result = handpick_CHECK_PASSED;
+  status.self_check[3].result = handpick_CHECK_FAILED;
+  status.self_check[4].result = handpick_CHECK_RUNNING;
+  EXPECT_EQ(SelfCheckLine(status), "check waist ok, shoulder FAILED, elbow running, wrist_pitch -");
+}
+
+TEST(SelfCheckLineTest, UnknownOrHostileItemsAndCountsAreNotShown) {
+  handpick_RobotStatus status{};
+  dds::SetText(status.self_check[0].name, "EVIL\x1b]0;owned\x07");
+  status.self_check[0].result = handpick_CHECK_FAILED;
+  dds::SetText(status.self_check[1].name, "elbow");
+  status.self_check[1].result = static_cast<handpick_SelfCheckResult>(77);
+  status.self_check_count = 4'000'000'000u;
+  EXPECT_EQ(SelfCheckLine(status), "check elbow ?");
 }
 
 }  // namespace
