@@ -59,11 +59,14 @@ const std::vector<CommandSpec>& CommandTable() {
       {"tracking-off", 'T', handpick_CMD_TRACKING_OFF, "stop following the hand"},
       {"pick", 'p', handpick_CMD_PICK, "pick now (as the harvest gesture)"},
       {"speed", 's', handpick_CMD_SET_SPEED, "arm speed 0..1 (s cycles 0.3/0.6/1.0)"},
-      {"gesture", 'g', handpick_CMD_SET_HARVEST_GESTURE, "harvest gesture (g toggles double tap/pinch)"},
+      {"gesture", 'g', handpick_CMD_SET_HARVEST_GESTURE,
+       "harvest gesture (g toggles double tap/pinch)"},
       {"e-stop", ' ', handpick_CMD_EMERGENCY_STOP, "EMERGENCY STOP (space)"},
       {"reset", 'f', handpick_CMD_FAULT_RESET, "fault reset"},
       {"self-check", 'c', handpick_CMD_SELF_CHECK, "run the self-check"},
       {"re-arm", 'a', handpick_CMD_REARM, "resume after a link loss"},
+      {"yes", 'y', handpick_CMD_CONFIRM_YES, "the self-check's motion was as it asked"},
+      {"no", 'n', handpick_CMD_CONFIRM_NO, "it was not"},
   };
   return table;
 }

@@ -16,6 +16,11 @@ std::array<double, hardware::kJointCount> ToArray(const JointVector& v) {
   return {v[0], v[1], v[2], v[3]};
 }
 
+bool HasMeasurement(JointCheckVerdict verdict) {
+  return verdict != JointCheckVerdict::kNotRun && verdict != JointCheckVerdict::kRunning &&
+         verdict != JointCheckVerdict::kAwaitingAnswer && verdict != JointCheckVerdict::kAborted;
+}
+
 }  // namespace
 
 std::string_view JointCheckVerdictName(JointCheckVerdict verdict) {
@@ -26,6 +31,10 @@ std::string_view JointCheckVerdictName(JointCheckVerdict verdict) {
       return "running";
     case JointCheckVerdict::kPassed:
       return "passed";
+    case JointCheckVerdict::kConfirmed:
+      return "confirmed by eye";
+    case JointCheckVerdict::kAwaitingAnswer:
+      return "waiting for y/n";
     case JointCheckVerdict::kNoFollow:
       return "reading stayed";
     case JointCheckVerdict::kReversed:
@@ -36,15 +45,23 @@ std::string_view JointCheckVerdictName(JointCheckVerdict verdict) {
       return "lagged";
     case JointCheckVerdict::kLoadDisagrees:
       return "load vs gravity wrong";
+    case JointCheckVerdict::kDenied:
+      return "person saw it wrong";
+    case JointCheckVerdict::kUnanswered:
+      return "no y/n answer";
     case JointCheckVerdict::kAborted:
       return "aborted";
   }
   return "unknown";
 }
 
+bool IsPass(JointCheckVerdict verdict) {
+  return verdict == JointCheckVerdict::kPassed || verdict == JointCheckVerdict::kConfirmed;
+}
+
 bool IsFailure(JointCheckVerdict verdict) {
   return verdict != JointCheckVerdict::kNotRun && verdict != JointCheckVerdict::kRunning &&
-         verdict != JointCheckVerdict::kPassed;
+         verdict != JointCheckVerdict::kAwaitingAnswer && !IsPass(verdict);
 }
 
 JointSelfCheck::JointSelfCheck(const config::SelfCheckConfig& config,
@@ -99,24 +116,24 @@ void JointSelfCheck::Enter(Phase phase, std::int64_t now_us) {
   load_samples_ = 0;
 }
 
-bool JointSelfCheck::Update(const SelfCheckInput& input, std::int64_t now_us) {
-  if (phase_ == Phase::kIdle) return false;
+SelfCheckEvent JointSelfCheck::Update(const SelfCheckInput& input, std::int64_t now_us) {
+  if (phase_ == Phase::kIdle) return SelfCheckEvent::kNone;
   JointCheckResult& result = results_[joint_];
   const std::int64_t elapsed_us = now_us - phase_start_us_;
   const std::int64_t dwell_us = MsToUs(config_.dwell_ms());
   const double reading = input.position[joint_];
   switch (phase_) {
     case Phase::kRestBefore:
-      if (elapsed_us < dwell_us) return false;
+      if (elapsed_us < dwell_us) return SelfCheckEvent::kNone;
       reading_before_ = reading;
       goal_[joint_] = start_[joint_] + result.step_rad;
       Enter(Phase::kOut, now_us);
-      return false;
+      return SelfCheckEvent::kNone;
     case Phase::kOut:
     case Phase::kBack:
       result.max_lag_rad = std::max(result.max_lag_rad, std::abs(input.setpoint[joint_] - reading));
       if (input.arrived) Enter(phase_ == Phase::kOut ? Phase::kHoldOut : Phase::kHoldBack, now_us);
-      return false;
+      return SelfCheckEvent::kNone;
     case Phase::kHoldOut: {
       // The servo catches up during the first half of the dwell; the load is averaged after.
       if (2 * elapsed_us >= dwell_us) {
@@ -126,19 +143,64 @@ bool JointSelfCheck::Update(const SelfCheckInput& input, std::int64_t now_us) {
       const bool there =
           std::abs(goal_[joint_] - reading) <= DegToRad(config_.follow_tolerance_deg());
       const std::int64_t timeout_us = std::max(dwell_us, MsToUs(config_.settle_timeout_ms()));
-      if (elapsed_us < dwell_us || (!there && elapsed_us < timeout_us)) return false;
+      if (elapsed_us < dwell_us || (!there && elapsed_us < timeout_us))
+        return SelfCheckEvent::kNone;
       JudgeOut(input);
+      return LeaveStep(now_us);
+    }
+    case Phase::kAwaitAnswer:
+      if (answer_ != Reply::kNone) {
+        result.verdict =
+            answer_ == Reply::kYes ? JointCheckVerdict::kConfirmed : JointCheckVerdict::kDenied;
+      } else if (elapsed_us >= MsToUs(config_.confirm_timeout_ms())) {
+        result.verdict = JointCheckVerdict::kUnanswered;
+      } else {
+        return SelfCheckEvent::kNone;
+      }
       goal_[joint_] = start_[joint_];
       Enter(Phase::kBack, now_us);
-      return false;
-    }
+      return SelfCheckEvent::kNone;
     case Phase::kHoldBack:
-      if (elapsed_us < dwell_us) return false;
+      if (elapsed_us < dwell_us) return SelfCheckEvent::kNone;
       return FinishJoint(now_us);
     case Phase::kIdle:
       break;
   }
-  return false;
+  return SelfCheckEvent::kNone;
+}
+
+SelfCheckEvent JointSelfCheck::LeaveStep(std::int64_t now_us) {
+  JointCheckResult& result = results_[joint_];
+  if (config_.confirm_by_eye() && result.verdict == JointCheckVerdict::kPassed &&
+      !result.load_judged) {
+    result.verdict = JointCheckVerdict::kAwaitingAnswer;
+    answer_ = Reply::kNone;
+    Enter(Phase::kAwaitAnswer, now_us);
+    return SelfCheckEvent::kQuestion;
+  }
+  goal_[joint_] = start_[joint_];
+  Enter(Phase::kBack, now_us);
+  return SelfCheckEvent::kNone;
+}
+
+bool JointSelfCheck::Answer(bool moved_as_asked) {
+  if (phase_ != Phase::kAwaitAnswer) return false;
+  answer_ = moved_as_asked ? Reply::kYes : Reply::kNo;
+  return true;
+}
+
+void JointSelfCheck::DescribeQuestion(char* out, std::size_t size) const {
+  // Positive angles by the arm's D-H frames: the waist turns about the upward z axis, the
+  // pitch joints raise their link.
+  constexpr std::array<std::array<const char*, 2>, hardware::kJointCount> kMotions = {{
+      {"turn counter-clockwise (seen from above)", "turn clockwise (seen from above)"},
+      {"rise", "lower"},
+      {"lift the forearm", "lower the forearm"},
+      {"tip the hand up", "tip the hand down"},
+  }};
+  const bool positive = results_[joint_].step_rad > 0;
+  std::snprintf(out, size, "self-check: did the %s just %s? answer y or n",
+                kinematics::JointName(joint_), kMotions[joint_][positive ? 0 : 1]);
 }
 
 void JointSelfCheck::JudgeOut(const SelfCheckInput& input) {
@@ -170,7 +232,7 @@ void JointSelfCheck::JudgeLoad(JointCheckResult* result) const {
   result->load_judged = std::abs(result->expected_load) >= config_.min_gravity_load();
 }
 
-bool JointSelfCheck::FinishJoint(std::int64_t now_us) {
+SelfCheckEvent JointSelfCheck::FinishJoint(std::int64_t now_us) {
   last_finished_ = joint_;
   if (joint_ + 1 < kinematics::kJointCount) {
     BeginJoint(joint_ + 1, now_us);
@@ -178,7 +240,7 @@ bool JointSelfCheck::FinishJoint(std::int64_t now_us) {
     goal_ = start_;
     phase_ = Phase::kIdle;
   }
-  return true;
+  return SelfCheckEvent::kJointDone;
 }
 
 void JointSelfCheck::Abort() {
@@ -190,9 +252,8 @@ void JointSelfCheck::Abort() {
 }
 
 bool JointSelfCheck::passed() const {
-  return std::all_of(results_.begin(), results_.end(), [](const JointCheckResult& r) {
-    return r.verdict == JointCheckVerdict::kPassed;
-  });
+  return std::all_of(results_.begin(), results_.end(),
+                     [](const JointCheckResult& r) { return IsPass(r.verdict); });
 }
 
 void DescribeJointMeasurement(const JointCheckResult& result, char* out, std::size_t size) {
@@ -214,9 +275,7 @@ void DescribeJointMeasurement(const JointCheckResult& result, char* out, std::si
 
 void DescribeJointCheck(int joint, const JointCheckResult& result, char* out, std::size_t size) {
   const std::string_view verdict = JointCheckVerdictName(result.verdict);
-  const bool measured = result.verdict != JointCheckVerdict::kNotRun &&
-                        result.verdict != JointCheckVerdict::kRunning &&
-                        result.verdict != JointCheckVerdict::kAborted;
+  const bool measured = HasMeasurement(result.verdict);
   char measurement[64] = "";
   if (measured) DescribeJointMeasurement(result, measurement, sizeof measurement);
   std::snprintf(out, size, "self-check %s: %.*s%s%s", kinematics::JointName(joint),

@@ -2,7 +2,9 @@
 // speed and back. Per joint it judges whether the reading followed the goal and which way it
 // moved, how far it lagged, and, where gravity loads the joint, whether the load it needed has
 // the sign and size the arm's gravity model predicts: a wrong `direction` or swapped ids are
-// invisible in a position servo's own readings but show there. A phase machine stepped once
+// invisible in a position servo's own readings but show there. Where gravity cannot tell (the
+// waist), the joint holds at the stepped pose and the person is asked whether it moved as it
+// should (self_check.confirm_by_eye). A phase machine stepped once
 // per control cycle like HarvestSequencer: time and feedback are passed in, the caller moves
 // the arm toward goal() at speed_scale() and reports its arrival. No allocation after
 // construction.
@@ -27,15 +29,27 @@ enum class JointCheckVerdict : std::uint8_t {
   kNotRun,
   kRunning,
   kPassed,
-  kNoFollow,       // the reading stayed (servo in wheel mode, unpowered, broken feedback)
-  kReversed,       // the reading moved against the goal
-  kFellShort,      // it moved the right way but did not reach the goal in time
-  kLagging,        // it followed, too far behind the goal
-  kLoadDisagrees,  // the gravity load has the wrong sign or is far too small
-  kAborted,        // e-stop, link loss or a servo fault ended the check first
+  kConfirmed,       // passed, its direction confirmed by the person (gravity could not tell)
+  kAwaitingAnswer,  // holds at the stepped pose until the person answers
+  kNoFollow,        // the reading stayed (servo in wheel mode, unpowered, broken feedback)
+  kReversed,        // the reading moved against the goal
+  kFellShort,       // it moved the right way but did not reach the goal in time
+  kLagging,         // it followed, too far behind the goal
+  kLoadDisagrees,   // the gravity load has the wrong sign or is far too small
+  kDenied,          // the person saw it move otherwise
+  kUnanswered,      // nobody answered within self_check.confirm_timeout_ms
+  kAborted,         // e-stop, link loss or a servo fault ended the check first
 };
 std::string_view JointCheckVerdictName(JointCheckVerdict verdict);
 bool IsFailure(JointCheckVerdict verdict);
+bool IsPass(JointCheckVerdict verdict);
+
+// What a cycle of the check brought about.
+enum class SelfCheckEvent : std::uint8_t {
+  kNone,
+  kJointDone,  // a joint's result is final (see last_finished())
+  kQuestion,   // a joint waits for the person's answer (see DescribeQuestion())
+};
 
 struct JointCheckResult {
   JointCheckVerdict verdict = JointCheckVerdict::kNotRun;
@@ -67,9 +81,13 @@ class JointSelfCheck {
   std::string_view Blocker(const JointVector& pose);
   // Begins at `pose` (the arm at rest there). Call only when Blocker() is empty.
   void Start(const JointVector& pose, std::int64_t now_us);
-  // Advances the check; returns true on the cycle a joint's result became final (see
-  // last_finished()). The arm should then move toward goal() at speed_scale().
-  bool Update(const SelfCheckInput& input, std::int64_t now_us);
+  // Advances the check. The arm should then move toward goal() at speed_scale().
+  SelfCheckEvent Update(const SelfCheckInput& input, std::int64_t now_us);
+  // The person's answer to the waiting question; false when none waits.
+  bool Answer(bool moved_as_asked);
+  // The waiting question, e.g. "self-check: did the waist just turn counter-clockwise (seen
+  // from above)? answer y or n"; fits a Fault's text.
+  void DescribeQuestion(char* out, std::size_t size) const;
   // Ends at once: the joint under test and those not run are marked aborted.
   void Abort();
 
@@ -78,18 +96,31 @@ class JointSelfCheck {
   double speed_scale() const { return speed_scale_; }
   // The joint whose result Update() last finalised.
   int last_finished() const { return last_finished_; }
+  // The joint under test.
+  int joint() const { return joint_; }
   const std::array<JointCheckResult, hardware::kJointCount>& results() const { return results_; }
   // True when every joint passed.
   bool passed() const;
 
  private:
-  enum class Phase : std::uint8_t { kIdle, kRestBefore, kOut, kHoldOut, kBack, kHoldBack };
+  enum class Phase : std::uint8_t {
+    kIdle,
+    kRestBefore,
+    kOut,
+    kHoldOut,
+    kAwaitAnswer,
+    kBack,
+    kHoldBack,
+  };
+  enum class Reply : std::uint8_t { kNone, kYes, kNo };
+  // Ends the stepped pose: asks when gravity could not judge a followed step, else goes back.
+  SelfCheckEvent LeaveStep(std::int64_t now_us);
   void Enter(Phase phase, std::int64_t now_us);
   void BeginJoint(int joint, std::int64_t now_us);
   void JudgeOut(const SelfCheckInput& input);
   void JudgeLoad(JointCheckResult* result) const;
   // Ends the current joint; returns true (a result is final).
-  bool FinishJoint(std::int64_t now_us);
+  SelfCheckEvent FinishJoint(std::int64_t now_us);
 
   config::SelfCheckConfig config_;
   kinematics::ArmModel arm_;
@@ -105,6 +136,7 @@ class JointSelfCheck {
   double reading_before_ = 0;
   double load_sum_ = 0;
   int load_samples_ = 0;
+  Reply answer_ = Reply::kNone;
   std::array<JointCheckResult, hardware::kJointCount> results_{};
   std::array<char, 96> reason_{};
 };

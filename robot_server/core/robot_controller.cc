@@ -40,8 +40,10 @@ AbortReason AbortReasonFor(RobotMode mode) {
 
 CheckResult CheckResultOf(JointCheckVerdict verdict) {
   if (verdict == JointCheckVerdict::kNotRun) return CheckResult::kNotRun;
-  if (verdict == JointCheckVerdict::kRunning) return CheckResult::kRunning;
-  return verdict == JointCheckVerdict::kPassed ? CheckResult::kPass : CheckResult::kFail;
+  if (verdict == JointCheckVerdict::kRunning || verdict == JointCheckVerdict::kAwaitingAnswer) {
+    return CheckResult::kRunning;
+  }
+  return IsPass(verdict) ? CheckResult::kPass : CheckResult::kFail;
 }
 
 std::string_view RobotModeName(RobotMode mode) {
@@ -88,6 +90,10 @@ std::string_view CommandKindName(CommandKind kind) {
       return "re-arm";
     case CommandKind::kSelfCheck:
       return "self-check";
+    case CommandKind::kConfirmYes:
+      return "yes";
+    case CommandKind::kConfirmNo:
+      return "no";
   }
   return "unknown";
 }
@@ -228,6 +234,12 @@ CommandResult RobotController::OnCommand(CommandKind kind, double value, std::in
     return {true, {}};
   }
   if (kind == CommandKind::kSelfCheck) return StartSelfCheck(now_us);
+  if (kind == CommandKind::kConfirmYes || kind == CommandKind::kConfirmNo) {
+    if (!joint_check_.Answer(kind == CommandKind::kConfirmYes)) {
+      return Refuse(kind, "no self-check question is waiting for an answer", now_us);
+    }
+    return {true, {}};
+  }
   if (mode == RobotMode::kEmergencyStop || mode == RobotMode::kSafeStop) {
     return Refuse(kind, "the arm is stopped; send fault-reset first", now_us);
   }
@@ -668,7 +680,16 @@ void RobotController::RunJointCheck(const SafetyDecision& decision, std::int64_t
   const double tolerance = DegToRad(config_.motion().arrival_tolerance_deg());
   const SelfCheckInput input{limiter_.position(), limiter_.Arrived(joint_check_.goal(), tolerance),
                              measured_, measured_load_};
-  if (joint_check_.Update(input, now_us)) ReportJointCheck(joint_check_.last_finished(), now_us);
+  const SelfCheckEvent happened = joint_check_.Update(input, now_us);
+  if (happened == SelfCheckEvent::kJointDone) {
+    ReportJointCheck(joint_check_.last_finished(), now_us);
+  } else if (happened == SelfCheckEvent::kQuestion) {
+    ControllerEvent event{EventKind::kFault, FaultCode::kNone, FaultSeverity::kWarning};
+    event.joint = static_cast<std::int8_t>(joint_check_.joint());
+    event.time_us = now_us;
+    joint_check_.DescribeQuestion(event.text.data(), event.text.size());
+    events_.Push(event, "%s", event.text.data());
+  }
   status_.self_check.joints = joint_check_.results();
   if (!joint_check_.active()) FinishJointCheck(now_us);
   limiter_.Step(joint_check_.goal(), dt_s, joint_check_.speed_scale());
@@ -696,7 +717,8 @@ void RobotController::FinishJointCheck(std::int64_t now_us) {
   char unjudged[64] = "";
   for (int j = 0; j < kinematics::kJointCount; ++j) {
     const JointCheckResult& r = check.joints[j];
-    char* list = IsFailure(r.verdict) ? failed : !r.load_judged ? unjudged : nullptr;
+    const bool unconfirmed = r.verdict == JointCheckVerdict::kPassed && !r.load_judged;
+    char* list = IsFailure(r.verdict) ? failed : unconfirmed ? unjudged : nullptr;
     if (list == nullptr) continue;
     const std::size_t used = std::strlen(list);
     std::snprintf(list + used, sizeof failed - used, "%s%s", used ? ", " : "",

@@ -45,6 +45,8 @@ enum class CommandKind : std::uint8_t {
   kFaultReset,
   kReArm,
   kSelfCheck,
+  kConfirmYes,  // answers the self-check's question about a motion
+  kConfirmNo,
 };
 std::string_view CommandKindName(CommandKind kind);
 

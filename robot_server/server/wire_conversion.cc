@@ -53,6 +53,10 @@ std::optional<CommandKind> ToCommandKind(handpick_CommandKind kind) {
     case handpick_CMD_FAULT_RESET: return CommandKind::kFaultReset;
     case handpick_CMD_SELF_CHECK: return CommandKind::kSelfCheck;
     case handpick_CMD_REARM: return CommandKind::kReArm;
+    case handpick_CMD_CONFIRM_YES:
+      return CommandKind::kConfirmYes;
+    case handpick_CMD_CONFIRM_NO:
+      return CommandKind::kConfirmNo;
     case handpick_CMD_SET_HARVEST_GESTURE: return std::nullopt;  // the node keeps it
   }
   return std::nullopt;

@@ -54,11 +54,12 @@ constexpr std::array<std::string_view, 19> kFaultCodes = {"FAULT_NONE",
 constexpr std::array<std::string_view, 4> kFaultSeverities = {
     "SEVERITY_INFO", "SEVERITY_WARNING", "SEVERITY_ERROR", "SEVERITY_CRITICAL"};
 
-constexpr std::array<std::string_view, 12> kCommandKinds = {
+constexpr std::array<std::string_view, 14> kCommandKinds = {
     "CMD_ZERO_MODE",   "CMD_PICKING_READY_MODE",  "CMD_DROP_MODE",
     "CMD_TRACKING_ON", "CMD_TRACKING_OFF",        "CMD_PICK",
     "CMD_SET_SPEED",   "CMD_SET_HARVEST_GESTURE", "CMD_EMERGENCY_STOP",
-    "CMD_FAULT_RESET", "CMD_SELF_CHECK",          "CMD_REARM"};
+    "CMD_FAULT_RESET", "CMD_SELF_CHECK",          "CMD_REARM",
+    "CMD_CONFIRM_YES", "CMD_CONFIRM_NO"};
 
 constexpr std::array<std::string_view, 4> kLinkStates = {"LINK_NEVER", "LINK_OK", "LINK_LOST",
                                                          "LINK_TIMED_OUT"};
@@ -82,7 +83,7 @@ static_assert(kRobotModes.size() == handpick_MODE_EMERGENCY_STOP + 1);
 static_assert(kHarvestPhases.size() == handpick_PHASE_RETURN + 1);
 static_assert(kFaultCodes.size() == handpick_FAULT_PICK_INTERRUPTED + 1);
 static_assert(kFaultSeverities.size() == handpick_SEVERITY_CRITICAL + 1);
-static_assert(kCommandKinds.size() == handpick_CMD_REARM + 1);
+static_assert(kCommandKinds.size() == handpick_CMD_CONFIRM_NO + 1);
 static_assert(kLinkStates.size() == handpick_LINK_TIMED_OUT + 1);
 static_assert(kSelfCheckResults.size() == handpick_CHECK_FAILED + 1);
 static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_INTERRUPTED + 1);

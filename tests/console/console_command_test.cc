@@ -98,8 +98,8 @@ TEST(ConsolePageTest, FetchesNothingFromAnywhereElse) {
 
 TEST(ConsolePageTest, OperatorPageHasEveryControl) {
   const std::string page = ConsolePage(false);
-  for (const char* command :
-       {"zero", "ready", "drop", "tracking-on", "tracking-off", "self-check", "reset", "e-stop"}) {
+  for (const char* command : {"zero", "ready", "drop", "tracking-on", "tracking-off", "self-check",
+                              "yes", "no", "reset", "e-stop"}) {
     EXPECT_NE(page.find(std::string("data-command=\"") + command + "\""), std::string::npos)
         << command;
   }

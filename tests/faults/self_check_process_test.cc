@@ -10,6 +10,7 @@
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "shared/dds/link_clock.h"
 #include "shared/dds/text_field.h"
@@ -109,19 +110,30 @@ class SelfCheckProcessTest : public ::testing::Test {
     std::this_thread::sleep_for(700ms);  // the servos finish the last ticks
   }
 
-  // Runs the self-check; returns its summary fault ("self-check passed/FAILED ...").
+  // Runs the self-check, answering "yes" to each question it asks (as the person watching the
+  // arm would); returns its summary fault ("self-check passed/FAILED ...").
   std::optional<handpick_Fault> SelfCheck() {
     since_us_ = dds::WallClockMicros();
     if (!commands_->Send(handpick_CMD_SELF_CHECK)) return std::nullopt;
-    return observer_->WaitForFault(
-        robot_id_, since_us_,
-        [](const handpick_Fault& f) {
-          const std::string text(dds::TextOf(f.text));
-          return text.starts_with("self-check passed") || text.starts_with("self-check FAILED") ||
-                 text.find("command self-check refused") != std::string::npos ||
-                 text.starts_with("self-check aborted");
-        },
-        60s);
+    std::int64_t from_us = since_us_;
+    for (int answers = 0; answers <= 4; ++answers) {
+      const auto fault = observer_->WaitForFault(
+          robot_id_, from_us,
+          [](const handpick_Fault& f) {
+            const std::string text(dds::TextOf(f.text));
+            return text.starts_with("self-check passed") || text.starts_with("self-check FAILED") ||
+                   text.find("command self-check refused") != std::string::npos ||
+                   text.starts_with("self-check aborted") || text.starts_with("self-check: did");
+          },
+          60s);
+      if (!fault || !std::string(dds::TextOf(fault->text)).starts_with("self-check: did")) {
+        return fault;
+      }
+      questions_.emplace_back(dds::TextOf(fault->text));
+      from_us = fault->time_us + 1;
+      if (!commands_->Send(handpick_CMD_CONFIRM_YES)) return std::nullopt;
+    }
+    return std::nullopt;
   }
 
   // The line the check reported about `joint` ("self-check elbow: ...").
@@ -140,6 +152,7 @@ class SelfCheckProcessTest : public ::testing::Test {
   std::uint32_t domain_ = 0;
   std::string robot_id_;
   std::int64_t since_us_ = 0;
+  std::vector<std::string> questions_;  // the check's y/n questions, in order
   std::unique_ptr<ChildProcess> bus_;
   std::unique_ptr<VirtualBusControl> control_;
   std::unique_ptr<RobotObserver> observer_;
@@ -166,6 +179,12 @@ TEST_F(SelfCheckProcessTest, AServoWhoseReadingMovesAgainstItsGoalIsCaught) {
   std::cout << "[self-check] " << shoulder << std::endl;
   EXPECT_NE(shoulder.find("self-check shoulder: passed: +"), std::string::npos) << shoulder;
   EXPECT_EQ(shoulder.find("grav ~0"), std::string::npos) << "the load was not judged";
+  // The waist, which gravity cannot judge, was asked about and confirmed.
+  ASSERT_EQ(questions_.size(), 1u);
+  EXPECT_EQ(
+      questions_[0],
+      "self-check: did the waist just turn counter-clockwise (seen from above)? answer y or n");
+  EXPECT_NE(JointLine("waist").find("confirmed by eye"), std::string::npos);
 }
 
 TEST_F(SelfCheckProcessTest, AWrongShoulderDirectionIsCaughtByItsGravityLoad) {
@@ -183,6 +202,34 @@ TEST_F(SelfCheckProcessTest, AWrongShoulderDirectionIsCaughtByItsGravityLoad) {
   EXPECT_NE(shoulder.find("self-check shoulder: load vs gravity wrong: +"), std::string::npos)
       << "its readings follow, only the load tells: " << shoulder;
   EXPECT_NE(JointLine("elbow").find("passed"), std::string::npos);
+}
+
+TEST_F(SelfCheckProcessTest, AnEmergencyStopDuringTheCheckEndsItAndHoldsTheArm) {
+  ASSERT_NO_FATAL_FAILURE(StartRig(42, "estop", ""));
+  ASSERT_NO_FATAL_FAILURE(Ready());
+  const std::int64_t asked_us = dds::WallClockMicros();
+  ASSERT_TRUE(commands_->Send(handpick_CMD_SELF_CHECK));
+  ASSERT_TRUE(Status([&](const auto& s) { return s.time_us > asked_us && s.arm_moving; }, 10s))
+      << "the check never moved the arm";
+  ASSERT_TRUE(commands_->Send(handpick_CMD_EMERGENCY_STOP));
+  const auto aborted = observer_->WaitForFault(
+      robot_id_, asked_us,
+      [](const handpick_Fault& f) {
+        return std::string(dds::TextOf(f.text)).starts_with("self-check aborted (emergency stop)");
+      },
+      10s);
+  ASSERT_TRUE(aborted.has_value()) << "the check did not report its end";
+  ASSERT_TRUE(Status(
+      [](const auto& s) { return s.mode == handpick_MODE_EMERGENCY_STOP && !s.arm_moving; }, 5s));
+  const std::int64_t still_from = dds::WallClockMicros();
+  std::this_thread::sleep_for(1500ms);
+  const auto held = observer_->JointStates(robot_id_, still_from);
+  ASSERT_GE(held.size(), 10u);
+  EXPECT_LT(MaxDifference(JointValues(held.front(), true), JointValues(held.back(), true)), 1e-6)
+      << "the goals moved after the e-stop";
+  const auto status = Status([](const auto&) { return true; }, 2s);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(status->self_check[3].result, handpick_CHECK_FAILED) << "joint_motion";
 }
 
 }  // namespace

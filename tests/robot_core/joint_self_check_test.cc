@@ -1,12 +1,15 @@
 // The active self-check's phase machine over the real motion limiter, arm model and gravity
 // model, against a small servo stand-in per joint: one that follows, one whose reading moves
 // against its goal, one that does not move, and an arm whose shoulder direction is configured
-// the wrong way round (its readings follow; only its gravity load tells).
+// the wrong way round (its readings follow; only its gravity load tells); and the person's y/n
+// for the joint gravity cannot judge.
 #include "robot_server/core/joint_self_check.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "robot_server/core/motion_limiter.h"
 #include "shared/config/config_loader.h"
@@ -56,19 +59,28 @@ class JointSelfCheckTest : public ::testing::Test {
     previous_goal_ = goal;
   }
 
-  // Runs the check from `pose` to its end (at most 60 s); returns the cycles it took.
-  int RunCheck(JointSelfCheck& check, const JointVector& pose) {
+  // Runs the check from `pose` to its end, or for `max_cycles`; returns the cycles it took.
+  int RunCheck(JointSelfCheck& check, const JointVector& pose, int max_cycles = 6000) {
     start_ = previous_goal_ = pose;
     limiter_.Reset(pose);
     check.Start(pose, now_);
     int cycles = 0;
-    while (check.active() && cycles < 6000) {
+    while (check.active() && cycles < max_cycles) {
       now_ += kTickUs;
       SelfCheckInput input;
       input.setpoint = limiter_.position();
       input.arrived = limiter_.Arrived(check.goal(), DegToRad(0.2));
       Feed(limiter_.position(), &input);
-      check.Update(input, now_);
+      if (check.Update(input, now_) == SelfCheckEvent::kQuestion) {
+        check.DescribeQuestion(question_, sizeof question_);
+        ++questions_;
+      }
+      // The person answers a moment after the question.
+      if (answer_ && check.results()[check.joint()].verdict == JointCheckVerdict::kAwaitingAnswer &&
+          ++answer_delay_ > 20) {
+        EXPECT_TRUE(check.Answer(*answer_));
+        answer_delay_ = 0;
+      }
       limiter_.Step(check.goal(), kTickS, check.speed_scale());
       max_excursion_ = std::max(max_excursion_, (limiter_.position() - pose).cwiseAbs().maxCoeff());
       ++cycles;
@@ -85,6 +97,10 @@ class JointSelfCheckTest : public ::testing::Test {
   JointVector start_ = JointVector::Zero();
   JointVector previous_goal_ = JointVector::Zero();
   double max_excursion_ = 0;
+  std::optional<bool> answer_ = true;  // the person's y/n; empty = nobody answers
+  int answer_delay_ = 0;
+  int questions_ = 0;
+  char question_[128] = "";
   std::int64_t now_ = 1'000'000;
   // Arm out, forearm down: the shoulder, elbow and wrist all carry gravity load.
   const JointVector ready_{0.2, DegToRad(40), DegToRad(-70), DegToRad(10)};
@@ -100,7 +116,9 @@ TEST_F(JointSelfCheckTest, AHealthyArmPassesEveryJointAndComesBack) {
     const JointCheckResult& r = check.results()[j];
     char text[128];
     DescribeJointCheck(j, r, text, sizeof text);
-    EXPECT_EQ(r.verdict, JointCheckVerdict::kPassed) << text;
+    // The waist carries no gravity load: the person confirmed it.
+    EXPECT_EQ(r.verdict, j == 0 ? JointCheckVerdict::kConfirmed : JointCheckVerdict::kPassed)
+        << text;
     EXPECT_NEAR(r.moved_rad, r.step_rad, DegToRad(0.5)) << text;
     EXPECT_GT(r.max_lag_rad, 0) << text;
   }
@@ -111,6 +129,38 @@ TEST_F(JointSelfCheckTest, AHealthyArmPassesEveryJointAndComesBack) {
   EXPECT_NEAR(max_excursion_, DegToRad(config_.self_check().step_deg()), 1e-9);
   // Four joints, each out and back at 10°/s with two dwells: a few seconds, not minutes.
   EXPECT_LT(cycles * kTickS, 20.0);
+  EXPECT_EQ(questions_, 1) << "only the waist needs the person's eye";
+  EXPECT_EQ(
+      std::string(question_),
+      "self-check: did the waist just turn counter-clockwise (seen from above)? answer y or n");
+}
+
+TEST_F(JointSelfCheckTest, APersonWhoSawTheWrongMotionFailsTheJoint) {
+  answer_ = false;
+  JointSelfCheck check = MakeCheck();
+  RunCheck(check, ready_);
+  EXPECT_EQ(check.results()[0].verdict, JointCheckVerdict::kDenied);
+  EXPECT_EQ(check.results()[1].verdict, JointCheckVerdict::kPassed) << "the check went on";
+  EXPECT_FALSE(check.passed());
+}
+
+TEST_F(JointSelfCheckTest, NoAnswerFailsTheJointAfterTheTimeoutAndTheArmGoesBack) {
+  answer_.reset();
+  config_.mutable_self_check()->set_confirm_timeout_ms(1000);
+  JointSelfCheck check = MakeCheck();
+  RunCheck(check, ready_);
+  EXPECT_EQ(check.results()[0].verdict, JointCheckVerdict::kUnanswered);
+  EXPECT_TRUE(check.goal().isApprox(ready_));
+  EXPECT_FALSE(check.Answer(true)) << "no question waits any more";
+}
+
+TEST_F(JointSelfCheckTest, WithoutConfirmByEyeNothingIsAskedAndTheWaistIsReportedUnjudged) {
+  config_.mutable_self_check()->set_confirm_by_eye(false);
+  JointSelfCheck check = MakeCheck();
+  RunCheck(check, ready_);
+  EXPECT_EQ(questions_, 0);
+  EXPECT_EQ(check.results()[0].verdict, JointCheckVerdict::kPassed);
+  EXPECT_FALSE(check.results()[0].load_judged);
 }
 
 TEST_F(JointSelfCheckTest, AReadingThatMovesAgainstItsGoalIsCaught) {
@@ -173,26 +223,15 @@ TEST_F(JointSelfCheckTest, RefusesAStepThatWouldComeNearAJointLimit) {
 
 TEST_F(JointSelfCheckTest, AbortMarksTheRestAndStops) {
   JointSelfCheck check = MakeCheck();
-  start_ = previous_goal_ = ready_;
-  limiter_.Reset(ready_);
-  check.Start(ready_, now_);
-  for (int i = 0; i < 300; ++i) {  // into the shoulder's step
-    now_ += kTickUs;
-    SelfCheckInput input;
-    input.setpoint = limiter_.position();
-    input.arrived = limiter_.Arrived(check.goal(), DegToRad(0.2));
-    Feed(limiter_.position(), &input);
-    check.Update(input, now_);
-    limiter_.Step(check.goal(), kTickS, check.speed_scale());
-  }
+  RunCheck(check, ready_, 300);  // the waist is done, the shoulder's turn has begun
   ASSERT_TRUE(check.active());
   check.Abort();
   EXPECT_FALSE(check.active());
   EXPECT_FALSE(check.passed());
   int aborted = 0;
   for (const auto& r : check.results()) aborted += r.verdict == JointCheckVerdict::kAborted;
-  EXPECT_GE(aborted, 1);
-  EXPECT_EQ(check.results()[3].verdict, JointCheckVerdict::kAborted);
+  EXPECT_EQ(check.results()[0].verdict, JointCheckVerdict::kConfirmed);
+  EXPECT_EQ(aborted, 3) << "the shoulder under test and the two not run";
 }
 
 TEST(JointCheckText, EveryLineFitsAFaultText) {

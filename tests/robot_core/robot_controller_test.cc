@@ -452,14 +452,24 @@ TEST_F(RobotControllerTest, SelfCheckStepsEachJointAndReportsItByName) {
   EXPECT_FALSE(controller_->OnCommand(CommandKind::kZeroMode, 0, now_).applied)
       << "a mode command would take the arm away mid-check";
   double farthest = 0;
+  int answers = 0;
   for (int i = 0; i < 3000 && check.joint_motion == CheckResult::kRunning; ++i) {
     Run(kTickS, &fruit_);
     farthest = std::max(farthest, (last_.setpoint - ready).cwiseAbs().maxCoeff());
+    if (check.joints[0].verdict == JointCheckVerdict::kAwaitingAnswer) {
+      EXPECT_TRUE(controller_->OnCommand(CommandKind::kConfirmYes, 0, now_).applied);
+      ++answers;
+    }
   }
+  EXPECT_EQ(answers, 1);
+  EXPECT_FALSE(controller_->OnCommand(CommandKind::kConfirmYes, 0, now_).applied)
+      << "no question waits";
   EXPECT_EQ(check.joint_motion, CheckResult::kPass);
   EXPECT_NEAR(farthest, DegToRad(config_.self_check().step_deg()), 1e-6);
   const auto events = Drain(*controller_);
-  for (const char* name : {"waist", "shoulder", "elbow", "wrist_pitch"}) {
+  EXPECT_TRUE(AnyContains(events, "self-check: did the waist just turn counter-clockwise"));
+  EXPECT_TRUE(AnyContains(events, "self-check waist: confirmed by eye: +"));
+  for (const char* name : {"shoulder", "elbow", "wrist_pitch"}) {
     EXPECT_TRUE(AnyContains(events, std::string("self-check ") + name + ": passed: +")) << name;
   }
   EXPECT_TRUE(AnyContains(events, "self-check passed"));
@@ -527,9 +537,12 @@ TEST_F(RobotControllerTest, SelfCheckBeforeTrackingRunsOnceThenTrackingIsAllowed
   EXPECT_FALSE(first.applied);
   EXPECT_NE(first.reason.find("the self-check runs first"), std::string_view::npos);
   EXPECT_EQ(controller_->status().self_check.joint_motion, CheckResult::kRunning);
-  for (int i = 0;
-       i < 3000 && controller_->status().self_check.joint_motion == CheckResult::kRunning; ++i) {
+  const SelfCheck& check = controller_->status().self_check;
+  for (int i = 0; i < 3000 && check.joint_motion == CheckResult::kRunning; ++i) {
     Run(kTickS, &fruit_);
+    if (check.joints[0].verdict == JointCheckVerdict::kAwaitingAnswer) {
+      controller_->OnCommand(CommandKind::kConfirmYes, 0, now_);
+    }
   }
   ASSERT_EQ(controller_->status().self_check.joint_motion, CheckResult::kPass);
   EXPECT_TRUE(controller_->OnCommand(CommandKind::kTrackingOn, 0, now_).applied);

@@ -55,10 +55,10 @@ TEST(WireEnumNames, FaultSeverities) {
 
 TEST(WireEnumNames, CommandKinds) {
   ExpectNames<handpick_CommandKind>(
-      CommandKindName,
-      {"CMD_ZERO_MODE", "CMD_PICKING_READY_MODE", "CMD_DROP_MODE", "CMD_TRACKING_ON",
-       "CMD_TRACKING_OFF", "CMD_PICK", "CMD_SET_SPEED", "CMD_SET_HARVEST_GESTURE",
-       "CMD_EMERGENCY_STOP", "CMD_FAULT_RESET", "CMD_SELF_CHECK", "CMD_REARM"});
+      CommandKindName, {"CMD_ZERO_MODE", "CMD_PICKING_READY_MODE", "CMD_DROP_MODE",
+                        "CMD_TRACKING_ON", "CMD_TRACKING_OFF", "CMD_PICK", "CMD_SET_SPEED",
+                        "CMD_SET_HARVEST_GESTURE", "CMD_EMERGENCY_STOP", "CMD_FAULT_RESET",
+                        "CMD_SELF_CHECK", "CMD_REARM", "CMD_CONFIRM_YES", "CMD_CONFIRM_NO"});
 }
 
 TEST(WireEnumNames, LinkStates) {
