@@ -258,6 +258,10 @@ void StationNode::PollRobot() {
     for (const handpick_Fault& fault : taken->samples) {
       if (!refused_.Admit(fault, now) || !core_.OnFault(fault)) continue;
       auto log = logging::Get("station.robot");
+      if (fault.code == handpick_FAULT_NONE) {  // a notice: a self-check line or question, engaging
+        log->info("robot: {}", dds::TextOf(fault.text));
+        continue;
+      }
       log->log(fault.severity >= handpick_SEVERITY_ERROR ? spdlog::level::err : spdlog::level::warn,
                "robot fault: {}", dds::TextOf(fault.text));
     }

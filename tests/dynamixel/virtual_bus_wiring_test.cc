@@ -1,12 +1,16 @@
 // The virtual bus's wiring and hands, which handpick-dxl's setup and calibrate tests rely on:
 // servos that start unplugged or at their own rate, "plug" and "move" commands, and servos that
-// hear only their own line rate when the host's rate is known.
+// hear only their own line rate when the host's rate is known; and servos that carry the arm's
+// gravity (--arm-gravity), which the self-check's load test relies on.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "robot_server/hardware/dynamixel/instructions.h"
 #include "robot_server/tools/virtual_bus/fault_commands.h"
 #include "robot_server/tools/virtual_bus/virtual_servo_bus.h"
+#include "shared/config/config_loader.h"
 
 namespace handpick::hardware::dynamixel {
 namespace {
@@ -70,6 +74,49 @@ TEST(VirtualBusWiringTest, AHandMovesAServoOnlyWithTorqueOff) {
   EXPECT_EQ(bus.Find(1)->Get(Item::kPresentPosition), 3000u);
   EXPECT_THAT(ApplyFaultCommand(bus, "move 1 -5"), HasSubstr("move ID TICKS"));
   EXPECT_THAT(ApplyFaultCommand(bus, "move 9 5"), HasSubstr("no servo with id 9"));
+}
+
+// The load a servo of the chain reports, as a fraction of its stall torque (its own sense).
+double ReportedLoad(VirtualServoBus& bus, std::uint8_t id) {
+  VirtualServo* servo = bus.Find(id);
+  return LoadRawToFraction(servo->model(), servo->Get(Item::kPresentLoad));
+}
+
+TEST(VirtualBusArmGravityTest, EachServoReportsItsJointsGravityLoadByTheArmModel) {
+  const config::RobotConfig arm = config::LoadRobotConfig(std::nullopt);
+  const GravityLoadModel gravity(arm.servo_bus(), GeometryOf(arm.arm()));
+  VirtualServoBus bus(DefaultChain());
+  bus.CarryArm(arm.servo_bus(), GeometryOf(arm.arm()));
+  for (std::uint8_t id = 1; id <= 4; ++id) bus.Find(id)->Set(Item::kTorqueEnable, 1);
+  // Shoulder 60° (1024 + 60° of ticks), elbow -90°, the others at their zero.
+  const double tick = bus.Find(2)->model().radians_per_tick();
+  bus.Find(2)->Set(Item::kGoalPosition,
+                   1024 + static_cast<std::uint32_t>(std::lround(M_PI / 3 / tick)));
+  bus.Find(3)->Set(Item::kGoalPosition,
+                   2048 - static_cast<std::uint32_t>(std::lround(M_PI / 2 / tick)));
+  for (int i = 0; i < 400; ++i) bus.Advance(0.01);  // there, and at rest
+  const auto expected = gravity.Loads({0, M_PI / 3, -M_PI / 2, 0});
+  EXPECT_NEAR(ReportedLoad(bus, 1), 0, 0.002) << "the waist carries none";
+  for (std::uint8_t id = 2; id <= 4; ++id) {
+    EXPECT_GT(std::abs(expected[id - 1]), 0.05) << "a pose where gravity loads joint " << int{id};
+    EXPECT_NEAR(ReportedLoad(bus, id), expected[id - 1], 0.005) << "servo " << int{id};
+  }
+}
+
+TEST(VirtualBusArmGravityTest, AServoMountedMirroredReportsTheLoadInItsOwnSense) {
+  config::RobotConfig arm = config::LoadRobotConfig(std::nullopt);
+  VirtualServoBus plain(DefaultChain());
+  plain.CarryArm(arm.servo_bus(), GeometryOf(arm.arm()));
+  arm.mutable_servo_bus()->mutable_elbow()->set_direction(-1);
+  VirtualServoBus mirrored(DefaultChain());
+  mirrored.CarryArm(arm.servo_bus(), GeometryOf(arm.arm()));
+  for (VirtualServoBus* bus : {&plain, &mirrored}) {
+    for (std::uint8_t id = 1; id <= 4; ++id) bus->Find(id)->Set(Item::kTorqueEnable, 1);
+    bus->Find(2)->Set(Item::kGoalPosition, 1300);  // shoulder below straight up: loads the elbow
+    for (int i = 0; i < 400; ++i) bus->Advance(0.01);
+  }
+  EXPECT_GT(std::abs(ReportedLoad(plain, 3)), 0.05);
+  EXPECT_NEAR(ReportedLoad(mirrored, 3), -ReportedLoad(plain, 3), 0.005);
 }
 
 }  // namespace
