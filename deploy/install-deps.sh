@@ -35,6 +35,7 @@ test_packages=(
   clang-14 libclang-rt-14-dev llvm-14
   iptables libnetfilter-queue-dev tcpdump
   faketime  # libfaketime: each program its own wall clock (tests/network/two_clocks_test.cc)
+  coturn  # turnserver: the camera's video through a TURN relay (tests/camera/camera_turn_test.cc)
   chromium dpkg-dev file systemd
 )
 case "${1:-}" in

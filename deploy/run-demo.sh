@@ -3,10 +3,11 @@
 # arm (or, with --virtual-bus, on the real Dynamixel driver talking to handpick-virtual-bus
 # over a pseudo-terminal), operator_station with the scripted operator picking a tree of
 # fruits, handpick-camera streaming its test pattern (--no-camera: without), and
-# handpick-monitor watching. Ends with a summary (--json: also one JSON line) and
-# the run's harvest log (every pick, its phases and outcome) and its report (harvest-report.html,
-# opens offline), kept in ${XDG_STATE_HOME:-~/.local/state}/handpick/demo-runs/TIME/ with their
-# paths printed.
+# handpick-monitor watching. The camera's live video is the operator console's main view: the
+# demo prints the console's address (open it in a browser on this machine while it runs).
+# Ends with a summary (--json: also one JSON line) and the run's harvest log (every pick, its
+# phases and outcome) and its report (harvest-report.html, opens offline), kept in
+# ${XDG_STATE_HOME:-~/.local/state}/handpick/demo-runs/TIME/ with their paths printed.
 #
 #   deploy/run-demo.sh [--fruits N] [--json] [--virtual-bus] [--source FILE] [--domain N]
 #                      [--no-camera]
@@ -27,7 +28,7 @@ while (($#)); do
     --source) source_args=(--source "$2"); shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --no-camera) camera=0; shift ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run-demo: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -81,9 +82,27 @@ fi
 build/operator_station/monitor/handpick-monitor status "${dds[@]}" >&2 2>/dev/null &
 pids+=($!)
 
+# The station's console address (with this start's token) lands in its state folder; the
+# run's own, so an address from an earlier run is never shown.
+mkdir -p "$work/station"
+if ((camera)); then
+  (
+    for _ in $(seq 300); do
+      if [[ -s $work/station/console-url ]]; then
+        echo "run-demo: the camera's live video is the console's main view: open" \
+          "$(head -n 1 "$work/station/console-url") in a browser on this machine" >&2
+        exit 0
+      fi
+      sleep 0.1
+    done
+    echo "run-demo: the console wrote no address (is port 8470 taken?); no video page" >&2
+  ) &
+  pids+=($!)
+fi
+
 echo "run-demo: operator_station picking $fruits fruits with the scripted operator" >&2
 status=0
-build/operator_station/station/operator_station "${dds[@]}" "${source_args[@]}" \
+STATE_DIRECTORY="$work/station" build/operator_station/station/operator_station "${dds[@]}" "${source_args[@]}" \
   --fruits "$fruits" --auto-start --exit-when-done --log-level warn "${json[@]}" || status=$?
 if ((status != 0)); then
   echo "run-demo: operator_station failed ($status); robot log:" >&2

@@ -13,12 +13,15 @@ handpick_library(handpick_camera_pipeline
   SOURCES camera_pipeline.cc
   DEPS handpick_frame_stamp handpick_config handpick_dds PkgConfig::GSTREAMER)
 
+# Congestion control from the viewers' receiver reports (pure).
+handpick_library(handpick_loss_based_bitrate SOURCES loss_based_bitrate.cc)
+
 # Per-viewer webrtcbin branches on an H.264 tee (webrtc_viewers), their signalling over DDS
 # (camera_signal_link).
 handpick_library(handpick_webrtc_viewers
   SOURCES webrtc_viewers.cc camera_signal_link.cc
   DEPS PkgConfig::GST_WEBRTC PkgConfig::GSTREAMER handpick_dds handpick_wire handpick_idl
-       handpick_logging)
+       handpick_logging handpick_loss_based_bitrate)
 
 handpick_library(handpick_camera_node
   SOURCES camera_health.cc camera_node.cc

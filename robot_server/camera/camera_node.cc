@@ -31,6 +31,9 @@ WebRtcViewerOptions ViewerOptions(const config::WebRtcConfig& config) {
 
 // How often the viewers' signalling is served while streaming, milliseconds.
 constexpr std::int64_t kSignalPollMs = 10;
+// How often the viewers' statistics are read for congestion control: a few times per receiver
+// report (browsers send about one a second, more often while they ask for retransmissions).
+constexpr std::int64_t kReportPollUs = 250'000;
 
 }  // namespace
 
@@ -99,6 +102,10 @@ void CameraNode::RunPipelineOnce(const std::atomic<bool>& stop, std::int64_t end
   const std::int64_t give_up_us =
       std::int64_t{options_.config.stall_after_ms() + options_.config.retry_after_ms()} * 1000;
   std::int64_t next_status_us = 0;
+  std::int64_t next_report_poll_us = 0;
+  SharedEncoderBitrate bitrate(
+      {options_.config.min_bitrate_kbps(), options_.config.bitrate_kbps()});
+  int encoder_kbps = options_.config.bitrate_kbps();
   while (!stop.load() && dds::MonotonicMicros() < end_mono_us) {
     if (options_.stall_after_s > 0 &&
         dds::MonotonicMicros() - started_mono_us_ > options_.stall_after_s * 1e6) {
@@ -110,6 +117,10 @@ void CameraNode::RunPipelineOnce(const std::atomic<bool>& stop, std::int64_t end
       break;
     }
     ServeViewers();
+    if (dds::MonotonicMicros() >= next_report_poll_us) {
+      next_report_poll_us = dds::MonotonicMicros() + kReportPollUs;
+      AdaptBitrate(pipeline, bitrate, &encoder_kbps);
+    }
     if (const std::int64_t now_us = dds::MonotonicMicros(); now_us >= next_status_us) {
       next_status_us = now_us + period_us;
       const auto status = health_.Status(now_us, dds::WallClockMicros());
@@ -131,6 +142,25 @@ void CameraNode::ServeViewers() {
   signal_link_.Poll(*viewers_);
   viewers_->DropStale(std::chrono::steady_clock::now());
   health_.SetViewers(static_cast<std::uint32_t>(viewers_->counts().viewers));
+}
+
+void CameraNode::AdaptBitrate(CameraPipeline& pipeline, SharedEncoderBitrate& bitrate,
+                              int* encoder_kbps) {
+  const std::vector<ViewerReport> reports = viewers_->ReceiverReports();
+  viewers_->RequestReceiverReports();  // answered before the next poll
+  const int kbps = bitrate.Update(reports, std::chrono::steady_clock::now());
+  if (kbps == *encoder_kbps) return;
+  double worst_loss = 0;
+  for (const ViewerReport& viewer : reports)
+    worst_loss = std::max(worst_loss, viewer.report.fraction_lost);
+  // Each report moves the rate a little: only reaching a bound is worth an info line.
+  const bool at_bound =
+      kbps == options_.config.min_bitrate_kbps() || kbps == options_.config.bitrate_kbps();
+  log_->log(at_bound ? spdlog::level::info : spdlog::level::debug,
+            "encoder bitrate {} -> {} kbit/s ({} viewers, worst loss {:.0f} %)", *encoder_kbps,
+            kbps, reports.size(), 100 * worst_loss);
+  pipeline.SetBitrate(kbps);
+  *encoder_kbps = kbps;
 }
 
 bool CameraNode::WaitPublishing(std::int64_t ms, const std::atomic<bool>& stop,

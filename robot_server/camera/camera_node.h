@@ -16,6 +16,7 @@
 #include "robot_server/camera/camera_health.h"
 #include "robot_server/camera/camera_pipeline.h"
 #include "robot_server/camera/camera_signal_link.h"
+#include "robot_server/camera/loss_based_bitrate.h"
 #include "robot_server/camera/webrtc_viewers.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/writer.h"
@@ -51,6 +52,9 @@ class CameraNode {
   bool DeviceMissing();
   // Hands the viewers' signals to this pipeline's branches, drops stale ones, counts them.
   void ServeViewers();
+  // Congestion control: every report period, the viewers' newest receiver reports set the
+  // shared encoder's bitrate (loss_based_bitrate.h).
+  void AdaptBitrate(CameraPipeline& pipeline, SharedEncoderBitrate& bitrate, int* encoder_kbps);
   void OnFrame(const EncodedFrame& frame);
   void PublishStatus();
   // Sleeps up to `ms` in status periods, publishing status; false when asked to stop.

@@ -160,6 +160,13 @@ void CameraPipeline::SetSourceBlocked(bool blocked) {
   gst_object_unref(valve);
 }
 
+void CameraPipeline::SetBitrate(int kbps) {
+  // x264enc reconfigures its rate control on the fly when the property changes.
+  GstElement* encoder = gst_bin_get_by_name(GST_BIN(pipeline_), "encoder");
+  g_object_set(encoder, "bitrate", static_cast<guint>(kbps), nullptr);
+  gst_object_unref(encoder);
+}
+
 void CameraPipeline::Stop() { gst_element_set_state(pipeline_, GST_STATE_NULL); }
 
 std::optional<std::string> CameraPipeline::TakeError() {

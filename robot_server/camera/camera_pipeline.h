@@ -62,6 +62,8 @@ class CameraPipeline {
   // Fault injection (tests, demos): true drops every raw frame after the source, so the
   // pipeline stays up but delivers nothing, like a camera whose driver hung.
   void SetSourceBlocked(bool blocked);
+  // The encoder's target bitrate, kbit/s, changed while it runs (congestion control).
+  void SetBitrate(int kbps);
   // The first error or end-of-stream posted since the last call (a camera unplugged while
   // streaming), or nullopt. Never blocks.
   std::optional<std::string> TakeError();

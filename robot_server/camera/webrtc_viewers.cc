@@ -7,6 +7,7 @@
 
 #include <future>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "shared/logging/logging.h"
@@ -22,6 +23,10 @@ struct WebRtcViewers::Viewer {
   std::chrono::steady_clock::time_point joined_at;
   GstWebRTCPeerConnectionState state = GST_WEBRTC_PEER_CONNECTION_STATE_NEW;
   bool ever_connected = false;
+  // The newest receiver report, written on webrtcbin's thread (its own lock: the answer may
+  // come after the viewer left its owner).
+  mutable std::mutex report_mutex;
+  ViewerReport report;
 };
 
 // What a GStreamer callback needs to find its viewer again: the viewer may be gone by then.
@@ -123,6 +128,67 @@ void UnlinkWhenIdle(GstPad* tee_pad) {
       gst_object_unref(peer);
     }
   }
+}
+
+// A number field of a statistics structure, whatever integer or floating type it has.
+std::optional<double> NumberField(const GstStructure* stats, const char* name) {
+  const GValue* value = gst_structure_get_value(stats, name);
+  if (value == nullptr) return std::nullopt;
+  GValue as_double = G_VALUE_INIT;
+  g_value_init(&as_double, G_TYPE_DOUBLE);
+  if (!g_value_type_transformable(G_VALUE_TYPE(value), G_TYPE_DOUBLE) ||
+      !g_value_transform(value, &as_double)) {
+    return std::nullopt;
+  }
+  return g_value_get_double(&as_double);
+}
+
+// The receiver report ("remote-inbound-rtp") in webrtcbin's get-stats reply, or nullopt when
+// the viewer has sent none yet.
+std::optional<ReceiverReport> RemoteInboundReport(const GstStructure* reply) {
+  std::optional<ReceiverReport> found;
+  const int fields = gst_structure_n_fields(reply);
+  for (int i = 0; i < fields && !found; ++i) {
+    const GValue* value = gst_structure_get_value(reply, gst_structure_nth_field_name(reply, i));
+    if (value == nullptr || !GST_VALUE_HOLDS_STRUCTURE(value)) continue;
+    const GstStructure* stats = gst_value_get_structure(value);
+    GstWebRTCStatsType type;
+    if (!gst_structure_get_enum(stats, "type", GST_TYPE_WEBRTC_STATS_TYPE,
+                                reinterpret_cast<gint*>(&type)) ||
+        type != GST_WEBRTC_STATS_REMOTE_INBOUND_RTP) {
+      continue;
+    }
+    const auto fraction = NumberField(stats, "fraction-lost");
+    if (!fraction) continue;  // no report block yet
+    found =
+        ReceiverReport{*fraction, NumberField(stats, "jitter").value_or(0),
+                       static_cast<std::int64_t>(NumberField(stats, "packets-lost").value_or(0)),
+                       NumberField(stats, "round-trip-time").value_or(0)};
+  }
+  return found;
+}
+
+bool SameReport(const ReceiverReport& a, const ReceiverReport& b) {
+  return a.fraction_lost == b.fraction_lost && a.packets_lost == b.packets_lost &&
+         a.jitter_s == b.jitter_s && a.round_trip_s == b.round_trip_s;
+}
+
+// get-stats' answer: keeps the report when it is a new one (statistics are asked for more
+// often than a browser sends its reports, about once a second).
+void OnStats(GstPromise* promise, gpointer data) {
+  const auto viewer = static_cast<std::weak_ptr<WebRtcViewers::Viewer>*>(data)->lock();
+  const GstStructure* reply = gst_promise_wait(promise) == GST_PROMISE_RESULT_REPLIED
+                                  ? gst_promise_get_reply(promise)
+                                  : nullptr;
+  const auto report = reply != nullptr ? RemoteInboundReport(reply) : std::nullopt;
+  if (viewer && report) {
+    std::lock_guard lock(viewer->report_mutex);
+    if (viewer->report.sequence == 0 || !SameReport(viewer->report.report, *report)) {
+      viewer->report.report = *report;
+      ++viewer->report.sequence;
+    }
+  }
+  gst_promise_unref(promise);  // frees `data`
 }
 
 const char* StateName(GstWebRTCPeerConnectionState state) {
@@ -330,6 +396,33 @@ ViewerCounts WebRtcViewers::counts() const {
   for (const auto& [id, viewer] : viewers_)
     counts.connected += viewer->state == GST_WEBRTC_PEER_CONNECTION_STATE_CONNECTED;
   return counts;
+}
+
+void WebRtcViewers::RequestReceiverReports() {
+  std::vector<std::shared_ptr<Viewer>> connected;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, viewer] : viewers_)
+      if (viewer->state == GST_WEBRTC_PEER_CONNECTION_STATE_CONNECTED) connected.push_back(viewer);
+  }
+  for (const auto& viewer : connected) {
+    GstPromise* promise = gst_promise_new_with_change_func(
+        &OnStats, new std::weak_ptr<Viewer>(viewer),
+        [](gpointer p) { delete static_cast<std::weak_ptr<Viewer>*>(p); });
+    g_signal_emit_by_name(viewer->webrtc, "get-stats", nullptr, promise);
+  }
+}
+
+std::vector<ViewerReport> WebRtcViewers::ReceiverReports() const {
+  std::vector<ViewerReport> reports;
+  std::lock_guard lock(mutex_);
+  for (const auto& [id, viewer] : viewers_) {
+    if (viewer->state != GST_WEBRTC_PEER_CONNECTION_STATE_CONNECTED) continue;
+    std::lock_guard report_lock(viewer->report_mutex);
+    reports.push_back(viewer->report);
+    reports.back().viewer_id = id;
+  }
+  return reports;
 }
 
 std::shared_ptr<WebRtcViewers::Viewer> WebRtcViewers::Find(std::uint64_t viewer_id) const {

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "robot_server/camera/loss_based_bitrate.h"
+
 namespace handpick::camera {
 
 // What the camera tells a viewer (the DDS CameraSignal kinds it sends).
@@ -74,6 +76,12 @@ class WebRtcViewers {
   void DropStale(std::chrono::steady_clock::time_point now);
 
   ViewerCounts counts() const;
+
+  // Asks every connected viewer's webrtcbin for its statistics (answered on GStreamer's
+  // thread); the newest receiver report of each is kept for ReceiverReports. Never blocks.
+  void RequestReceiverReports();
+  // The connected viewers, each with its newest receiver report (sequence 0: none yet).
+  std::vector<ViewerReport> ReceiverReports() const;
 
   struct Viewer;  // one branch; defined in the .cc
 

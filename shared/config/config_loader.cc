@@ -289,6 +289,13 @@ std::vector<ConfigIssue> CameraRules(const Message& message) {
                                         "' is not a device node; give the camera's /dev/videoN "
                                         "(v4l2-ctl --list-devices lists them)"});
   }
+  if (camera.min_bitrate_kbps() > camera.bitrate_kbps()) {
+    violations.push_back(
+        {.field = "min_bitrate_kbps",
+         .reason = std::to_string(camera.min_bitrate_kbps()) + " is above bitrate_kbps (" +
+                   std::to_string(camera.bitrate_kbps()) +
+                   "); lower it, or set both equal to turn congestion control off"});
+  }
   if (camera.source() == CAMERA_SOURCE_UNSPECIFIED) {
     violations.push_back({.field = "source", .reason = "choose CAMERA_SOURCE_TEST or CAMERA_SOURCE_V4L2"});
   }

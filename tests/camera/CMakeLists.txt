@@ -2,6 +2,8 @@
 # status, and the whole program over DDS.
 handpick_test(frame_stamp_test LABEL unit SANITIZE SOURCES frame_stamp_test.cc DEPS handpick_frame_stamp)
 handpick_test(camera_health_test LABEL unit SANITIZE SOURCES camera_health_test.cc DEPS handpick_camera_node)
+handpick_test(loss_based_bitrate_test LABEL unit SANITIZE
+  SOURCES loss_based_bitrate_test.cc DEPS handpick_loss_based_bitrate)
 handpick_test(camera_pipeline_test LABEL integration TIMEOUT 60
   SOURCES camera_pipeline_test.cc DEPS handpick_camera_pipeline)
 handpick_test(camera_process_test LABEL integration TIMEOUT 120
@@ -49,12 +51,29 @@ handpick_test(camera_view_test LABEL browser TIMEOUT 300
   DEPS handpick_camera_test_rig)
 add_dependencies(camera_view_test handpick-camera operator_station handpick-monitor)
 
+# The video through Debian's coturn with the page allowed relayed candidates only.
+handpick_test(camera_turn_test LABEL browser TIMEOUT 240
+  SOURCES camera_turn_test.cc
+  DEPS handpick_camera_test_rig)
+add_dependencies(camera_turn_test handpick-camera handpick-monitor)
+
+# The video across the two-host link of tests/network (namespaces, loss, delay, a cut).
+handpick_library(handpick_two_host_video
+  SOURCES two_host_video.cc
+  DEPS handpick_camera_test_rig handpick_network_test_support)
+
+handpick_test(camera_link_test LABEL fault COST 40 TIMEOUT 400
+  SOURCES camera_link_test.cc
+  DEPS handpick_two_host_video)
+add_dependencies(camera_link_test handpick-camera handpick-monitor handpick-netem-delay)
+
 handpick_benchmark(camera_glass_to_glass_bench
   SOURCES camera_glass_to_glass_bench.cc
-  DEPS handpick_camera_test_rig CLI11::CLI11
+  DEPS handpick_two_host_video CLI11::CLI11
   SMOKE_ARGS --seconds 5)
 target_compile_definitions(camera_glass_to_glass_bench PRIVATE
   HANDPICK_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 if(TARGET camera_glass_to_glass_bench)
-  add_dependencies(camera_glass_to_glass_bench handpick-camera handpick-monitor)
+  add_dependencies(camera_glass_to_glass_bench handpick-camera handpick-monitor
+    handpick-netem-delay)
 endif()

@@ -187,6 +187,12 @@ TEST(CameraConfigRefusal, BadValuesNameFileLineAndField) {
   EXPECT_EQ(device.exit_code, 2);
   EXPECT_NE(device.err.find(".pbtxt:2:"), std::string::npos) << device.err;
   EXPECT_NE(device.err.find("device"), std::string::npos) << device.err;
+
+  const auto floor = RunWithConfig("bitrate_kbps: 800\nmin_bitrate_kbps: 900\n");
+  EXPECT_EQ(floor.exit_code, 2);
+  EXPECT_NE(floor.err.find(".pbtxt:2:"), std::string::npos) << floor.err;
+  EXPECT_NE(floor.err.find("min_bitrate_kbps: 900 is above bitrate_kbps (800)"), std::string::npos)
+      << floor.err;
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ constexpr const char* kNode = "/usr/bin/node";
 
 }  // namespace
 
+std::string CameraProgram() { return handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM); }
+
 std::optional<std::string> BrowserUnavailable() {
   if (access(kChromium, X_OK) != 0 || access(kNode, X_OK) != 0)
     return std::string("needs ") + kChromium + " and " + kNode +
@@ -34,7 +36,7 @@ std::optional<std::string> BrowserUnavailable() {
 std::unique_ptr<ChildProcess> StartCamera(std::uint32_t domain, const std::string& robot_id,
                                           std::string* failure) {
   auto camera = std::make_unique<ChildProcess>(
-      handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM),
+      CameraProgram(),
       system_testing::WithDds({"--test-source", "--robot-id", robot_id, "--log-level", "warn"},
                               domain));
   const auto streaming = WaitForCameraStatus(
@@ -65,9 +67,13 @@ std::optional<handpick_CameraStatus> WaitForCameraStatus(
 }
 
 Dashboard StartDashboard(std::uint32_t domain, const std::string& robot_id) {
+  return WithPrintedUrl(
+      system_testing::StartMonitor(domain, {"dashboard", "--port", "0", "--robot-id", robot_id}));
+}
+
+Dashboard WithPrintedUrl(std::unique_ptr<ChildProcess> process) {
   Dashboard dashboard;
-  dashboard.process =
-      system_testing::StartMonitor(domain, {"dashboard", "--port", "0", "--robot-id", robot_id});
+  dashboard.process = std::move(process);
   const std::string prefix = "dashboard: ";
   for (int i = 0; i < 20 && dashboard.url.empty(); ++i) {
     const auto line = dashboard.process->ReadLine(30s);
@@ -77,12 +83,18 @@ Dashboard StartDashboard(std::uint32_t domain, const std::string& robot_id) {
   return dashboard;
 }
 
-std::unique_ptr<ChildProcess> StartBrowserScript(const std::vector<std::string>& args) {
+std::vector<std::string> BrowserScriptCommand(const std::vector<std::string>& args) {
   const char* source = std::getenv("HANDPICK_SOURCE_DIR");
-  std::vector<std::string> argv = {
-      (std::filesystem::path(source ? source : ".") / "tests/js/camera_view.mjs").string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return std::make_unique<ChildProcess>(kNode, argv);
+  std::vector<std::string> command = {
+      kNode, (std::filesystem::path(source ? source : ".") / "tests/js/camera_view.mjs").string()};
+  command.insert(command.end(), args.begin(), args.end());
+  return command;
+}
+
+std::unique_ptr<ChildProcess> StartBrowserScript(const std::vector<std::string>& args) {
+  std::vector<std::string> command = BrowserScriptCommand(args);
+  return std::make_unique<ChildProcess>(
+      command[0], std::vector<std::string>(command.begin() + 1, command.end()));
 }
 
 std::optional<nlohmann::json> BrowserStep(ChildProcess& browser, const std::string& step,

@@ -18,6 +18,9 @@ namespace handpick::camera_testing {
 
 using handpick::testing::ChildProcess;
 
+// The built handpick-camera.
+std::string CameraProgram();
+
 // Why the browser checks cannot run here (no Chromium, node or playwright-core), or nullopt.
 std::optional<std::string> BrowserUnavailable();
 
@@ -39,9 +42,14 @@ struct Dashboard {
   std::string url;
 };
 Dashboard StartDashboard(std::uint32_t domain, const std::string& robot_id);
+// `process` (a dashboard just started) with the URL it prints first ("" when none in 30 s).
+Dashboard WithPrintedUrl(std::unique_ptr<ChildProcess> process);
 
 // node tests/js/camera_view.mjs with `args`.
 std::unique_ptr<ChildProcess> StartBrowserScript(const std::vector<std::string>& args);
+// The same as a command line: {node, script, args...} (to start it elsewhere, e.g. in a
+// network namespace).
+std::vector<std::string> BrowserScriptCommand(const std::vector<std::string>& args);
 
 // The next JSON line of the browser script whose "step" is `step` (nullopt when the script
 // ended or went quiet for `timeout`; `failure` says which).

@@ -12,12 +12,20 @@
 // With --bench S it only watches --dashboard for S seconds and reports glass-to-glass latency
 // (capture -> expected display), frames dropped and the received bitrate:
 //   {"step":"bench", "latency_ms":{"p50":..,"p99":..,"max":..}, "frames":.., "dropped":.., ...}
+// With --watch MS it opens --dashboard, waits until it plays, then prints what the page shows
+// every MS milliseconds until stdin closes (the driver cuts and restores the link meanwhile):
+//   {"step":"watch", "t_ms":.., "newest_counter":.., "webrtc":.., "camera_state":.., "overlay":..}
+// With --relay 1 the page may use TURN-relayed candidates only (iceTransportPolicy "relay"
+// forced on every RTCPeerConnection it makes); it reports the candidate pair the video used:
+//   {"step":"relay", "playing":.., "local_candidate_type":"relay", "remote_candidate_type":.., ...}
 import { launchChromium } from "./chromium.mjs";
 import readline from "node:readline";
 
-const args = { console: "", dashboard: "", bench: 0 };
+const args = { console: "", dashboard: "", bench: 0, watch: 0, relay: 0 };
 for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, "")] = process.argv[i + 1];
 args.bench = Number(args.bench);
+args.watch = Number(args.watch);
+args.relay = Number(args.relay);
 const problems = [];
 const print = (object) => process.stdout.write(JSON.stringify(object) + "\n");
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
@@ -138,6 +146,50 @@ async function bench(context) {
                         max: latencies[latencies.length - 1], min: latencies[0] } });
 }
 
+async function watch(context) {
+  const page = await open(context, args.dashboard, "dashboard");
+  print({ step: "playing", ...(await playing(page, "dashboard")) });
+  let open_ = true;
+  const input = readline.createInterface({ input: process.stdin });
+  input.once("close", () => { open_ = false; });
+  while (open_) {
+    print({ step: "watch", t_ms: Date.now(), ...(await page.evaluate(() => {
+      const f = window.handpickStamps.frames;
+      return { newest_counter: f.length ? f[f.length - 1].counter : null, webrtc: window.handpickCamera.state,
+               joins: window.handpickCamera.joins, camera_state: document.getElementById("camera-view").dataset.cameraState || "",
+               overlay: document.getElementById("camera-state").textContent };
+    })) });
+    await sleep(args.watch);
+  }
+}
+
+// Every RTCPeerConnection of the page gathers and uses relayed candidates only.
+function forceRelayOnly() {
+  const Native = window.RTCPeerConnection;
+  window.RTCPeerConnection = function (config) { return new Native(Object.assign({}, config, { iceTransportPolicy: "relay" })); };
+  window.RTCPeerConnection.prototype = Native.prototype;
+}
+
+async function relay(context) {
+  await context.addInitScript(forceRelayOnly);
+  const page = await open(context, args.dashboard, "dashboard");
+  const played = await playing(page, "dashboard through TURN");
+  const used = await page.evaluate(async () => {
+    const stats = await window.handpickCamera.pc.getStats();
+    const all = [...stats.values()];
+    const transport = all.find((r) => r.type === "transport" && r.selectedCandidatePairId);
+    const pair = transport ? stats.get(transport.selectedCandidatePairId)
+                           : all.find((r) => r.type === "candidate-pair" && r.nominated && r.state === "succeeded");
+    const local = pair && stats.get(pair.localCandidateId), remote = pair && stats.get(pair.remoteCandidateId);
+    return { policy: window.handpickCamera.pc.getConfiguration().iceTransportPolicy,
+             local_candidate_type: local ? local.candidateType : null, remote_candidate_type: remote ? remote.candidateType : null,
+             relay_protocol: local ? local.relayProtocol || null : null, local_address: local ? `${local.address}:${local.port}` : null,
+             gathered: all.filter((r) => r.type === "local-candidate").map((r) => r.candidateType),
+             bytes_received: pair ? pair.bytesReceived : 0 };
+  });
+  print({ step: "relay", ...played, ...used });
+}
+
 async function scenario(context) {
   const consolePage = await open(context, args.console, "console");
   print({ step: "console", ...(await playing(consolePage, "console")) });
@@ -158,7 +210,8 @@ async function scenario(context) {
 
 const context = await launch();
 try {
-  await (args.bench > 0 ? bench(context) : scenario(context));
+  await (args.bench > 0 ? bench(context) : args.watch > 0 ? watch(context)
+    : args.relay > 0 ? relay(context) : scenario(context));
 } catch (e) {
   problems.push(`script failed: ${e.stack || e}`);
 }

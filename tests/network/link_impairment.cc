@@ -28,6 +28,10 @@ std::vector<std::string> Split(const std::string& text) {
   return parts;
 }
 
+std::string RandomLossMatch(double probability) {
+  return "-m statistic --mode random --probability " + Number(probability) + " -j DROP";
+}
+
 }  // namespace
 
 std::string NetemDelayProgram() {
@@ -50,10 +54,11 @@ void LinkImpairment::Rule(const std::string& action, const std::string& chain,
 
 void LinkImpairment::AddRandomLoss(double probability) {
   if (probability <= 0 || probability >= 1) throw std::invalid_argument("loss must be in (0, 1)");
-  for (const char* chain : {"INPUT", "OUTPUT"}) {
-    Rule("-A", chain,
-         "-m statistic --mode random --probability " + Number(probability) + " -j DROP");
-  }
+  for (const char* chain : {"INPUT", "OUTPUT"}) Rule("-A", chain, RandomLossMatch(probability));
+}
+
+void LinkImpairment::RemoveRandomLoss(double probability) {
+  for (const char* chain : {"INPUT", "OUTPUT"}) Rule("-D", chain, RandomLossMatch(probability));
 }
 
 std::unique_ptr<handpick::testing::ChildProcess> LinkImpairment::AddDelay(std::uint16_t queue,

@@ -19,6 +19,8 @@ class LinkImpairment {
 
   // Drops each packet in and out of the interface with `probability` (0..1).
   void AddRandomLoss(double probability);
+  // Removes the rules AddRandomLoss(probability) added (the link stops losing packets).
+  void RemoveRandomLoss(double probability);
   // Sends the interface's packets (both directions) through NFQUEUE `queue` and starts
   // handpick-netem-delay on it for at most `seconds`; waits until the tool is bound.
   // The returned process ends by itself; destroying it stops it earlier.
