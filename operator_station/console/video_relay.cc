@@ -38,11 +38,15 @@ VideoRelay::~VideoRelay() {
 
 void VideoRelay::OnPageMessage(const web::ClientPtr& client, const VideoMessage& message) {
   std::uint64_t viewer_id = 0;
+  std::uint64_t replaced = 0;  // the page's earlier viewer, when it joins again
   {
     std::lock_guard lock(mutex_);
     const auto current = viewer_of_page_.find(client.get());
     if (message.kind == handpick_SIGNAL_JOIN) {
-      if (current != viewer_of_page_.end()) pages_.erase(current->second);
+      if (current != viewer_of_page_.end()) {
+        replaced = current->second;
+        pages_.erase(replaced);
+      }
       do viewer_id = random_();
       while (viewer_id == 0 || pages_.contains(viewer_id));
       pages_[viewer_id] = client;
@@ -59,6 +63,9 @@ void VideoRelay::OnPageMessage(const web::ClientPtr& client, const VideoMessage&
     client->SendText(VideoJsonForPage(handpick_SIGNAL_LEAVE, "send a video join first", 0));
     return;
   }
+  // The camera frees the old branch at once instead of waiting for its connection to fail (a
+  // page re-joins after a cut; the old branch would count as a viewer and hold the bitrate).
+  if (replaced != 0) ToCamera(replaced, {handpick_SIGNAL_LEAVE, "", 0});
   ToCamera(viewer_id, message);
 }
 

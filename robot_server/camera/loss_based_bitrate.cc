@@ -33,19 +33,27 @@ int LossBasedBitrate::OnReport(const ReceiverReport& report, Clock::time_point n
 int SharedEncoderBitrate::Update(const std::vector<ViewerReport>& viewers,
                                  LossBasedBitrate::Clock::time_point now) {
   std::map<std::uint64_t, PerViewer> kept;
-  int lowest = limits_.max_kbps;
+  std::optional<int> lowest_heard;
   for (const ViewerReport& viewer : viewers) {
     auto it = viewers_.find(viewer.viewer_id);
-    PerViewer state = it != viewers_.end() ? it->second : PerViewer{LossBasedBitrate(limits_), 0};
+    PerViewer state =
+        it != viewers_.end() ? it->second : PerViewer{LossBasedBitrate(limits_), 0, now};
     if (viewer.sequence != state.sequence) {
       state.rate.OnReport(viewer.report, now);
       state.sequence = viewer.sequence;
+      state.heard = now;
     }
-    lowest = std::min(lowest, state.rate.kbps());
+    if (now - state.heard <= kSilentViewerAfter)
+      lowest_heard = std::min(lowest_heard.value_or(limits_.max_kbps), state.rate.kbps());
     kept.insert_or_assign(viewer.viewer_id, state);
   }
   viewers_ = std::move(kept);
-  return lowest;
+  if (viewers_.empty()) {
+    kbps_ = limits_.max_kbps;
+  } else if (lowest_heard) {
+    kbps_ = *lowest_heard;
+  }
+  return kbps_;
 }
 
 }  // namespace handpick::camera

@@ -64,22 +64,30 @@ struct ViewerReport {
   ReceiverReport report;
 };
 
+// A viewer with no new report for this long no longer holds the others' rate down (a page
+// gone silent whose connection has not failed yet).
+inline constexpr std::chrono::seconds kSilentViewerAfter{5};
+
 // The shared encoder's rate: one LossBasedBitrate per viewer, the lowest of them.
 class SharedEncoderBitrate {
  public:
   explicit SharedEncoderBitrate(BitrateLimits limits) : limits_(limits) {}
 
   // The viewers connected now with their newest reports (viewers missing from `viewers` are
-  // forgotten); returns the encoder's rate: the lowest viewer rate, max_kbps with no viewer.
+  // forgotten); returns the encoder's rate: the lowest rate among the viewers that reported
+  // within kSilentViewerAfter, the rate of before when all are silent (a cut link: nothing
+  // tells which way to go), max_kbps with no viewer.
   int Update(const std::vector<ViewerReport>& viewers, LossBasedBitrate::Clock::time_point now);
 
  private:
   struct PerViewer {
     LossBasedBitrate rate;
     std::uint64_t sequence = 0;
+    LossBasedBitrate::Clock::time_point heard;  // its newest report, or when it was first seen
   };
   BitrateLimits limits_;
   std::map<std::uint64_t, PerViewer> viewers_;
+  int kbps_ = limits_.max_kbps;
 };
 
 }  // namespace handpick::camera

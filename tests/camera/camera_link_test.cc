@@ -163,6 +163,11 @@ TEST_F(CameraLinkTest, AfterAFiveSecondCutOfTheLossyLinkTheVideoComesBackByItsel
     if ((*next)["camera_state"] == "STREAMING") streaming = next;
   }
   EXPECT_TRUE(streaming) << "the page's camera state did not return to STREAMING";
+  // The page's branches from before and during the cut are gone: one page, one viewer.
+  const std::size_t now_index = rig_->camera_status().size();
+  EXPECT_TRUE(rig_->camera_status().WaitFor(
+      [](const json& s) { return Streaming(s) && s["viewers"] == 1; }, 20s, now_index))
+      << "the camera still serves the page's earlier branches";
   std::printf(
       "5 s cut of the lossy link (20 %% loss + 30±10 ms): the page said '%s'; frames again %.1f s "
       "after the link came back (page joins: %d)\n",

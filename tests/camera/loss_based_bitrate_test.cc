@@ -92,5 +92,22 @@ TEST(SharedEncoderBitrate, AViewerThatLeftNoLongerHoldsItDown) {
       << "a viewer that joins again starts afresh from the maximum (not from its old 750)";
 }
 
+TEST(SharedEncoderBitrate, AViewerSilentForFiveSecondsNoLongerHoldsTheOthersDown) {
+  SharedEncoderBitrate encoder(kLimits);
+  const Clock::time_point t0{};
+  EXPECT_EQ(encoder.Update({{1, 1, Loss(0.0)}, {2, 1, Loss(1.0)}}, t0), 750);
+  EXPECT_EQ(encoder.Update({{1, 2, Loss(0.0)}, {2, 1, Loss(1.0)}}, t0 + 4s), 750)
+      << "silent for 4 s: still counted";
+  EXPECT_EQ(encoder.Update({{1, 3, Loss(0.0)}, {2, 1, Loss(1.0)}}, t0 + 6s), 1500);
+}
+
+TEST(SharedEncoderBitrate, WhenEveryViewerIsSilentTheRateHolds) {
+  SharedEncoderBitrate encoder(kLimits);
+  const Clock::time_point t0{};
+  EXPECT_EQ(encoder.Update({{1, 1, Loss(0.6)}}, t0), 1050);
+  EXPECT_EQ(encoder.Update({{1, 1, Loss(0.6)}}, t0 + 30s), 1050) << "a cut link: held";
+  EXPECT_EQ(encoder.Update({{1, 2, Loss(0.0)}}, t0 + 31s), 1224) << "back: 1050 × 1.08²";
+}
+
 }  // namespace
 }  // namespace handpick::camera
