@@ -51,16 +51,17 @@ handpick_test(camera_view_test LABEL browser TIMEOUT 300
   DEPS handpick_camera_test_rig)
 add_dependencies(camera_view_test handpick-camera operator_station handpick-monitor)
 
-# The video through Debian's coturn with the page allowed relayed candidates only.
-handpick_test(camera_turn_test LABEL browser TIMEOUT 240
-  SOURCES camera_turn_test.cc
-  DEPS handpick_camera_test_rig)
-add_dependencies(camera_turn_test handpick-camera handpick-monitor)
-
 # The video across the two-host link of tests/network (namespaces, loss, delay, a cut).
 handpick_library(handpick_two_host_video
   SOURCES two_host_video.cc
   DEPS handpick_camera_test_rig handpick_network_test_support)
+
+# The video through Debian's coturn on the operator's host, the page allowed relayed
+# candidates only.
+handpick_test(camera_turn_test LABEL fault TIMEOUT 240
+  SOURCES camera_turn_test.cc
+  DEPS handpick_two_host_video)
+add_dependencies(camera_turn_test handpick-camera handpick-monitor)
 
 handpick_test(camera_link_test LABEL fault COST 40 TIMEOUT 400
   SOURCES camera_link_test.cc

@@ -38,7 +38,7 @@ void Print(const nlohmann::json& result, int seconds, const std::string& link, b
   if (result.contains("encoder_kbps")) {
     std::cout << ", " << result["encoder_kbps"] << " kbit/s encoded (camera status mean)";
   }
-  std::cout << std::endl;
+  std::cout << "\n  receiver (Chromium): " << result["receiver"].dump() << std::endl;
 }
 
 int OneMachine(int seconds, bool json) {
@@ -71,7 +71,8 @@ int Lossy(int seconds, bool json) {
     std::cerr << "camera_glass_to_glass_bench --lossy: cannot run: " << problem << "\n";
     return 77;
   }
-  TwoHostVideo rig(0, "arm1", "");
+  TwoHostVideo rig(0, "arm1");
+  rig.StartCamera("");
   Dashboard dashboard = rig.StartDashboard();
   if (dashboard.url.empty()) {
     std::cerr << "camera_glass_to_glass_bench: the dashboard printed no URL\n";

@@ -43,7 +43,8 @@ class CameraLinkTest : public ::testing::Test {
 
   // The two hosts, the dashboard and the watching page, playing.
   void StartWatching(int test_case, const std::string& robot_id, int every_ms) {
-    rig_ = std::make_unique<TwoHostVideo>(test_case, robot_id, kCameraConfig);
+    rig_ = std::make_unique<TwoHostVideo>(test_case, robot_id);
+    rig_->StartCamera(kCameraConfig);
     dashboard_ = rig_->StartDashboard();
     ASSERT_FALSE(dashboard_.url.empty()) << "the dashboard printed no URL";
     browser_ =

@@ -13,22 +13,23 @@ namespace handpick::camera_testing {
 using namespace std::chrono_literals;
 using nlohmann::json;
 
-TwoHostVideo::TwoHostVideo(int test_case, const std::string& robot_id,
-                           const std::string& camera_config)
-    : robot_id_(robot_id) {
+TwoHostVideo::TwoHostVideo(int test_case, const std::string& robot_id) : robot_id_(robot_id) {
   network_testing::NamespacePair::RemoveStale();
   net_ = std::make_unique<network_testing::NamespacePair>(test_case);
   link_ =
       std::make_unique<network_testing::LinkImpairment>(net_->robot_ns(), net_->robot_interface());
   domain_ = handpick::testing::TestDomain(test_case);
-  const auto config = system_testing::WriteTestFile(robot_id + "-camera.pbtxt", camera_config);
+}
+
+void TwoHostVideo::StartCamera(const std::string& camera_config) {
+  const auto config = system_testing::WriteTestFile(robot_id_ + "-camera.pbtxt", camera_config);
   std::vector<std::string> args = {"--test-source", "--config",    config.string(), "--robot-id",
-                                   robot_id,        "--log-level", "info"};
+                                   robot_id_,       "--log-level", "info"};
   const std::vector<std::string> dds = DdsArgs(true);
   args.insert(args.end(), dds.begin(), dds.end());
   camera_ = network_testing::StartInNamespace(net_->robot_ns(), CameraProgram(), args);
   status_ = std::make_unique<network_testing::MonitorFeed>(net_->robot_ns(), "camera_status",
-                                                           robot_id, DdsArgs(true));
+                                                           robot_id_, DdsArgs(true));
   if (!status_->WaitFor([](const json& s) { return s["state"] == "CAMERA_STREAMING"; }, 30s)) {
     throw std::runtime_error("handpick-camera did not report STREAMING within 30 s: " +
                              camera_->output());
@@ -36,6 +37,7 @@ TwoHostVideo::TwoHostVideo(int test_case, const std::string& robot_id,
 }
 
 TwoHostVideo::~TwoHostVideo() {
+  status_.reset();
   if (camera_) system_testing::Stop(*camera_, 10s);
 }
 
@@ -46,8 +48,10 @@ std::vector<std::string> TwoHostVideo::DdsArgs(bool on_robot_host) const {
       domain_, on_robot_host ? net_->operator_address() : net_->robot_address());
 }
 
-Dashboard TwoHostVideo::StartDashboard() {
-  std::vector<std::string> args = {"dashboard", "--port", "0", "--robot-id", robot_id_};
+Dashboard TwoHostVideo::StartDashboard(const std::vector<std::string>& monitor_flags) {
+  std::vector<std::string> args = monitor_flags;
+  for (const char* arg : {"dashboard", "--port", "0", "--robot-id"}) args.emplace_back(arg);
+  args.push_back(robot_id_);
   const std::vector<std::string> dds = DdsArgs(false);
   args.insert(args.end(), dds.begin(), dds.end());
   return WithPrintedUrl(network_testing::StartInNamespace(net_->operator_ns(),
@@ -56,9 +60,13 @@ Dashboard TwoHostVideo::StartDashboard() {
 
 std::unique_ptr<ChildProcess> TwoHostVideo::StartBrowser(const std::vector<std::string>& args) {
   std::vector<std::string> command = BrowserScriptCommand(args);
-  return network_testing::StartInNamespace(
-      net_->operator_ns(), command[0],
-      std::vector<std::string>(command.begin() + 1, command.end()));
+  return StartOnOperatorHost(command[0],
+                             std::vector<std::string>(command.begin() + 1, command.end()));
+}
+
+std::unique_ptr<ChildProcess> TwoHostVideo::StartOnOperatorHost(
+    const std::string& program, const std::vector<std::string>& args) {
+  return network_testing::StartInNamespace(net_->operator_ns(), program, args);
 }
 
 double MeanStatusField(const std::vector<json>& statuses, const std::string& field,

@@ -19,15 +19,22 @@ namespace handpick::camera_testing {
 
 class TwoHostVideo {
  public:
-  // The namespaces for `test_case` and the camera with `camera_config` (pbtxt text) streaming;
-  // throws std::runtime_error when the camera does not report STREAMING within 30 s.
-  TwoHostVideo(int test_case, const std::string& robot_id, const std::string& camera_config);
+  // The namespaces for `test_case` (throws std::runtime_error when they cannot be made).
+  TwoHostVideo(int test_case, const std::string& robot_id);
   ~TwoHostVideo();
 
-  // The dashboard in the operator's namespace (its URL printed).
-  Dashboard StartDashboard();
+  // The camera with `camera_config` (pbtxt text) on the robot's host, and its status feed;
+  // throws std::runtime_error when it does not report STREAMING within 30 s.
+  void StartCamera(const std::string& camera_config);
+  // The dashboard in the operator's namespace (its URL printed); `monitor_flags` go before
+  // the subcommand (e.g. --config FILE).
+  Dashboard StartDashboard(const std::vector<std::string>& monitor_flags = {});
   // node tests/js/camera_view.mjs `args` in the operator's namespace.
   std::unique_ptr<ChildProcess> StartBrowser(const std::vector<std::string>& args);
+  // Any program on the operator's host (a TURN server).
+  std::unique_ptr<ChildProcess> StartOnOperatorHost(const std::string& program,
+                                                    const std::vector<std::string>& args);
+  const std::string& operator_address() const { return net_->operator_address(); }
 
   network_testing::LinkImpairment& link() { return *link_; }
   // The camera's status samples (JSON, as handpick-monitor echo prints them).

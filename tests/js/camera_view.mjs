@@ -135,13 +135,25 @@ async function bench(context) {
   const bytes0 = await bytes(), t0 = Date.now();
   await sleep(args.bench * 1000);
   const bytes1 = await bytes(), seconds = (Date.now() - t0) / 1000;
+  // The receiver's own view (Chromium's inbound-rtp statistics, since the page joined).
+  const receiver = await page.evaluate(async () => {
+    let found = {};
+    (await window.handpickCamera.pc.getStats()).forEach((r) => {
+      if (r.type !== "inbound-rtp" || r.kind !== "video") return;
+      const keys = ["packetsReceived", "packetsLost", "nackCount", "pliCount", "firCount", "framesDecoded", "framesDropped",
+                    "fecPacketsReceived", "fecPacketsDiscarded", "freezeCount", "totalFreezesDuration"];
+      for (const k of keys) found[k] = r[k];
+      found.jitterBufferDelayMs = r.jitterBufferEmittedCount ? 1000 * r.jitterBufferDelay / r.jitterBufferEmittedCount : null;
+    });
+    return found;
+  });
   const { frames, unreadable } = await page.evaluate(() => window.handpickStamps);
   const latencies = frames.map((f) => (f.display_us - f.capture_us) / 1000).sort((a, b) => a - b);
   const counters = new Set(frames.map((f) => f.counter));
   const span = frames.length ? frames[frames.length - 1].counter - frames[0].counter + 1 : 0;
   print({ step: "bench", seconds, frames: counters.size, frames_expected: span,
           dropped: span - counters.size, dropped_percent: span ? 100 * (span - counters.size) / span : 100,
-          unreadable, fps: counters.size / seconds, bitrate_kbps: (bytes1 - bytes0) * 8 / 1000 / seconds,
+          unreadable, receiver, fps: counters.size / seconds, bitrate_kbps: (bytes1 - bytes0) * 8 / 1000 / seconds,
           latency_ms: { p50: percentile(latencies, 0.5), p99: percentile(latencies, 0.99),
                         max: latencies[latencies.length - 1], min: latencies[0] } });
 }

@@ -28,7 +28,7 @@ add_dependencies(system_safety_test ${HANDPICK_SYSTEM_PROGRAMS})
 # End-to-end latency at 120 frames/s against the bare DDS floor measured in the same run.
 handpick_benchmark(handpick_system_latency
   SOURCES system_latency_bench.cc
-  DEPS handpick_system_test_support CLI11::CLI11 fmt::fmt
+  DEPS handpick_system_test_support handpick_camera_test_rig CLI11::CLI11 fmt::fmt
   SMOKE_ARGS --seconds 4 --floor-seconds 1)
 handpick_built_program_paths(handpick_system_latency PRIVATE
   HANDPICK_LATENCY_FLOOR_PROGRAM handpick_dds_latency_floor

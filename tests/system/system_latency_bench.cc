@@ -8,7 +8,8 @@
 // With --compare-harvest-log: the pipeline alone, robot_server without its harvest log and with
 // it, alternately twice (off, on, off, on), and the ratio of the latencies (on / off).
 // With --compare-camera: the same with handpick-camera (test source) and a recorder of its
-// frames running next to the pipeline, and without.
+// frames running next to the pipeline, and without; --camera-viewer adds the live WebRTC
+// stream to the dashboard's page in headless Chromium (tests/js/camera_view.mjs) when on.
 #include <fmt/format.h>
 #include <signal.h>
 
@@ -18,8 +19,9 @@
 #include <filesystem>
 #include <functional>
 
-#include "tests/support/dds_test_env.h"
+#include "tests/camera/camera_rig.h"
 #include "tests/support/built_program.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/system_launch.h"
 
 namespace {
@@ -37,6 +39,7 @@ struct BenchOptions {
   bool json = false;
   bool compare_harvest_log = false;
   bool compare_camera = false;
+  bool camera_viewer = false;
 };
 
 // The targets of the issue, on loopback, and the seed's figure for comparison.
@@ -197,19 +200,40 @@ int CompareHarvestLog(const BenchOptions& o) {
       o, "harvest_log", [&](std::uint32_t domain, bool on) { return RunPipeline(o, domain, on); });
 }
 
+// The dashboard's page in headless Chromium playing the camera's live stream (WebRTC), once
+// its frames advance; throws when it does not play within 90 s.
+std::unique_ptr<ChildProcess> StartViewer(std::uint32_t domain,
+                                          camera_testing::Dashboard* dashboard) {
+  if (const auto reason = camera_testing::BrowserUnavailable())
+    throw std::runtime_error("--camera-viewer: " + *reason);
+  *dashboard = camera_testing::StartDashboard(domain, "bench-arm");
+  if (dashboard->url.empty()) throw std::runtime_error("the dashboard printed no URL");
+  auto browser =
+      camera_testing::StartBrowserScript({"--dashboard", dashboard->url, "--watch", "1000"});
+  std::string failure;
+  const auto playing = camera_testing::BrowserStep(*browser, "playing", 90s, &failure);
+  if (!playing || !(*playing)["advanced"].get<bool>())
+    throw std::runtime_error("the camera's stream did not play in the page: " + failure);
+  return browser;
+}
+
 // Latency with the camera process (test source, 640x480 at 30 fps, frames on DDS and a
 // recorder taking them) off and on, on the same machine as robot_server and the station.
 int CompareCamera(const BenchOptions& o) {
   return CompareAlternately(o, "camera", [&](std::uint32_t domain, bool on) {
-    std::unique_ptr<ChildProcess> camera, recorder;
+    std::unique_ptr<ChildProcess> camera, recorder, browser;
+    camera_testing::Dashboard dashboard;
     if (on) {
       camera = std::make_unique<ChildProcess>(
           handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM),
           WithDds({"--test-source", "--robot-id", "bench-arm", "--log-level", "warn"}, domain));
       const auto file = TestDirectory() / ("bench-camera-" + std::to_string(domain) + ".mcap");
       recorder = StartMonitor(domain, {"record", file.string(), "--log-level", "warn"});
+      if (o.camera_viewer) browser = StartViewer(domain, &dashboard);
     }
     const json summary = RunPipeline(o, domain, true);
+    if (browser) browser->CloseStdin(), browser->WaitForExit(20s);
+    if (dashboard.process) Stop(*dashboard.process, 10s);
     if (recorder) Stop(*recorder, 10s);
     if (camera) Stop(*camera, 10s);
     return summary;
@@ -236,6 +260,9 @@ int main(int argc, char** argv) {
   app.add_flag("--compare-camera", o.compare_camera,
                "Latency without and with handpick-camera (test source) and a recorder of its "
                "frames running alongside (twice each) instead");
+  app.add_flag("--camera-viewer", o.camera_viewer,
+               "With --compare-camera: also the live stream to the dashboard's page in headless "
+               "Chromium while the camera is on");
   CLI11_PARSE(app, argc, argv);
   setenv("HANDPICK_SOURCE_DIR", HANDPICK_SOURCE_DIR_DEFAULT, 0);  // the loopback profile
   try {
