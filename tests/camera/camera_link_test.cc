@@ -24,7 +24,8 @@ using nlohmann::json;
 constexpr double kLoss = 0.20;
 constexpr DelaySpec kDelay{.mean_ms = 30, .jitter_ms = 10, .seed = 15};
 constexpr std::uint16_t kDelayQueue = 9;  // NFQUEUE numbers are per namespace
-constexpr const char* kCameraConfig = "bitrate_kbps: 1500\nmin_bitrate_kbps: 300\n";
+// A narrow range, so the climb back takes seconds: 300 -> 700 kbit/s at 8 %/s is 11 s.
+constexpr const char* kCameraConfig = "bitrate_kbps: 900\nmin_bitrate_kbps: 300\n";
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -55,10 +56,14 @@ class CameraLinkTest : public ::testing::Test {
     ASSERT_TRUE((*playing)["advanced"].get<bool>()) << playing->dump();
   }
 
-  // The next "watch" line of the page (nullopt when it went quiet for 20 s).
-  std::optional<json> NextWatch() {
+  // The next "watch" line of the page (nullopt when it went quiet for 20 s); with `fresh`,
+  // the first one written in the last second (older lines waiting in the pipe are skipped).
+  std::optional<json> NextWatch(bool fresh = false) {
+    const double since_ms = static_cast<double>(dds::WallClockMicros()) / 1000 - 1000;
     std::string failure;
-    auto line = BrowserStep(*browser_, "watch", 20s, &failure);
+    std::optional<json> line;
+    do line = BrowserStep(*browser_, "watch", 20s, &failure);
+    while (fresh && line && (*line)["t_ms"].get<double>() < since_ms);
     if (!line) ADD_FAILURE() << failure;
     return line;
   }
@@ -83,36 +88,37 @@ class CameraLinkTest : public ::testing::Test {
 
 TEST_F(CameraLinkTest, UnderTwentyPercentLossTheEncoderBacksOffAndComesBackAfter) {
   ASSERT_NO_FATAL_FAILURE(StartWatching(0, "video-cc", 500));
-  // The scrolling test pattern fills the configured 1500 kbit/s on a clean link.
+  // The scrolling test pattern fills the configured 900 kbit/s on a clean link.
   ASSERT_TRUE(WaitBitrate(
-      0, [](double kbps) { return kbps > 1000; }, 20s))
-      << "the encoder never reached 1000 kbit/s on the clean link";
+      0, [](double kbps) { return kbps > 700; }, 20s))
+      << "the encoder never reached 700 kbit/s on the clean link";
 
   rig_->link().AddRandomLoss(kLoss);
   auto delay = rig_->link().AddDelay(kDelayQueue, kDelay, 300);
   const auto lossy_since = std::chrono::steady_clock::now();
   const auto backed_off = WaitBitrate(
-      rig_->camera_status().size(), [](double kbps) { return kbps < 600; }, 90s);
-  ASSERT_TRUE(backed_off) << "the encoder stayed above 600 kbit/s for 90 s of 20 % loss";
+      rig_->camera_status().size(), [](double kbps) { return kbps < 450; }, 90s);
+  ASSERT_TRUE(backed_off) << "the encoder stayed above 450 kbit/s for 90 s of 20 % loss";
   const double back_off_s = SecondsSince(lossy_since);
 
   rig_->link().RemoveRandomLoss(kLoss);
   const auto clean_since = std::chrono::steady_clock::now();
   const auto recovered = WaitBitrate(
-      rig_->camera_status().size(), [](double kbps) { return kbps > 1000; }, 90s);
-  ASSERT_TRUE(recovered) << "the encoder stayed below 1000 kbit/s for 90 s after the loss ended";
+      rig_->camera_status().size(), [](double kbps) { return kbps > 700; }, 90s);
+  ASSERT_TRUE(recovered) << "the encoder stayed below 700 kbit/s for 90 s after the loss ended";
   const double recover_s = SecondsSince(clean_since);
 
-  // The page kept playing throughout.
-  const auto before = NextWatch();
+  // The page still plays.
+  const auto before = NextWatch(/*fresh=*/true);
   std::this_thread::sleep_for(1500ms);
-  const auto after = NextWatch();
+  const auto after = NextWatch(/*fresh=*/true);
   ASSERT_TRUE(before && after);
   EXPECT_GT((*after)["newest_counter"].get<double>(), (*before)["newest_counter"].get<double>())
       << after->dump();
   std::printf(
-      "congestion control: 20 %% loss + 30±10 ms -> the encoder below 600 kbit/s after %.1f s "
-      "(%.0f kbit/s); loss lifted -> above 1000 kbit/s after %.1f s (%.0f kbit/s)\n",
+      "congestion control (300..900 kbit/s): 20 %% loss + 30±10 ms -> the encoder below "
+      "450 kbit/s after %.1f s (%.0f kbit/s); loss lifted -> above 700 kbit/s after %.1f s "
+      "(%.0f kbit/s)\n",
       back_off_s, (*backed_off)["bitrate_kbps"].get<double>(), recover_s,
       (*recovered)["bitrate_kbps"].get<double>());
 }
@@ -122,7 +128,7 @@ TEST_F(CameraLinkTest, AfterAFiveSecondCutOfTheLossyLinkTheVideoComesBackByItsel
   rig_->link().AddRandomLoss(kLoss);
   auto delay = rig_->link().AddDelay(kDelayQueue, kDelay, 300);
   std::this_thread::sleep_for(3s);
-  const auto before_cut = NextWatch();
+  const auto before_cut = NextWatch(/*fresh=*/true);
   ASSERT_TRUE(before_cut);
 
   rig_->link().Cut();

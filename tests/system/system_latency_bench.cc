@@ -8,8 +8,9 @@
 // With --compare-harvest-log: the pipeline alone, robot_server without its harvest log and with
 // it, alternately twice (off, on, off, on), and the ratio of the latencies (on / off).
 // With --compare-camera: the same with handpick-camera (test source) and a recorder of its
-// frames running next to the pipeline, and without; --camera-viewer adds the live WebRTC
-// stream to the dashboard's page in headless Chromium (tests/js/camera_view.mjs) when on.
+// frames running next to the pipeline, and without; --no-recorder leaves the recorder out,
+// --camera-viewer adds the live WebRTC stream to the dashboard's page in headless Chromium
+// (tests/js/camera_view.mjs) when on.
 #include <fmt/format.h>
 #include <signal.h>
 
@@ -40,6 +41,7 @@ struct BenchOptions {
   bool compare_harvest_log = false;
   bool compare_camera = false;
   bool camera_viewer = false;
+  bool camera_recorder = true;
 };
 
 // The targets of the issue, on loopback, and the seed's figure for comparison.
@@ -224,11 +226,17 @@ int CompareCamera(const BenchOptions& o) {
     std::unique_ptr<ChildProcess> camera, recorder, browser;
     camera_testing::Dashboard dashboard;
     if (on) {
-      camera = std::make_unique<ChildProcess>(
-          handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM),
-          WithDds({"--test-source", "--robot-id", "bench-arm", "--log-level", "warn"}, domain));
+      // At the priority of its systemd unit (deploy/systemd/handpick-camera.service: Nice=10),
+      // as on the robot: the camera yields the cores to the control path.
+      std::vector<std::string> args = {"-n", "10",
+                                       handpick::testing::BuiltProgram(HANDPICK_CAMERA_PROGRAM)};
+      const std::vector<std::string> camera_args =
+          WithDds({"--test-source", "--robot-id", "bench-arm", "--log-level", "warn"}, domain);
+      args.insert(args.end(), camera_args.begin(), camera_args.end());
+      camera = std::make_unique<ChildProcess>("/usr/bin/nice", args);
       const auto file = TestDirectory() / ("bench-camera-" + std::to_string(domain) + ".mcap");
-      recorder = StartMonitor(domain, {"record", file.string(), "--log-level", "warn"});
+      if (o.camera_recorder)
+        recorder = StartMonitor(domain, {"record", file.string(), "--log-level", "warn"});
       if (o.camera_viewer) browser = StartViewer(domain, &dashboard);
     }
     const json summary = RunPipeline(o, domain, true);
@@ -260,6 +268,8 @@ int main(int argc, char** argv) {
   app.add_flag("--compare-camera", o.compare_camera,
                "Latency without and with handpick-camera (test source) and a recorder of its "
                "frames running alongside (twice each) instead");
+  app.add_flag("!--no-recorder", o.camera_recorder,
+               "With --compare-camera: the camera without the recorder of its frames");
   app.add_flag("--camera-viewer", o.camera_viewer,
                "With --compare-camera: also the live stream to the dashboard's page in headless "
                "Chromium while the camera is on");
