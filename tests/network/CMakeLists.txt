@@ -32,6 +32,15 @@ handpick_test(network_fault_test LABEL fault COST 50 TIMEOUT 400 SHARDS 4
   DEPS handpick_network_test_support)
 add_dependencies(network_fault_test handpick-netem-delay robot_server operator_station
   handpick-monitor)
+# The lossy-link session 20 times in a row (issue 20): one line per session and the totals of
+# what went wrong (stale target, missed pick, double-applied command, fault). About 15 minutes.
+if(HANDPICK_BUILD_BENCHMARKS)
+  add_test(NAME network_lossy_twenty_runs COMMAND network_fault_test --gtest_color=no
+    --gtest_filter=NetworkFaultTest.TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCommandOnce)
+  handpick_test_environment(lossy_runs_env network_lossy_twenty_runs bench)
+  set_tests_properties(network_lossy_twenty_runs PROPERTIES LABELS bench TIMEOUT 3600
+    SKIP_RETURN_CODE 77 ENVIRONMENT "${lossy_runs_env};HANDPICK_LOSSY_RUNS=20")
+endif()
 
 handpick_test(two_clocks_test LABEL fault COST 45 TIMEOUT 600 SHARDS 2
   SOURCES two_clocks_test.cc

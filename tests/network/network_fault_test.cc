@@ -9,19 +9,20 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <ostream>
 #include <set>
 #include <thread>
 
 #include "shared/dds/wall_clock.h"
-#include "tests/support/dds_test_env.h"
 #include "tests/network/joint_state_json.h"
 #include "tests/network/link_impairment.h"
 #include "tests/network/monitor_feed.h"
 #include "tests/network/namespace_launch.h"
 #include "tests/network/namespace_pair.h"
-#include "tests/system/motion_checks.h"
+#include "tests/support/dds_test_env.h"
 #include "tests/support/system_launch.h"
+#include "tests/system/motion_checks.h"
 
 namespace handpick::network_testing {
 namespace {
@@ -86,6 +87,24 @@ struct LossyLink {
   DelaySpec delay;   // each direction
 };
 
+// What went wrong in one lossy session, by kind (all zero in a good run).
+struct LossyRunReport {
+  bool finished = false;             // the station printed its summary
+  std::uint64_t stale_targets = 0;   // joint states applying an older or too old target
+  std::uint64_t missed_picks = 0;    // harvest gestures without a completed pick
+  std::uint64_t double_applied = 0;  // a pick completed twice, more picks than gestures
+  std::uint64_t lost_commands = 0;   // the robot's last command seq short of the station's
+  std::uint64_t faults = 0;          // faults the robot raised (none is expected)
+  std::uint64_t link_lost = 0;       // statuses showing the link lost while tracking
+  double oldest_target_ms = 0;       // while following, true age on one clock
+  double p99_ms = 0;                 // end to end, as the station reports it
+
+  bool clean() const {
+    return finished &&
+           stale_targets + missed_picks + double_applied + lost_commands + faults + link_lost == 0;
+  }
+};
+
 class NetworkFaultTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -94,17 +113,31 @@ class NetworkFaultTest : public ::testing::Test {
     NamespacePair::RemoveStale();
   }
 
-  void TearDown() override {
+  void TearDown() override { StopHosts(); }
+
+  // Stops every program and removes the two hosts, so the next session starts afresh.
+  void StopHosts() {
     if (HasFailure() && status_) DumpFeeds();
     if (station_) system_testing::Stop(*station_, 10s);
     if (robot_) {
       EXPECT_EQ(system_testing::Stop(*robot_, 15s), 0) << "robot_server did not stop";
     }
+    status_.reset();
+    joints_.reset();
+    harvest_.reset();
+    faults_.reset();
+    gestures_.reset();
+    commands_.reset();
+    delay_.reset();
+    station_.reset();
+    robot_.reset();
+    link_.reset();
+    net_.reset();
   }
 
   // The two hosts for `test_case`, robot_server on the robot host with `config_text`, and the
   // monitors beside it; returns once a status reached them.
-  void RunLossySession(const LossyLink& link);
+  void RunLossySession(const LossyLink& link, LossyRunReport* report);
   void RunEstopSession(const LossyLink& link);
   void StartRobotHost(int test_case, const std::string& robot_id, const std::string& config_text) {
     net_ = std::make_unique<NamespacePair>(test_case);
@@ -276,7 +309,7 @@ std::uint64_t RefusedPicks(const std::vector<json>& faults) {
 // A scripted session over `link`: tracking never counts the link as lost, every command and
 // harvest gesture applies exactly once, the applied target never goes back or grows old, the
 // arm follows within its limits; prints the figure line.
-void NetworkFaultTest::RunLossySession(const LossyLink& link) {
+void NetworkFaultTest::RunLossySession(const LossyLink& link, LossyRunReport* report) {
   ASSERT_NO_FATAL_FAILURE(StartRobotHost(0, link.robot_id, system_testing::kQuickRobotConfig));
   // Beside the station: the gestures as sent (its link to the station is not impaired).
   gestures_ = Monitor("gesture_event", /*on_operator_host=*/true);
@@ -291,6 +324,7 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
   const std::optional<json> summary = system_testing::ReadJsonLine(*station_, 130s);
   ASSERT_TRUE(summary.has_value()) << "operator_station printed no summary:\n"
                                    << station_->output();
+  report->finished = true;
   EXPECT_EQ(station_->WaitForExit(10s), 0);
   const std::int64_t end_us = dds::WallClockMicros();
   SleepUntilWall(end_us + kSecondUs);  // the last status and events reach the monitors
@@ -312,8 +346,13 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
   ASSERT_TRUE(tracking.has_value()) << "tracking was never switched on";
   const auto statuses = StatusesBetween(TimeOf(*tracking), end_us - 500 * kMsUs);
   for (const json& s : statuses) {
-    EXPECT_TRUE(Link(s, "LINK_OK") && s["rearm_required"] == false)
-        << "the robot lost the operator (" << link.name << "): " << s.dump();
+    const bool kept = Link(s, "LINK_OK") && s["rearm_required"] == false;
+    EXPECT_TRUE(kept) << "the robot lost the operator (" << link.name << "): " << s.dump();
+    report->link_lost += !kept;
+  }
+  for (const json& f : faults_->Samples()) {
+    ADD_FAILURE() << "the robot raised a fault: " << f.dump();
+    ++report->faults;
   }
 
   // Every harvest gesture had exactly one effect on the robot: one completed pick each, no
@@ -324,14 +363,20 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
   std::set<std::uint64_t> completed;
   for (const json& e : harvest_->Samples()) {
     if (e["outcome"] == "OUTCOME_COMPLETED") {
-      EXPECT_TRUE(completed.insert(e["pick_number"].get<std::uint64_t>()).second)
-          << "pick " << e["pick_number"] << " completed twice";
+      const bool first = completed.insert(e["pick_number"].get<std::uint64_t>()).second;
+      EXPECT_TRUE(first) << "pick " << e["pick_number"] << " completed twice";
+      report->double_applied += !first;
     }
     EXPECT_NE(e["outcome"], "OUTCOME_ABORTED") << e.dump();
+    report->missed_picks += e["outcome"] == "OUTCOME_ABORTED";
   }
   const std::uint64_t refused = RefusedPicks(faults_->Samples());
   EXPECT_EQ(completed.size() + refused, harvest_gestures) << "a harvest gesture was lost";
   EXPECT_EQ(refused, 0u) << "harvest gestures refused after a link loss";
+  if (completed.size() < harvest_gestures)
+    report->missed_picks += harvest_gestures - completed.size();
+  if (completed.size() > harvest_gestures)
+    report->double_applied += completed.size() - harvest_gestures;
   EXPECT_EQ((*summary)["fruits_picked"].get<std::uint64_t>(), completed.size()) << summary->dump();
 
   // No command or gesture was lost at the end: the robot's last sequence number is the
@@ -344,6 +389,9 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
   const json& last = all_statuses.back();
   const std::uint64_t last_seq = last["last_command_seq"].get<std::uint64_t>();
   EXPECT_EQ(last_seq, kCommandsSent + gestures_->size());
+  if (last_seq < kCommandsSent + gestures_->size()) {
+    report->lost_commands += kCommandsSent + gestures_->size() - last_seq;
+  }
   EXPECT_EQ(last["fruit_count"].get<std::uint64_t>(), completed.size());
   EXPECT_DOUBLE_EQ(last["speed_fraction"].get<double>(), 1.0) << "the last speed command is lost";
 
@@ -352,8 +400,9 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
   const auto joints = JointStatesFromJson(joints_->Samples(), TimeOf(*tracking), end_us);
   ASSERT_GT(joints.size(), 200u);
   for (std::size_t i = 1; i < joints.size(); ++i) {
-    ASSERT_GE(joints[i].applied_target_seq, joints[i - 1].applied_target_seq)
-        << "an older target was applied after a newer one at " << joints[i].time_us;
+    const bool newer = joints[i].applied_target_seq >= joints[i - 1].applied_target_seq;
+    EXPECT_TRUE(newer) << "an older target was applied after a newer one at " << joints[i].time_us;
+    report->stale_targets += !newer;
   }
   // Up to the last pick: then the scripted hand is done and the station sends no hand.
   std::int64_t last_pick_us = TimeOf(*tracking);
@@ -362,6 +411,10 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
       TrackingTargetAges(StatusesBetween(TimeOf(*tracking), last_pick_us), joints);
   ASSERT_GT(ages.size(), 100u) << "too few joint states while following the hand";
   EXPECT_LT(*std::max_element(ages.begin(), ages.end()), kMaxTargetAgeUs);
+  report->stale_targets += static_cast<std::uint64_t>(std::count_if(
+      ages.begin(), ages.end(), [](std::int64_t age) { return age >= kMaxTargetAgeUs; }));
+  report->oldest_target_ms =
+      static_cast<double>(*std::max_element(ages.begin(), ages.end())) / 1000;
 
   // The arm followed smoothly: no step beyond its limits while following, goals continuous.
   const auto following = WhileFollowing(statuses, joints);
@@ -375,20 +428,82 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link) {
   const json& latency = (*summary)["latency_ms"];
   EXPECT_GT(latency["samples"].get<std::uint64_t>(), 20u);
   EXPECT_LT(latency["p99"].get<double>(), 500.0) << "end-to-end p99 past any usable bound";
+  report->p99_ms = latency["p99"].get<double>();
   PrintLossFigure(link.name, *summary, *delayed, dropped, ages, last_seq);
 }
 
+// How many lossy sessions in a row: 1 in CI; the bench network_lossy_twenty_runs sets
+// HANDPICK_LOSSY_RUNS=20.
+int LossyRuns() {
+  const char* runs = std::getenv("HANDPICK_LOSSY_RUNS");
+  return runs == nullptr ? 1 : std::max(1, std::atoi(runs));
+}
+
+// One line per session and the totals, by kind of failure.
+void PrintLossyRuns(const std::vector<LossyRunReport>& reports) {
+  LossyRunReport total;
+  std::size_t clean = 0;
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const LossyRunReport& r = reports[i];
+    std::printf(
+        "[run %zu] %s: stale targets %llu, missed picks %llu, double-applied %llu, lost "
+        "commands %llu, faults %llu, link-lost statuses %llu; oldest target while following "
+        "%.1f ms, end-to-end p99 %.1f ms\n",
+        i + 1,
+        !r.finished ? "DID NOT FINISH"
+        : r.clean() ? "clean"
+                    : "FAILED",
+        static_cast<unsigned long long>(r.stale_targets),
+        static_cast<unsigned long long>(r.missed_picks),
+        static_cast<unsigned long long>(r.double_applied),
+        static_cast<unsigned long long>(r.lost_commands), static_cast<unsigned long long>(r.faults),
+        static_cast<unsigned long long>(r.link_lost), r.oldest_target_ms, r.p99_ms);
+    clean += r.clean();
+    total.stale_targets += r.stale_targets;
+    total.missed_picks += r.missed_picks;
+    total.double_applied += r.double_applied;
+    total.lost_commands += r.lost_commands;
+    total.faults += r.faults;
+    total.link_lost += r.link_lost;
+    total.oldest_target_ms = std::max(total.oldest_target_ms, r.oldest_target_ms);
+    total.p99_ms = std::max(total.p99_ms, r.p99_ms);
+  }
+  std::printf(
+      "[figure] %zu of %zu lossy sessions clean; in all: stale targets %llu, missed picks %llu, "
+      "double-applied %llu, lost commands %llu, faults %llu, link-lost statuses %llu; oldest "
+      "target while following %.1f ms; worst end-to-end p99 %.1f ms\n",
+      clean, reports.size(), static_cast<unsigned long long>(total.stale_targets),
+      static_cast<unsigned long long>(total.missed_picks),
+      static_cast<unsigned long long>(total.double_applied),
+      static_cast<unsigned long long>(total.lost_commands),
+      static_cast<unsigned long long>(total.faults),
+      static_cast<unsigned long long>(total.link_lost), total.oldest_target_ms, total.p99_ms);
+}
+
 TEST_F(NetworkFaultTest, TwentyPercentLossAndDelayKeepTrackingAndDeliverEveryCommandOnce) {
-  RunLossySession(
-      {"net-lossy", "loss 20% + delay 30±10 ms", 0.2, {.mean_ms = 30, .jitter_ms = 10, .seed = 6}});
+  std::vector<LossyRunReport> reports;
+  for (int run = 0; run < LossyRuns(); ++run) {
+    SCOPED_TRACE("lossy session " + std::to_string(run + 1));
+    // Another delay draw each session; the random loss differs anyway.
+    const LossyLink link{"net-lossy",
+                         "loss 20% + delay 30±10 ms",
+                         0.2,
+                         {.mean_ms = 30, .jitter_ms = 10, .seed = 6u + static_cast<unsigned>(run)}};
+    LossyRunReport& report = reports.emplace_back();
+    RunLossySession(link, &report);
+    StopHosts();
+  }
+  if (reports.size() > 1) PrintLossyRuns(reports);
 }
 
 // A remote orchard over 4G: 60 ± 20 ms each way (a 120 ms round trip), 2 % loss.
 TEST_F(NetworkFaultTest, AFourGLinkKeepsTrackingAndDeliversEveryCommandOnce) {
+  LossyRunReport report;
   RunLossySession({"net-4g",
                    "4G: loss 2% + delay 60±20 ms each way",
                    0.02,
-                   {.mean_ms = 60, .jitter_ms = 20, .seed = 8}});
+                   {.mean_ms = 60, .jitter_ms = 20, .seed = 8}},
+                  &report);
 }
 
 TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm) {

@@ -79,15 +79,30 @@ bool RobotObserver::PollUntil(const std::function<bool()>& ready,
 
 std::optional<handpick_RobotStatus> RobotObserver::WaitForStatus(
     const std::string& robot_id, const StatusTest& test, std::chrono::milliseconds timeout) const {
-  std::optional<handpick_RobotStatus> found;
-  std::size_t scanned = 0;
+  std::size_t latest = 0;
   {
     // Start at the latest status already received: older ones are history.
     std::lock_guard lock(mutex_);
     for (std::size_t i = 0; i < statuses_.size(); ++i) {
-      if (OfRobot(statuses_[i], robot_id)) scanned = i;
+      if (OfRobot(statuses_[i], robot_id)) latest = i;
     }
   }
+  return WaitForStatusFrom(robot_id, latest, test, timeout);
+}
+
+std::optional<handpick_RobotStatus> RobotObserver::WaitForStatusSince(
+    const std::string& robot_id, std::int64_t since_us, const StatusTest& test,
+    std::chrono::milliseconds timeout) const {
+  return WaitForStatusFrom(
+      robot_id, 0, [&](const handpick_RobotStatus& s) { return s.time_us >= since_us && test(s); },
+      timeout);
+}
+
+std::optional<handpick_RobotStatus> RobotObserver::WaitForStatusFrom(
+    const std::string& robot_id, std::size_t first, const StatusTest& test,
+    std::chrono::milliseconds timeout) const {
+  std::optional<handpick_RobotStatus> found;
+  std::size_t scanned = first;
   PollUntil(
       [&] {
         for (; scanned < statuses_.size(); ++scanned) {

@@ -38,6 +38,12 @@ class RobotObserver {
   std::optional<handpick_RobotStatus> WaitForStatus(const std::string& robot_id,
                                                     const StatusTest& test,
                                                     std::chrono::milliseconds timeout) const;
+  // The first status of `robot_id` stamped at or after `since_us` that passes `test`, however
+  // soon a newer one followed it.
+  std::optional<handpick_RobotStatus> WaitForStatusSince(const std::string& robot_id,
+                                                         std::int64_t since_us,
+                                                         const StatusTest& test,
+                                                         std::chrono::milliseconds timeout) const;
   // The first fault of `robot_id` raised at or after `since_us` that passes `test`.
   std::optional<handpick_Fault> WaitForFault(const std::string& robot_id, std::int64_t since_us,
                                              const FaultTest& test,
@@ -61,6 +67,9 @@ class RobotObserver {
  private:
   void Record();
   void TakeAll();
+  std::optional<handpick_RobotStatus> WaitForStatusFrom(const std::string& robot_id,
+                                                        std::size_t first, const StatusTest& test,
+                                                        std::chrono::milliseconds timeout) const;
   // Polls `ready` (under the lock) every few milliseconds until it is true or `timeout`.
   bool PollUntil(const std::function<bool()>& ready, std::chrono::milliseconds timeout) const;
 
