@@ -350,7 +350,9 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link, LossyRunReport* re
     EXPECT_TRUE(kept) << "the robot lost the operator (" << link.name << "): " << s.dump();
     report->link_lost += !kept;
   }
+  // No fault while the station ran (its exit is a link loss the robot reports).
   for (const json& f : faults_->Samples()) {
+    if (TimeOf(f) < TimeOf(*tracking) || TimeOf(f) >= end_us - 500 * kMsUs) continue;
     ADD_FAILURE() << "the robot raised a fault: " << f.dump();
     ++report->faults;
   }
