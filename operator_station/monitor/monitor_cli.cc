@@ -1,23 +1,27 @@
 #include "operator_station/monitor/monitor_cli.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 
 #include "operator_station/console/console_access.h"
 #include "operator_station/console/dashboard_command.h"
-#include "operator_station/monitor/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/echo_command.h"
+#include "operator_station/monitor/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/harvest_log_command.h"
 #include "operator_station/monitor/monitor_qos.h"
+#include "operator_station/monitor/recording/recording_cli.h"
 #include "operator_station/monitor/report/harvest_report_command.h"
 #include "operator_station/monitor/stats_command.h"
 #include "operator_station/monitor/status_command.h"
 #include "operator_station/monitor/stop_signal.h"
-#include "operator_station/monitor/recording/recording_cli.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
@@ -30,7 +34,13 @@ constexpr const char* kCommonFooter =
     "DDS options go after the subcommand; --log-level, --config, --print-config and --version "
     "before or after it. Logs go to stderr, data to stdout.";
 
+// A monitor is a passive observer: where it shares a machine with the control path (the
+// station's laptop, a test host) it must not take CPU time from it. Twenty monitors woken by
+// every sample at nice 0 delayed the station's and robot's own threads (hand -> goal p99 x4.7).
+constexpr int kDefaultMonitorNice = 10;
+
 struct MonitorFlags {
+  int nice = kDefaultMonitorNice;
   app::CommonFlags common;
   dds::DdsFlags dds;
   StatusOptions status;
@@ -157,6 +167,17 @@ int RunCommand(CLI::App* status, CLI::App* echo, CLI::App* stats, MonitorFlags& 
   return RunStats(participant, flags.stats, std::cout);
 }
 
+// Lowers this process's CPU priority by `nice` before any DDS thread exists: on Linux the
+// value is per thread, and threads inherit their creator's.
+void YieldTheCpu(int nice) {
+  if (nice == 0) return;
+  errno = 0;
+  const int current = getpriority(PRIO_PROCESS, 0);
+  if (errno == 0 && setpriority(PRIO_PROCESS, 0, std::min(19, current + nice)) == 0) return;
+  std::cerr << "handpick-monitor: cannot lower its CPU priority (" << std::strerror(errno)
+            << "); running at the caller's\n";
+}
+
 }  // namespace
 
 int RunMonitorProgram(int argc, char** argv) {
@@ -166,6 +187,11 @@ int RunMonitorProgram(int argc, char** argv) {
       "handpick-monitor"};
   MonitorFlags flags;
   app::AddCommonFlags(app, flags.common);
+  app.add_option("--nice", flags.nice,
+                 "Lower the monitor's CPU priority by this much (0-19), so on a shared machine "
+                 "it never delays the station or the robot; 0 keeps the caller's")
+      ->check(CLI::Range(0, 19))
+      ->capture_default_str();
   app.require_subcommand(0, 1);
   app.fallthrough();
   app.footer("Run 'handpick-monitor SUBCOMMAND --help' for the options of each subcommand.");
@@ -182,6 +208,7 @@ int RunMonitorProgram(int argc, char** argv) {
   AddMonitorDdsFlags(*log_commands.log, flags.dds);
   CLI::App* report = report::AddReportCommand(app, flags.report);
   return app::RunProgram(app, argc, argv, flags.common, [&]() {
+    YieldTheCpu(flags.nice);
     const auto config = config::LoadOperatorConfig(flags.common.config_path());
     if (flags.common.print_config) return app::PrintConfig(config);
     if (app.get_subcommands().empty()) {

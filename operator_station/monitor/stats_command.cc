@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "operator_station/monitor/monitor_qos.h"
 #include "operator_station/monitor/stats_collector.h"
@@ -19,6 +20,12 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kStatsWaitSlice = 100ms;
+// After each take the feed rests this long, so a stream wakes the monitor 50 times a second
+// instead of once per sample (a 120 Hz target stream and a 100 Hz joint state woke each of 20
+// monitors 220 times a second). The readers' history (kMonitorStreamDepth) holds 256 samples
+// of each stream, five times what 1 kHz targets bring in a rest; the report uses the samples'
+// own timestamps, so when they are taken changes nothing in it.
+constexpr auto kStatsBatchRest = 20ms;
 // Values kept per latency/duration series: an hour of 1 kHz targets.
 constexpr std::size_t kSeriesCapacityMax = 3'600'000;
 
@@ -90,6 +97,7 @@ int RunStats(const dds::Participant& participant, const StatsOptions& options, s
     if (!feed.Poll(std::min<Clock::duration>(kStatsWaitSlice, end - now), collector)) {
       return app::kExitFailure;
     }
+    std::this_thread::sleep_until(std::min(Clock::now() + kStatsBatchRest, end));
   }
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   const StatsReport report = collector.Report(std::min(elapsed_s, options.seconds));

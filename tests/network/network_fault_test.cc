@@ -117,7 +117,10 @@ class NetworkFaultTest : public ::testing::Test {
 
   // Stops every program and removes the two hosts, so the next session starts afresh.
   void StopHosts() {
-    if (HasFailure() && status_) DumpFeeds();
+    // Once per failed session: a later session of the same test must not overwrite its files.
+    const int failures = FailedParts();
+    if (failures > dumped_failures_ && status_) DumpFeeds();
+    dumped_failures_ = failures;
     if (station_) system_testing::Stop(*station_, 10s);
     if (robot_) {
       EXPECT_EQ(system_testing::Stop(*robot_, 15s), 0) << "robot_server did not stop";
@@ -187,7 +190,17 @@ class NetworkFaultTest : public ::testing::Test {
   }
 
   // Writes what every monitor saw to TestDirectory(), for a failure's post-mortem.
-  void DumpFeeds() const {
+  static int FailedParts() {
+    const ::testing::TestResult* result =
+        ::testing::UnitTest::GetInstance()->current_test_info()->result();
+    int failed = 0;
+    for (int i = 0; i < result->total_part_count(); ++i)
+      failed += result->GetTestPartResult(i).failed();
+    return failed;
+  }
+
+  void DumpFeeds() {
+    ++dumps_;
     const std::pair<const char*, const MonitorFeed*> feeds[] = {{"robot_status", status_.get()},
                                                                 {"joint_state", joints_.get()},
                                                                 {"harvest_event", harvest_.get()},
@@ -198,7 +211,8 @@ class NetworkFaultTest : public ::testing::Test {
       if (feed == nullptr) continue;
       std::string text;
       for (const json& sample : feed->Samples()) text += sample.dump() + "\n";
-      const auto path = system_testing::WriteTestFile(robot_id_ + "-" + topic + ".ndjson", text);
+      const auto path = system_testing::WriteTestFile(
+          robot_id_ + "-" + std::to_string(dumps_) + "-" + topic + ".ndjson", text);
       std::printf("monitor samples of %s: %s\n", topic, path.c_str());
     }
   }
@@ -211,6 +225,8 @@ class NetworkFaultTest : public ::testing::Test {
     return within;
   }
 
+  int dumped_failures_ = 0;  // failed parts when the feeds were last written
+  int dumps_ = 0;
   std::unique_ptr<NamespacePair> net_;  // first: removed after every process in it is gone
   std::unique_ptr<LinkImpairment> link_;
   std::unique_ptr<ChildProcess> delay_;

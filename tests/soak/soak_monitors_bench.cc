@@ -3,15 +3,18 @@
 // control-loop period p99 and the end-to-end latency p99 (hand frame captured -> goal written,
 // as in handpick_system_latency) with the monitors over without; target ratio <= 1.10.
 // Reports; exit 1 only when the run itself broke.
-//   handpick_soak_monitors [--seconds 60] [--monitors 20] [--rate 120] [--json]
+//   handpick_soak_monitors [--seconds 60] [--monitors 20] [--rate 120] [--dds-profile NAME]
+//                          [--json]
 #include <fmt/format.h>
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
-#include "tests/support/dds_test_env.h"
 #include "tests/soak/soak_report.h"
+#include "tests/support/dds_test_env.h"
 
 namespace {
 
@@ -36,10 +39,15 @@ int main(int argc, char** argv) {
   app.add_option("--loop-rate", o.loop_rate_hz, "Robot control loop rate, Hz")
       ->check(CLI::Range(1.0, 2000.0));
   app.add_option("--warmup", o.warmup_s, "Seconds before counting")->check(CLI::Range(1.0, 600.0));
+  std::string profile = "loopback";
+  app.add_option("--dds-profile", profile,
+                 "DDS profile of every program, a file of deploy/dds without .xml "
+                 "(wifi-unicast: the Wi-Fi profile on this machine)");
   app.add_flag("--json", json, "Print one JSON object instead of the table");
   CLI11_PARSE(app, argc, argv);
   signal(SIGPIPE, SIG_IGN);
   soak::UseThisSourceTreeByDefault();
+  setenv("HANDPICK_TEST_DDS_PROFILE", profile.c_str(), 1);
   o.progress = false;
   try {
     o.label = "baseline";

@@ -14,10 +14,20 @@
 namespace handpick::testing {
 namespace {
 
-std::string LoopbackProfile() {
+// deploy/dds/loopback.xml, or the profile a bench names in HANDPICK_TEST_DDS_PROFILE (e.g.
+// wifi-unicast: the programs then use the Wi-Fi profile on this one machine).
+std::string TestProfile() {
   const char* source = std::getenv("HANDPICK_SOURCE_DIR");
   if (source == nullptr) throw std::runtime_error("HANDPICK_SOURCE_DIR is not set; run via ctest");
-  return std::string(source) + "/deploy/dds/loopback.xml";
+  const char* name = std::getenv("HANDPICK_TEST_DDS_PROFILE");
+  const std::string profile = std::string(source) + "/deploy/dds/" +
+                              (name != nullptr && *name != '\0' ? name : "loopback") + ".xml";
+  if (!std::filesystem::exists(profile)) {
+    throw std::runtime_error("DDS profile " + profile +
+                             " does not exist; HANDPICK_TEST_DDS_PROFILE names a file of "
+                             "deploy/dds without .xml");
+  }
+  return profile;
 }
 
 void SetProcessTag() {
@@ -62,7 +72,7 @@ dds::DdsFlags LoopbackFlags(std::uint32_t domain) {
   SetProcessTag();
   dds::DdsFlags flags;
   flags.domain_id = domain;
-  flags.profile = LoopbackProfile();
+  flags.profile = TestProfile();
   return flags;
 }
 
