@@ -90,13 +90,13 @@ struct LossyLink {
 // What went wrong in one lossy session, by kind (all zero in a good run).
 struct LossyRunReport {
   bool finished = false;             // the station printed its summary
-  std::uint64_t stale_targets = 0;   // joint states applying an older or too old target
+  std::uint64_t stale_targets = 0;   // goals from an older or too old target
   std::uint64_t missed_picks = 0;    // harvest gestures without a completed pick
   std::uint64_t double_applied = 0;  // a pick completed twice, more picks than gestures
   std::uint64_t lost_commands = 0;   // the robot's last command seq short of the station's
   std::uint64_t faults = 0;          // faults the robot raised (none is expected)
   std::uint64_t link_lost = 0;       // statuses showing the link lost while tracking
-  double oldest_target_ms = 0;       // while following, true age on one clock
+  double oldest_target_ms = 0;       // behind a goal: its true age at the goal write
   double p99_ms = 0;                 // end to end, as the station reports it
 
   bool clean() const {
@@ -262,23 +262,18 @@ std::vector<handpick_JointState> WhileFollowing(const std::vector<json>& statuse
   return following;
 }
 
-// Ages (µs) of the applied target, joint-state publication minus the target's capture, both on
-// CLOCK_MONOTONIC (the network namespaces share one kernel: the true figure), over the
-// joint states taken while the robot follows the hand: between two consecutive statuses that
-// both show picking-ready with tracking on and the link up, and not in the first status period
-// after a pick (the pick's last target is still the applied one until the next arrives).
-std::vector<std::int64_t> TrackingTargetAges(const std::vector<json>& statuses,
-                                             const std::vector<handpick_JointState>& joints) {
+// The true age (µs) of every target behind a goal: for each joint state whose applied target
+// is new, the goal write minus the target's capture, both on the one CLOCK_MONOTONIC the
+// namespaces share. Joint-state time minus capture would not do: while the robot holds (the
+// hand out of view, or just after a pick) the applied target stays the last one the arm went
+// to, and that age grows without any goal coming from it.
+std::vector<std::int64_t> AppliedTargetAges(const std::vector<handpick_JointState>& joints) {
   std::vector<std::int64_t> ages;
-  for (std::size_t i = 2; i < statuses.size(); ++i) {
-    if (!Following(statuses[i - 2]) || !Following(statuses[i - 1]) || !Following(statuses[i])) {
-      continue;
-    }
-    for (const handpick_JointState& j : joints) {
-      if (j.time_us < TimeOf(statuses[i - 1]) || j.time_us >= TimeOf(statuses[i])) continue;
-      if (j.applied_target_seq == 0) continue;
-      ages.push_back(j.mono_us - j.applied_target_capture_mono_us);
-    }
+  std::uint64_t last_seq = 0;
+  for (const handpick_JointState& j : joints) {
+    if (j.applied_target_seq == last_seq || j.applied_target_capture_mono_us == 0) continue;
+    last_seq = j.applied_target_seq;
+    ages.push_back(j.goal_write_mono_us - j.applied_target_capture_mono_us);
   }
   return ages;
 }
@@ -297,7 +292,8 @@ void PrintLossFigure(const char* link, const json& summary, const json& delayed,
   const json& latency = summary["latency_ms"];
   std::printf(
       "[figure] %s: end-to-end p50 %.1f ms p99 %.1f ms max %.1f ms "
-      "(%llu samples); applied-target age p99 %.1f ms; %llu packets dropped, %llu delayed "
+      "(%llu samples); target age at its goal write p99 %.1f ms; %llu packets dropped, %llu "
+      "delayed "
       "(mean %.1f ms, delay tool stall max %.1f ms); %llu picks; last_command_seq %llu\n",
       link, latency["p50"].get<double>(), latency["p99"].get<double>(),
       latency["max"].get<double>(),
@@ -414,7 +410,7 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link, LossyRunReport* re
   EXPECT_DOUBLE_EQ(last["speed_fraction"].get<double>(), 1.0) << "the last speed command is lost";
 
   // Targets converge to the latest: the applied target never goes back to an older one (the
-  // delay reorders packets) and stays fresh while the arm follows the hand.
+  // delay reorders packets), and no goal comes from a target older than max_target_age.
   const auto joints = JointStatesFromJson(joints_->Samples(), TimeOf(*tracking), end_us);
   ASSERT_GT(joints.size(), 200u);
   for (std::size_t i = 1; i < joints.size(); ++i) {
@@ -422,13 +418,10 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link, LossyRunReport* re
     EXPECT_TRUE(newer) << "an older target was applied after a newer one at " << joints[i].time_us;
     report->stale_targets += !newer;
   }
-  // Up to the last pick: then the scripted hand is done and the station sends no hand.
-  std::int64_t last_pick_us = TimeOf(*tracking);
-  for (const json& e : harvest_->Samples()) last_pick_us = std::max(last_pick_us, TimeOf(e));
-  const std::vector<std::int64_t> ages =
-      TrackingTargetAges(StatusesBetween(TimeOf(*tracking), last_pick_us), joints);
-  ASSERT_GT(ages.size(), 100u) << "too few joint states while following the hand";
-  EXPECT_LT(*std::max_element(ages.begin(), ages.end()), kMaxTargetAgeUs);
+  const std::vector<std::int64_t> ages = AppliedTargetAges(joints);
+  ASSERT_GT(ages.size(), 100u) << "too few targets reached the servos";
+  EXPECT_LT(*std::max_element(ages.begin(), ages.end()), kMaxTargetAgeUs)
+      << "a goal came from a stale target";
   report->stale_targets += static_cast<std::uint64_t>(std::count_if(
       ages.begin(), ages.end(), [](std::int64_t age) { return age >= kMaxTargetAgeUs; }));
   report->oldest_target_ms =
@@ -465,7 +458,7 @@ void PrintLossyRuns(const std::vector<LossyRunReport>& reports) {
     const LossyRunReport& r = reports[i];
     std::printf(
         "[run %zu] %s: stale targets %llu, missed picks %llu, double-applied %llu, lost "
-        "commands %llu, faults %llu, link-lost statuses %llu; oldest target while following "
+        "commands %llu, faults %llu, link-lost statuses %llu; oldest target behind a goal "
         "%.1f ms, end-to-end p99 %.1f ms\n",
         i + 1,
         !r.finished ? "DID NOT FINISH"
@@ -489,7 +482,7 @@ void PrintLossyRuns(const std::vector<LossyRunReport>& reports) {
   std::printf(
       "[figure] %zu of %zu lossy sessions clean; in all: stale targets %llu, missed picks %llu, "
       "double-applied %llu, lost commands %llu, faults %llu, link-lost statuses %llu; oldest "
-      "target while following %.1f ms; worst end-to-end p99 %.1f ms\n",
+      "target behind a goal %.1f ms; worst end-to-end p99 %.1f ms\n",
       clean, reports.size(), static_cast<unsigned long long>(total.stale_targets),
       static_cast<unsigned long long>(total.missed_picks),
       static_cast<unsigned long long>(total.double_applied),
@@ -599,17 +592,10 @@ TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm)
       static_cast<double>(TimeOf(*rearmed) - TimeOf(*back)) / 1e6, steps.excess_rad);
 }
 
-// The oldest target behind any goal written in `joints`: goal write minus capture, both on the
-// one CLOCK_MONOTONIC the namespaces share (the true age, not the robot's estimate).
+// The oldest target behind any goal written in `joints`.
 std::int64_t OldestAppliedTargetUs(const std::vector<handpick_JointState>& joints) {
-  std::int64_t oldest = 0;
-  std::uint64_t last_seq = 0;
-  for (const handpick_JointState& j : joints) {
-    if (j.applied_target_seq == last_seq || j.applied_target_capture_mono_us == 0) continue;
-    last_seq = j.applied_target_seq;
-    oldest = std::max(oldest, j.goal_write_mono_us - j.applied_target_capture_mono_us);
-  }
-  return oldest;
+  const std::vector<std::int64_t> ages = AppliedTargetAges(joints);
+  return ages.empty() ? 0 : *std::max_element(ages.begin(), ages.end());
 }
 
 // Wi-Fi that buffers, then delivers everything in a burst: the link holds every packet for

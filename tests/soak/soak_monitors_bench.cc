@@ -1,7 +1,7 @@
 // Load: 20 handpick-monitor processes subscribed at once against none, in the same run
 // (issue 6, "Load and soak"). Two phases on fresh processes, same settings: the robot's
 // control-loop period p99 and the end-to-end latency p99 (hand frame captured -> goal written,
-// as in handpick_system_latency) with the monitors over without; target ratio <= 1.10.
+// as in handpick_system_latency) with the monitors over without; targets x1.10 and x1.20.
 // Reports; exit 1 only when the run itself broke.
 //   handpick_soak_monitors [--seconds 60] [--monitors 20] [--rate 120] [--dds-profile NAME]
 //                          [--json]
@@ -18,7 +18,9 @@
 
 namespace {
 
-constexpr double kMaxRatio = 1.10;
+// Issue 20: the loop's timing unchanged (within noise), the end-to-end p99 at most 20 % up.
+constexpr double kMaxLoopRatio = 1.10;
+constexpr double kMaxLatencyRatio = 1.20;
 
 double Ratio(double loaded, double baseline) { return baseline > 0 ? loaded / baseline : 0; }
 
@@ -58,7 +60,7 @@ int main(int argc, char** argv) {
     const double period_us = 1e6 / o.loop_rate_hz;
     const double loop_ratio = Ratio(loaded.loop.interval_us.p99, baseline.loop.interval_us.p99);
     const double latency_ratio = Ratio(soak::LatencyP99Ms(loaded), soak::LatencyP99Ms(baseline));
-    const bool met = loop_ratio <= kMaxRatio && latency_ratio <= kMaxRatio &&
+    const bool met = loop_ratio <= kMaxLoopRatio && latency_ratio <= kMaxLatencyRatio &&
                      loaded.monitors_reporting == monitors;
     if (json) {
       const nlohmann::json report = {{"seconds", o.seconds},
@@ -77,8 +79,10 @@ int main(int argc, char** argv) {
     soak::PrintPhase(fmt::format("{} monitors subscribed ({} reported joint states)", monitors,
                                  loaded.monitors_reporting),
                      loaded, period_us);
-    std::printf("with/without: loop period p99 x%.3f, end-to-end p99 x%.3f (target <= %.2f): %s\n",
-                loop_ratio, latency_ratio, kMaxRatio, met ? "met" : "NOT met");
+    std::printf(
+        "with/without: loop period p99 x%.3f (target <= %.2f), end-to-end p99 x%.3f (target <= "
+        "%.2f): %s\n",
+        loop_ratio, kMaxLoopRatio, latency_ratio, kMaxLatencyRatio, met ? "met" : "NOT met");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handpick_soak_monitors: %s\n", e.what());
