@@ -189,7 +189,7 @@ class NetworkFaultTest : public ::testing::Test {
     return JointStatesFromJson(joints_->Samples(), from_us, to_us);
   }
 
-  // Writes what every monitor saw to TestDirectory(), for a failure's post-mortem.
+  // Failed checks of the running test so far (a session of several adds to them).
   static int FailedParts() {
     const ::testing::TestResult* result =
         ::testing::UnitTest::GetInstance()->current_test_info()->result();
@@ -199,6 +199,8 @@ class NetworkFaultTest : public ::testing::Test {
     return failed;
   }
 
+  // Writes what every monitor saw to TestDirectory(), numbered per dump, for a failure's
+  // post-mortem.
   void DumpFeeds() {
     ++dumps_;
     const std::pair<const char*, const MonitorFeed*> feeds[] = {{"robot_status", status_.get()},
