@@ -27,6 +27,7 @@ LoopJitterMeter::LoopJitterMeter(std::uint32_t domain, const std::string& robot_
       reader_(participant_, OneRobot(robot_id)),
       intervals_us_(kCapacity),
       deviations_us_(kCapacity),
+      true_latency_ms_(kCapacity),
       thread_(&LoopJitterMeter::Collect, this) {}
 
 LoopJitterMeter::~LoopJitterMeter() {
@@ -56,19 +57,27 @@ void LoopJitterMeter::Add(const handpick_JointState& state) {
   }
   last_seq_ = state.seq;
   last_time_us_ = state.time_us;
+  if (state.applied_target_seq != last_applied_seq_ && state.applied_target_capture_mono_us != 0) {
+    true_latency_ms_.Add(
+        static_cast<double>(state.goal_write_mono_us - state.applied_target_capture_mono_us) /
+        1000.0);
+  }
+  last_applied_seq_ = state.applied_target_seq;
 }
 
 void LoopJitterMeter::Reset() {
   std::lock_guard lock(mutex_);
   intervals_us_.Clear();
   deviations_us_.Clear();
+  true_latency_ms_.Clear();
   samples_ = 0;
   seq_gaps_ = 0;
 }
 
 LoopTiming LoopJitterMeter::Summary() const {
   std::lock_guard lock(mutex_);
-  return {intervals_us_.Summarize(), deviations_us_.Summarize(), samples_, seq_gaps_};
+  return {intervals_us_.Summarize(), deviations_us_.Summarize(), samples_, seq_gaps_,
+          true_latency_ms_.Summarize()};
 }
 
 }  // namespace handpick::soak

@@ -21,6 +21,10 @@ struct LoopTiming {
   stats::Summary deviation_us;  // |interval - nominal period|
   std::uint64_t samples = 0;    // JointStates received
   std::uint64_t seq_gaps = 0;   // missing sequence numbers (lost or skipped samples)
+  // Hand frame captured -> goal written, ms, per newly applied target, on the one
+  // CLOCK_MONOTONIC every program of this machine shares: the true figure, without the
+  // offset estimate the robot's own latency figure rests on.
+  stats::Summary true_latency_ms;
 };
 
 class LoopJitterMeter {
@@ -45,6 +49,8 @@ class LoopJitterMeter {
   mutable std::mutex mutex_;
   stats::SampleStats intervals_us_;
   stats::SampleStats deviations_us_;
+  stats::SampleStats true_latency_ms_;
+  std::uint64_t last_applied_seq_ = 0;
   std::uint64_t samples_ = 0;
   std::uint64_t seq_gaps_ = 0;
   std::uint64_t last_seq_ = 0;

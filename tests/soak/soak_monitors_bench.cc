@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
     const double period_us = 1e6 / o.loop_rate_hz;
     const double loop_ratio = Ratio(loaded.loop.interval_us.p99, baseline.loop.interval_us.p99);
     const double latency_ratio = Ratio(soak::LatencyP99Ms(loaded), soak::LatencyP99Ms(baseline));
+    // The robot's figure rests on its clock-offset estimate, which the monitors' traffic can
+    // skew (the station's joint states queue behind theirs); the one-clock figure cannot be.
+    const double true_ratio =
+        Ratio(loaded.loop.true_latency_ms.p99, baseline.loop.true_latency_ms.p99);
     const bool met = loop_ratio <= kMaxLoopRatio && latency_ratio <= kMaxLatencyRatio &&
                      loaded.monitors_reporting == monitors;
     if (json) {
@@ -69,6 +73,7 @@ int main(int argc, char** argv) {
                                      {"loaded", soak::PhaseJson(loaded, period_us)},
                                      {"loop_period_p99_ratio", loop_ratio},
                                      {"latency_p99_ratio", latency_ratio},
+                                     {"true_latency_p99_ratio", true_ratio},
                                      {"target_met", met}};
       std::printf("%s\n", report.dump().c_str());
       return 0;
@@ -83,6 +88,7 @@ int main(int argc, char** argv) {
         "with/without: loop period p99 x%.3f (target <= %.2f), end-to-end p99 x%.3f (target <= "
         "%.2f): %s\n",
         loop_ratio, kMaxLoopRatio, latency_ratio, kMaxLatencyRatio, met ? "met" : "NOT met");
+    std::printf("with/without: end-to-end p99 on one clock x%.3f\n", true_ratio);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handpick_soak_monitors: %s\n", e.what());

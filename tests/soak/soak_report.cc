@@ -30,6 +30,7 @@ nlohmann::json PhaseJson(const PhaseResult& phase, double nominal_period_us) {
             {"joint_states", phase.loop.samples},
             {"seq_gaps", phase.loop.seq_gaps}}},
           {"latency_ms", phase.station_summary.at("latency_ms")},
+          {"true_latency_ms", SummaryJson(phase.loop.true_latency_ms)},
           {"targets_sent", phase.station_summary.value("frames", 0)},
           {"monitors_reporting", phase.monitors_reporting}};
 }
@@ -55,6 +56,9 @@ void PrintPhase(const std::string& title, const PhaseResult& phase, double nomin
               latency.at("p50").get<double>(), latency.at("p99").get<double>(),
               latency.at("max").get<double>(), latency.at("samples").get<int>(),
               phase.station_summary.value("frames", 0));
+  const stats::Summary& truth = phase.loop.true_latency_ms;
+  std::printf("  end-to-end, one clock ms  p50 %.3f  p99 %.3f  max %.3f (%zu targets)\n", truth.p50,
+              truth.p99, truth.max, truth.count);
 }
 
 }  // namespace handpick::soak
