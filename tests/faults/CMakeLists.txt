@@ -20,8 +20,8 @@ handpick_test(faults_process_test LABEL fault COST 26 TIMEOUT 600
 add_dependencies(faults_process_test robot_server operator_station handpick-monitor handpick-virtual-bus)
 
 # robot_server SIGKILLed around each phase change of a pick and restarted: the journal holds a
-# whole record no older than one phase and the restart reports exactly that. CI runs four kill
-# points; the bench test faults_journal_kill_sweep runs every phase change at four delays.
+# whole record no older than one phase and the restart reports exactly that. CI runs five kill
+# points; the bench test faults_journal_kill_sweep runs every phase change at eight offsets.
 handpick_test(faults_journal_kill_test LABEL fault COST 30 TIMEOUT 600
   SOURCES journal_kill_test.cc
   DEPS handpick_fault_test_support handpick_robot_node)
