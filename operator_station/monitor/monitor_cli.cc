@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "operator_station/console/console_access.h"
-#include "operator_station/console/dashboard_command.h"
+#include "operator_station/monitor/dashboard/dashboard_command.h"
 #include "operator_station/monitor/echo_command.h"
 #include "operator_station/monitor/foxglove/foxglove_cli.h"
 #include "operator_station/monitor/harvest_log_command.h"
@@ -49,7 +49,7 @@ struct MonitorFlags {
   StatsOptions stats;
   recording::RecordingFlags recording;
   foxglove_bridge::FoxgloveOptions foxglove;
-  console::DashboardOptions dashboard;
+  dashboard::DashboardOptions dashboard;
   HarvestLogFlags harvest_log;
   report::ReportFlags report;
 };
@@ -146,7 +146,7 @@ int RunDashboardCommand(const config::OperatorConfig& config, MonitorFlags& flag
   const dds::Participant participant = dds::MakeParticipant(flags.dds);
   InstallStopSignals();
   flags.dashboard.robot_id = flags.dds.robot_id.empty() ? config.robot_id() : flags.dds.robot_id;
-  return console::RunDashboard(participant, flags.dashboard, config, StopRequested, std::cout);
+  return dashboard::RunDashboard(participant, flags.dashboard, config, StopRequested, std::cout);
 }
 
 // Runs the parsed subcommand on a new participant.
@@ -202,8 +202,8 @@ int RunMonitorProgram(int argc, char** argv) {
       recording::AddRecordingCommands(app, flags.recording);
   CLI::App* foxglove = foxglove_bridge::AddFoxgloveCommand(app, flags.foxglove);
   AddMonitorDdsFlags(*foxglove, flags.dds);
-  CLI::App* dashboard = console::AddDashboardCommand(app, flags.dashboard);
-  AddMonitorDdsFlags(*dashboard, flags.dds);
+  CLI::App* dashboard_app = dashboard::AddDashboardCommand(app, flags.dashboard);
+  AddMonitorDdsFlags(*dashboard_app, flags.dds);
   const HarvestLogCommands log_commands = AddHarvestLogCommands(app, flags.harvest_log);
   AddMonitorDdsFlags(*log_commands.log, flags.dds);
   CLI::App* report = report::AddReportCommand(app, flags.report);
@@ -218,7 +218,7 @@ int RunMonitorProgram(int argc, char** argv) {
       return static_cast<int>(app::kExitUsage);
     }
     if (foxglove->parsed()) return RunFoxgloveCommand(*foxglove, config, flags);
-    if (dashboard->parsed()) return RunDashboardCommand(config, flags);
+    if (dashboard_app->parsed()) return RunDashboardCommand(config, flags);
     if (report->parsed()) return report::RunReportCommand(flags.report, std::cout);
     if (log_commands.parsed()) {
       InstallStopSignals();

@@ -1,6 +1,8 @@
 #include "shared/wire/wire_enum_names.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -54,11 +56,12 @@ constexpr std::array<std::string_view, 19> kFaultCodes = {"FAULT_NONE",
 constexpr std::array<std::string_view, 4> kFaultSeverities = {
     "SEVERITY_INFO", "SEVERITY_WARNING", "SEVERITY_ERROR", "SEVERITY_CRITICAL"};
 
-constexpr std::array<std::string_view, 12> kCommandKinds = {
+constexpr std::array<std::string_view, 14> kCommandKinds = {
     "CMD_ZERO_MODE",   "CMD_PICKING_READY_MODE",  "CMD_DROP_MODE",
     "CMD_TRACKING_ON", "CMD_TRACKING_OFF",        "CMD_PICK",
     "CMD_SET_SPEED",   "CMD_SET_HARVEST_GESTURE", "CMD_EMERGENCY_STOP",
-    "CMD_FAULT_RESET", "CMD_SELF_CHECK",          "CMD_REARM"};
+    "CMD_FAULT_RESET", "CMD_SELF_CHECK",          "CMD_REARM",
+    "CMD_CONFIRM_YES", "CMD_CONFIRM_NO"};
 
 constexpr std::array<std::string_view, 4> kLinkStates = {"LINK_NEVER", "LINK_OK", "LINK_LOST",
                                                          "LINK_TIMED_OUT"};
@@ -82,7 +85,7 @@ static_assert(kRobotModes.size() == handpick_MODE_EMERGENCY_STOP + 1);
 static_assert(kHarvestPhases.size() == handpick_PHASE_RETURN + 1);
 static_assert(kFaultCodes.size() == handpick_FAULT_PICK_INTERRUPTED + 1);
 static_assert(kFaultSeverities.size() == handpick_SEVERITY_CRITICAL + 1);
-static_assert(kCommandKinds.size() == handpick_CMD_REARM + 1);
+static_assert(kCommandKinds.size() == handpick_CMD_CONFIRM_NO + 1);
 static_assert(kLinkStates.size() == handpick_LINK_TIMED_OUT + 1);
 static_assert(kSelfCheckResults.size() == handpick_CHECK_FAILED + 1);
 static_assert(kHarvestOutcomes.size() == handpick_OUTCOME_INTERRUPTED + 1);
@@ -126,6 +129,13 @@ std::string_view WithoutPrefix(std::string_view enum_name) {
   const std::size_t underscore = enum_name.find('_');
   if (underscore == std::string_view::npos) return enum_name;
   return enum_name.substr(underscore + 1);
+}
+
+std::string DisplayName(std::string_view enum_name) {
+  std::string name(WithoutPrefix(enum_name));
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return name;
 }
 
 std::string_view CameraStateName(const handpick_CameraState& value) {

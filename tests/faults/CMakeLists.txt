@@ -19,6 +19,11 @@ handpick_test(faults_process_test LABEL fault COST 26 TIMEOUT 600
   DEPS handpick_fault_test_support)
 add_dependencies(faults_process_test robot_server operator_station handpick-monitor handpick-virtual-bus)
 
+handpick_test(faults_self_check_test LABEL fault COST 8 TIMEOUT 300
+  SOURCES self_check_process_test.cc
+  DEPS handpick_fault_test_support)
+add_dependencies(faults_self_check_test robot_server handpick-virtual-bus)
+
 # robot_server SIGKILLed around each phase change of a pick and restarted: the journal holds a
 # whole record no older than one phase and the restart reports exactly that. CI runs five kill
 # points; the bench test faults_journal_kill_sweep runs every phase change at eight offsets.

@@ -1,7 +1,7 @@
 // The camera's live video in Debian's Chromium (headless, playwright-core): reads each displayed
 // frame's stamp (counter + capture time, robot_server/camera's frame stamp) back from the
 // page's <video id="camera-video"> with requestVideoFrameCallback and a canvas. One JSON object
-// per line on stdout for the C++ driver (tests/camera/camera_view_test.cc):
+// per line on stdout for the C++ driver (tests/robot_server/camera/camera_view_test.cc):
 //   {"step":"console", ...}     the console page plays and its counter advances
 //   {"step":"two_viewers", ...} the dashboard plays too, alongside; it has no controls and
 //                               its command is refused
@@ -12,12 +12,20 @@
 // With --bench S it only watches --dashboard for S seconds and reports glass-to-glass latency
 // (capture -> expected display), frames dropped and the received bitrate:
 //   {"step":"bench", "latency_ms":{"p50":..,"p99":..,"max":..}, "frames":.., "dropped":.., ...}
+// With --watch MS it opens --dashboard, waits until it plays, then prints what the page shows
+// every MS milliseconds until stdin closes (the driver cuts and restores the link meanwhile):
+//   {"step":"watch", "t_ms":.., "newest_counter":.., "webrtc":.., "camera_state":.., "overlay":..}
+// With --relay 1 the page may use TURN-relayed candidates only (iceTransportPolicy "relay"
+// forced on every RTCPeerConnection it makes); it reports the candidate pair the video used:
+//   {"step":"relay", "playing":.., "local_candidate_type":"relay", "remote_candidate_type":.., ...}
 import { launchChromium } from "./chromium.mjs";
 import readline from "node:readline";
 
-const args = { console: "", dashboard: "", bench: 0 };
+const args = { console: "", dashboard: "", bench: 0, watch: 0, relay: 0 };
 for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, "")] = process.argv[i + 1];
 args.bench = Number(args.bench);
+args.watch = Number(args.watch);
+args.relay = Number(args.relay);
 const problems = [];
 const print = (object) => process.stdout.write(JSON.stringify(object) + "\n");
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
@@ -127,15 +135,71 @@ async function bench(context) {
   const bytes0 = await bytes(), t0 = Date.now();
   await sleep(args.bench * 1000);
   const bytes1 = await bytes(), seconds = (Date.now() - t0) / 1000;
+  // The receiver's own view (Chromium's inbound-rtp statistics, since the page joined).
+  const receiver = await page.evaluate(async () => {
+    let found = {};
+    (await window.handpickCamera.pc.getStats()).forEach((r) => {
+      if (r.type !== "inbound-rtp" || r.kind !== "video") return;
+      const keys = ["packetsReceived", "packetsLost", "nackCount", "pliCount", "firCount", "framesDecoded", "framesDropped",
+                    "fecPacketsReceived", "fecPacketsDiscarded", "freezeCount", "totalFreezesDuration"];
+      for (const k of keys) found[k] = r[k];
+      found.jitterBufferDelayMs = r.jitterBufferEmittedCount ? 1000 * r.jitterBufferDelay / r.jitterBufferEmittedCount : null;
+    });
+    return found;
+  });
   const { frames, unreadable } = await page.evaluate(() => window.handpickStamps);
   const latencies = frames.map((f) => (f.display_us - f.capture_us) / 1000).sort((a, b) => a - b);
   const counters = new Set(frames.map((f) => f.counter));
   const span = frames.length ? frames[frames.length - 1].counter - frames[0].counter + 1 : 0;
   print({ step: "bench", seconds, frames: counters.size, frames_expected: span,
           dropped: span - counters.size, dropped_percent: span ? 100 * (span - counters.size) / span : 100,
-          unreadable, fps: counters.size / seconds, bitrate_kbps: (bytes1 - bytes0) * 8 / 1000 / seconds,
+          unreadable, receiver, fps: counters.size / seconds, bitrate_kbps: (bytes1 - bytes0) * 8 / 1000 / seconds,
           latency_ms: { p50: percentile(latencies, 0.5), p99: percentile(latencies, 0.99),
                         max: latencies[latencies.length - 1], min: latencies[0] } });
+}
+
+async function watch(context) {
+  const page = await open(context, args.dashboard, "dashboard");
+  print({ step: "playing", ...(await playing(page, "dashboard")) });
+  let open_ = true;
+  const input = readline.createInterface({ input: process.stdin });
+  input.once("close", () => { open_ = false; });
+  while (open_) {
+    print({ step: "watch", t_ms: Date.now(), ...(await page.evaluate(() => {
+      const f = window.handpickStamps.frames;
+      return { newest_counter: f.length ? f[f.length - 1].counter : null, webrtc: window.handpickCamera.state,
+               joins: window.handpickCamera.joins, camera_state: document.getElementById("camera-view").dataset.cameraState || "",
+               overlay: document.getElementById("camera-state").textContent };
+    })) });
+    await sleep(args.watch);
+  }
+}
+
+// Every RTCPeerConnection of the page gathers and uses relayed candidates only.
+function forceRelayOnly() {
+  const Native = window.RTCPeerConnection;
+  window.RTCPeerConnection = function (config) { return new Native(Object.assign({}, config, { iceTransportPolicy: "relay" })); };
+  window.RTCPeerConnection.prototype = Native.prototype;
+}
+
+async function relay(context) {
+  await context.addInitScript(forceRelayOnly);
+  const page = await open(context, args.dashboard, "dashboard");
+  const played = await playing(page, "dashboard through TURN");
+  const used = await page.evaluate(async () => {
+    const stats = await window.handpickCamera.pc.getStats();
+    const all = [...stats.values()];
+    const transport = all.find((r) => r.type === "transport" && r.selectedCandidatePairId);
+    const pair = transport ? stats.get(transport.selectedCandidatePairId)
+                           : all.find((r) => r.type === "candidate-pair" && r.nominated && r.state === "succeeded");
+    const local = pair && stats.get(pair.localCandidateId), remote = pair && stats.get(pair.remoteCandidateId);
+    return { policy: window.handpickCamera.pc.getConfiguration().iceTransportPolicy,
+             local_candidate_type: local ? local.candidateType : null, remote_candidate_type: remote ? remote.candidateType : null,
+             relay_protocol: local ? local.relayProtocol || null : null, local_address: local ? `${local.address}:${local.port}` : null,
+             gathered: all.filter((r) => r.type === "local-candidate").map((r) => r.candidateType),
+             bytes_received: pair ? pair.bytesReceived : 0 };
+  });
+  print({ step: "relay", ...played, ...used });
 }
 
 async function scenario(context) {
@@ -158,7 +222,8 @@ async function scenario(context) {
 
 const context = await launch();
 try {
-  await (args.bench > 0 ? bench(context) : scenario(context));
+  await (args.bench > 0 ? bench(context) : args.watch > 0 ? watch(context)
+    : args.relay > 0 ? relay(context) : scenario(context));
 } catch (e) {
   problems.push(`script failed: ${e.stack || e}`);
 }
