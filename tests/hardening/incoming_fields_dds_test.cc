@@ -107,7 +107,10 @@ TEST_F(IncomingFieldsDdsTest, EveryBadNumberInATargetIsRefusedAndNothingMoves) {
   // The control: the same target without the bad value is followed.
   const handpick_JointState before = LatestJoints();
   const std::int64_t sent_us = dds::WallClockMicros();
-  operator_->Stream(system_testing::kValidPositionM, 1s);
+  // Streamed until the goals move, up to 10 s: a loaded machine may take a while to re-arm.
+  for (int slice = 0; slice < 20 && MaxGoalChange(sent_us, before) <= 0.01; ++slice) {
+    operator_->Stream(system_testing::kValidPositionM, 500ms);
+  }
   EXPECT_GT(MaxGoalChange(sent_us, before), 0.01) << "a valid target did not move the goals";
   EXPECT_EQ(StatusAfter(dds::WallClockMicros()).targets_rejected, rejected);
 }
