@@ -78,8 +78,11 @@ int RunFiles(const Request& request, const config::HandPipelineConfig& config) {
 }
 
 void AddFlags(CLI::App& cli, Request& request) {
+  // A missing file is a usage error (exit 2), as in operator_station; one that cannot be read
+  // is reported at run time and the other files still run.
   cli.add_option("files", request.files,
-                 "Leap recordings: .ndjson.gz, .ndjson, or files written by the recorder");
+                 "Leap recordings: .ndjson.gz, .ndjson, or files written by the recorder")
+      ->check(CLI::ExistingFile);
   cli.add_option("--source", request.source, "\"files\" (the FILE arguments) or \"scripted\"")
       ->check(CLI::IsMember({"files", "scripted"}))
       ->capture_default_str();

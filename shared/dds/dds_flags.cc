@@ -79,6 +79,13 @@ void AddDdsFlags(CLI::App& app, DdsFlags& flags) {
       ->envname("HANDPICK_IDENTITY")
       ->check(ValidateIdentityName)
       ->group(group);
+  // How the flags combine is a usage error too, found at parse time rather than when the
+  // participant is created (which a program may do only after its other start-up work).
+  app.final_callback([&flags] {
+    if (const std::string problem = SecurityFlagsProblem(flags); !problem.empty()) {
+      throw CLI::ValidationError(problem);
+    }
+  });
 }
 
 ParticipantOptions ToParticipantOptions(const DdsFlags& flags) {

@@ -22,7 +22,7 @@ struct DdsFlags {
 };
 
 // Adds --domain, --dds-profile, --dds-peer, --robot-id, --dds-security and --dds-identity to
-// `app` (in a "DDS" group).
+// `app` (in a "DDS" group); flags that do not fit together (SecurityFlagsProblem) fail the parse.
 void AddDdsFlags(CLI::App& app, DdsFlags& flags);
 
 // The participant options the flags describe: the profile as a file:// URI, then one XML

@@ -44,27 +44,40 @@ bool ProfileConfiguresSecurity(const std::string& profile) {
   return ProfileText(profile).find("<Security") != std::string::npos;
 }
 
-SecurityFiles CheckSecurityFlags(const DdsFlags& flags) {
+std::string SecurityFlagsProblem(const DdsFlags& flags) {
+  if (!SecurityRequested(flags)) {
+    if (flags.identity.empty()) return {};
+    return fmt::format(
+        "--dds-identity {} (or HANDPICK_IDENTITY) needs --dds-security DIR (or "
+        "HANDPICK_SECURITY_DIR) with that identity's files; without it DDS Security stays off",
+        flags.identity);
+  }
   if (flags.security_dir.empty()) {
-    ThrowSecurityError(fmt::format(
+    return fmt::format(
         "the DDS profile {} turns DDS Security on, but no security directory is given; pass "
         "--dds-security DIR --dds-identity NAME (or set HANDPICK_SECURITY_DIR and "
         "HANDPICK_IDENTITY)",
-        flags.profile));
+        flags.profile);
   }
   if (flags.identity.empty()) {
-    ThrowSecurityError(
-        "--dds-security needs --dds-identity NAME (or HANDPICK_IDENTITY): which identity of " +
-        flags.security_dir + " this program runs as (operator, robot or monitor)");
+    return "--dds-security needs --dds-identity NAME (or HANDPICK_IDENTITY): which identity of " +
+           flags.security_dir + " this program runs as (operator, robot or monitor)";
   }
   if (const std::string bad = ValidateIdentityName(flags.identity); !bad.empty()) {
-    ThrowSecurityError("--dds-identity: " + bad);
+    return "--dds-identity: " + bad;
   }
   if (flags.domain_id > kMaxSecureDomainId) {
-    ThrowSecurityError(
-        fmt::format("--domain {} is above {}, the highest domain id DDS Security "
-                    "governance can cover; pick a lower domain id",
-                    flags.domain_id, kMaxSecureDomainId));
+    return fmt::format(
+        "--domain {} is above {}, the highest domain id DDS Security governance can cover; pick "
+        "a lower domain id",
+        flags.domain_id, kMaxSecureDomainId);
+  }
+  return {};
+}
+
+SecurityFiles CheckSecurityFlags(const DdsFlags& flags) {
+  if (const std::string problem = SecurityFlagsProblem(flags); !problem.empty()) {
+    ThrowSecurityError(problem);
   }
   SecurityFiles files = SecurityFilesFor(flags.security_dir, flags.identity);
   if (const auto missing = MissingSecurityFiles(files); !missing.empty()) {
@@ -78,11 +91,10 @@ SecurityFiles CheckSecurityFlags(const DdsFlags& flags) {
 }
 
 void RejectIdentityWithoutSecurity(const DdsFlags& flags) {
-  if (flags.identity.empty()) return;
-  ThrowSecurityError(fmt::format(
-      "--dds-identity {} (or HANDPICK_IDENTITY) needs --dds-security DIR (or "
-      "HANDPICK_SECURITY_DIR) with that identity's files; without it DDS Security stays off",
-      flags.identity));
+  if (SecurityRequested(flags)) return;
+  if (const std::string problem = SecurityFlagsProblem(flags); !problem.empty()) {
+    ThrowSecurityError(problem);
+  }
 }
 
 Participant MakeSecureParticipant(const DdsFlags& flags) {

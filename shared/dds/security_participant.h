@@ -2,11 +2,18 @@
 // and turns Cyclone's refusal into one clear error naming identity, file and cause.
 #pragma once
 
+#include <string>
+
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/participant.h"
 #include "shared/dds/security_files.h"
 
 namespace handpick::dds {
+
+// What is wrong with how the flags combine (identity without --dds-security, security without an
+// identity, an invalid identity name, a domain id the governance cannot cover), or "". A usage
+// error: AddDdsFlags checks it when the command line is parsed.
+std::string SecurityFlagsProblem(const DdsFlags& flags);
 
 // The identity's files, after checking the flags (identity given and valid, domain id covered
 // by the governance, every file present). Throws DdsError with what to do.

@@ -92,12 +92,14 @@ TEST(HandpickHandToolTest, ScriptedOperatorDoubleTapsEveryFruit) {
   EXPECT_EQ(nlohmann::json::parse(run.lines.back())["double_taps"], 3);
 }
 
-TEST(HandpickHandToolTest, UnreadableFileFailsNamingIt) {
+// A missing file is a usage error (exit 2), as in operator_station.
+TEST(HandpickHandToolTest, MissingFileIsAUsageErrorNamingIt) {
   const ToolRun run = RunTool("/nonexistent/recording.ndjson.gz --summary-only");
-  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.exit_code, 2);
   ASSERT_FALSE(run.lines.empty());
-  EXPECT_NE(run.lines.front().find("cannot read /nonexistent/recording.ndjson.gz"),
-            std::string::npos);
+  EXPECT_NE(run.lines.front().find("does not exist: /nonexistent/recording.ndjson.gz"),
+            std::string::npos)
+      << run.lines.front();
 }
 
 TEST(HandpickHandToolTest, SummaryOnlyPrintsOneLinePerFile) {
