@@ -2,12 +2,13 @@
 // HANDPICK_PROGRAMS list of handpick_program): --help and --version exit 0 on stdout with
 // nothing on stderr; --help lists --config, --print-config, --log-level, --version and documents
 // the exit codes; programs that talk DDS list --domain; --print-config prints the effective
-// configuration on stdout. Known gaps are listed below with their owner; a listed gap that
-// gets fixed fails the test too, so the list stays true.
+// configuration on stdout; a usage error exits 2 with its reason on stderr. Known gaps are listed
+// below with their owner; a listed gap that gets fixed fails the test too, so the list stays true.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -57,8 +58,19 @@ const std::set<std::pair<std::string, Convention>> kKnownGaps = {
     {"handpick-hand", Convention::kExitCodesInHelp},
     {"handpick-hand-eval", Convention::kExitCodesInHelp},
     {"handpick-camera", Convention::kExitCodesInHelp},
-    // A required subcommand / --link makes `--print-config` alone a usage error (exit 2).
-    {"handpick-virtual-bus", Convention::kPrintConfigAlone},
+};
+
+// One usage error per program and a word its message must hold; programs not listed get a bad
+// --log-level. Each must exit 2 with the message on stderr, before doing any work.
+const std::map<std::string, std::pair<std::vector<std::string>, std::string>> kUsageErrors = {
+    {"robot_server", {{"--dds-identity", "robot"}, "needs --dds-security"}},
+    {"operator_station", {{"--dds-security", "/tmp"}, "needs --dds-identity"}},
+    {"handpick-monitor", {{"status", "--dds-security", "/tmp"}, "needs --dds-identity"}},
+    {"handpick-camera", {{"--dds-identity", "robot"}, "needs --dds-security"}},
+    {"handpick-hand", {{"/nonexistent/take.ndjson.gz"}, "/nonexistent/take.ndjson.gz"}},
+    {"handpick-hand-eval", {{"--data-dir", "/nonexistent"}, "/nonexistent"}},
+    {"handpick-dxl", {{"read", "1"}, "ITEM"}},
+    {"handpick-virtual-bus", {{"--baud", "fast"}, "--baud"}},
 };
 
 bool Contains(const std::string& text, const std::string& word) {
@@ -106,6 +118,18 @@ TEST_P(ProgramConventionsTest, PrintConfigAlonePrintsTheConfigurationOnStdout) {
                    "print its configuration for `--print-config` alone (exit 0, stdout only)");
 }
 
+TEST_P(ProgramConventionsTest, UsageErrorExitsTwoWithTheReasonOnStderr) {
+  const Program& p = GetParam();
+  const auto listed = kUsageErrors.find(p.name);
+  const auto [args, reason] = listed != kUsageErrors.end()
+                                  ? listed->second
+                                  : std::pair<std::vector<std::string>, std::string>{
+                                        {"--log-level", "loud"}, "unknown log level 'loud'"};
+  const ProcessResult run = RunToCompletion(p, args);
+  EXPECT_EQ(run.exit_code, 2) << p.name << " " << args.front() << "\n" << run.err;
+  EXPECT_TRUE(Contains(run.err, reason)) << p.name << " stderr:\n" << run.err;
+}
+
 // The programs of kDdsPrograms.
 class DdsProgramConventionsTest : public ::testing::TestWithParam<Program> {};
 
@@ -133,6 +157,9 @@ TEST(ProgramConventionsListTest, EveryKnownProgramIsChecked) {
   }
   for (const auto& [name, convention] : kKnownGaps) {
     EXPECT_EQ(names.count(name), 1u) << "kKnownGaps names " << name << ", not a program";
+  }
+  for (const auto& [name, usage_error] : kUsageErrors) {
+    EXPECT_EQ(names.count(name), 1u) << "kUsageErrors names " << name << ", not a program";
   }
   for (const auto& [name, subcommands] : kDdsPrograms) {
     EXPECT_EQ(names.count(name), 1u) << "kDdsPrograms names " << name << ", not a program";

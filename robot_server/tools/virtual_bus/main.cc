@@ -1,13 +1,15 @@
 // handpick-virtual-bus: an emulated Dynamixel servo chain on a pseudo-terminal, for running
 // the real serial driver and handpick-dxl without hardware.
-#include <CLI/CLI.hpp>
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "robot_server/tools/virtual_bus/virtual_bus_server.h"
 #include "shared/app/program.h"
+#include "shared/config/config_loader.h"
 
 namespace dxl = handpick::hardware::dynamixel;
 
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
   dxl::VirtualBusOptions options;
   std::string spec = "1:mx28-p1,2:mx28-p1,3:mx28-p1,4:ax12a";
   bool no_pacing = false;
-  app.add_option("--link", options.link_path, "Symlink to create for the pty slave")->required();
+  app.add_option("--link", options.link_path,
+                 "Symlink to create for the pty slave (required, except with --print-config)");
   app.add_option("--servos", spec,
                  "Chain as ID:MODEL[:RATE][:unplugged],... (models mx28-p1, mx28-p2, ax12a; "
                  "RATE the servo's own baud rate, default --baud)")
@@ -36,11 +39,19 @@ int main(int argc, char** argv) {
   app.add_flag("--no-wire-pacing", no_pacing, "Reply without emulating the frames' wire time");
   app.add_flag("--echo", options.echo, "Echo received bytes like a half-duplex adapter");
   app.add_flag("--arm-gravity", options.arm_gravity,
-               "The first four servos carry the default robot configuration's arm (waist, "
-               "shoulder, elbow, wrist pitch) and report its gravity load");
+               "The first four servos carry the arm of the robot configuration (--config, or "
+               "the defaults; --print-config shows it): waist, shoulder, elbow, wrist pitch, "
+               "and report its gravity load");
   app.add_flag("--emulate-baud", options.emulate_baud,
                "A servo answers only when the host's line rate matches its baud_rate item");
   return handpick::app::RunProgram(app, argc, argv, common, [&] {
+    options.robot_config = common.config_path();
+    if (common.print_config) {
+      return handpick::app::PrintConfig(handpick::config::LoadRobotConfig(options.robot_config));
+    }
+    if (options.link_path.empty()) {
+      throw std::invalid_argument("--link PATH is required: where to link the pty for the driver");
+    }
     options.servos = dxl::ParseServoSpec(spec);
     options.pace_wire_time = !no_pacing;
     sigset_t signals;

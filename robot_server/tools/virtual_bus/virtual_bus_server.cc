@@ -55,7 +55,7 @@ VirtualBusServer::VirtualBusServer(VirtualBusOptions options)
       bus_(options_.servos, options_.seed, options_.baud),
       decoder_(PacketKind::kInstruction, ProtocolFilter::kBoth) {
   if (options_.arm_gravity) {
-    const config::RobotConfig arm = config::LoadRobotConfig(std::nullopt);
+    const config::RobotConfig arm = config::LoadRobotConfig(options_.robot_config);
     bus_.CarryArm(arm.servo_bus(), GeometryOf(arm.arm()));
   }
 }

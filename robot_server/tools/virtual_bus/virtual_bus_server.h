@@ -6,8 +6,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,9 +28,10 @@ struct VirtualBusOptions {
   // Servos hear only the rate their baud_rate item selects, read from the host's pty
   // settings (so a servo moved to another rate by set-baud goes quiet until the host follows).
   bool emulate_baud = false;
-  // The first four servos carry the default configuration's arm and report its gravity load
-  // (see VirtualServoBus::CarryArm), so a host configured otherwise sees loads that disagree.
+  // The first four servos carry the arm of `robot_config` and report its gravity load (see
+  // VirtualServoBus::CarryArm), so a host configured otherwise sees loads that disagree.
   bool arm_gravity = false;
+  std::optional<std::filesystem::path> robot_config;  // nullopt = the built-in defaults
   std::vector<ServoSpec> servos = DefaultChain();
   std::uint32_t seed = 1;  // corruption randomness
 };
