@@ -27,8 +27,7 @@ namespace handpick::monitor {
 namespace {
 
 constexpr const char* kCommonFooter =
-    "DDS options go after the subcommand; --log-level, --config, --print-config and --version "
-    "before or after it. Logs go to stderr, data to stdout.";
+    "Every option goes before or after the subcommand. Logs go to stderr, data to stdout.";
 
 struct MonitorFlags {
   app::CommonFlags common;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -128,6 +129,53 @@ TEST_P(ProgramConventionsTest, UsageErrorExitsTwoWithTheReasonOnStderr) {
   const ProcessResult run = RunToCompletion(p, args);
   EXPECT_EQ(run.exit_code, 2) << p.name << " " << args.front() << "\n" << run.err;
   EXPECT_TRUE(Contains(run.err, reason)) << p.name << " stderr:\n" << run.err;
+}
+
+// A subcommand's options are taken before it as well as after it: each order of `before`
+// (ahead of the subcommand) and `after` must do the same, which `shows` (on stdout or stderr)
+// proves. No hardware or robot is there, so the runs fail at run time (exit 1), never with 2.
+struct BothOrders {
+  std::string program;
+  std::string subcommand;
+  std::vector<std::string> before;
+  std::vector<std::string> after;
+  std::string shows;
+};
+const std::vector<BothOrders> kBothOrders = {
+    {"handpick-monitor",
+     "status",
+     {"--domain", "229"},
+     {"--once", "--timeout", "0.2"},
+     "no robot on domain 229"},
+    {"handpick-dxl",
+     "scan",
+     {"--ids", "3-4", "--yes"},
+     {"--device", "/nonexistent/tty"},
+     "scanning /nonexistent/tty at 1000000 bit/s, Protocol 1.0, ids 3-4"},
+};
+
+const Program& ProgramNamed(const std::string& name) {
+  const auto found = std::find_if(kPrograms.begin(), kPrograms.end(),
+                                  [&](const Program& p) { return p.name == name; });
+  if (found == kPrograms.end()) throw std::runtime_error(name + " is not in HANDPICK_PROGRAMS");
+  return *found;
+}
+
+TEST(ProgramConventionsOrderTest, SubcommandOptionsWorkBeforeOrAfterTheSubcommand) {
+  for (const BothOrders& c : kBothOrders) {
+    std::vector<std::string> ahead = c.before;
+    ahead.push_back(c.subcommand);
+    ahead.insert(ahead.end(), c.after.begin(), c.after.end());
+    std::vector<std::string> behind = {c.subcommand};
+    behind.insert(behind.end(), c.before.begin(), c.before.end());
+    behind.insert(behind.end(), c.after.begin(), c.after.end());
+    for (const auto& args : {ahead, behind}) {
+      const ProcessResult run = RunToCompletion(ProgramNamed(c.program), args);
+      EXPECT_EQ(run.exit_code, 1) << c.program << " " << args.front() << "\n" << run.err;
+      EXPECT_TRUE(Contains(run.out + run.err, c.shows)) << c.program << " " << args.front() << "\n"
+                                                        << run.out << run.err;
+    }
+  }
 }
 
 // The programs of kDdsPrograms.

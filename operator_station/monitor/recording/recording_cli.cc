@@ -11,8 +11,7 @@ namespace handpick::recording {
 namespace {
 
 constexpr const char* kDdsFooter =
-    "DDS options go after the subcommand; --log-level, --config, --print-config and --version "
-    "before or after it. Logs and progress go to stderr.";
+    "Every option goes before or after the subcommand. Logs and progress go to stderr.";
 
 CLI::App* AddRecord(CLI::App& app, RecordingFlags& flags) {
   CLI::App* record = app.add_subcommand(
