@@ -63,6 +63,66 @@ void MoveSubcommandOptionsAfterSubcommand(const CLI::App& app, std::vector<std::
   }
 }
 
+// Edits (insert, delete, replace, swap two neighbours) that turn `a` into `b`.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t replace = d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, replace});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The option names `unknown` could have meant: those of `app` and of the subcommands parsed
+// (whose unknown options fall through to their parent).
+void CollectOptionNames(const CLI::App& app, std::vector<std::string>& names) {
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& l : option->get_lnames()) names.push_back("--" + l);
+    for (const std::string& s : option->get_snames()) names.push_back("-" + s);
+  }
+  for (const CLI::App* sub : app.get_subcommands()) CollectOptionNames(*sub, names);
+}
+
+// The known option nearest to `unknown` (a typo: at most 2 edits, fewer than half its
+// letters), or "".
+std::string NearestOption(const CLI::App& app, const std::string& unknown) {
+  std::vector<std::string> names;
+  CollectOptionNames(app, names);
+  std::string nearest;
+  std::size_t best = std::min<std::size_t>(3, (unknown.size() + 1) / 2);
+  for (const std::string& name : names) {
+    const std::size_t distance = EditDistance(unknown, name);
+    if (distance < best) {
+      best = distance;
+      nearest = name;
+    }
+  }
+  return nearest;
+}
+
+// "unknown option --domian; did you mean --domain?" for each left-over option; "" when no
+// left-over option has a near known name (CLI11's own message then says what was not expected).
+std::string UnknownOptionHints(const CLI::App& app) {
+  std::string hints;
+  bool any_near = false;
+  for (const std::string& token : app.remaining(true)) {
+    const std::string name = OptionName(token);
+    if (name.empty()) continue;
+    const std::string nearest = NearestOption(app, name);
+    any_near = any_near || !nearest.empty();
+    hints += app.get_name() + ": unknown option " + name +
+             (nearest.empty() ? std::string() : "; did you mean " + nearest + "?") + "\n";
+  }
+  return any_near ? hints : std::string();
+}
+
 }  // namespace
 
 void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
@@ -85,7 +145,17 @@ int RunProgram(CLI::App& app, int argc, char** argv, CommonFlags& flags,
   try {
     app.parse(args);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // A misspelt option is the likely cause of the error, even when CLI11 first trips over
+    // something else (its value taken as a positional argument, a required option missing).
+    const std::string hints = UnknownOptionHints(app);
+    std::cerr << hints;
+    if (hints.empty() || dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) {
+      app.exit(e);
+    } else {
+      std::cerr << "Run with --help for more information.\n";
+    }
+    return kExitUsage;
   }
   const std::string name = app.get_name();
   try {

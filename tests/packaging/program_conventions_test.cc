@@ -74,6 +74,13 @@ const std::map<std::string, std::pair<std::vector<std::string>, std::string>> kU
     {"handpick-virtual-bus", {{"--baud", "fast"}, "--baud"}},
 };
 
+const Program& ProgramNamed(const std::string& name) {
+  const auto found = std::find_if(kPrograms.begin(), kPrograms.end(),
+                                  [&](const Program& p) { return p.name == name; });
+  if (found == kPrograms.end()) throw std::runtime_error(name + " is not in HANDPICK_PROGRAMS");
+  return *found;
+}
+
 bool Contains(const std::string& text, const std::string& word) {
   return text.find(word) != std::string::npos;
 }
@@ -131,6 +138,27 @@ TEST_P(ProgramConventionsTest, UsageErrorExitsTwoWithTheReasonOnStderr) {
   EXPECT_TRUE(Contains(run.err, reason)) << p.name << " stderr:\n" << run.err;
 }
 
+TEST_P(ProgramConventionsTest, UnknownOptionSuggestsTheNearestOne) {
+  const Program& p = GetParam();
+  const ProcessResult run = RunToCompletion(p, {"--log-levle", "debug"});
+  EXPECT_EQ(run.exit_code, 2) << p.name << "\n" << run.err;
+  EXPECT_TRUE(Contains(run.err, "unknown option --log-levle; did you mean --log-level?"))
+      << p.name << " stderr:\n"
+      << run.err;
+}
+
+// A subcommand's options count as near names too, before or after the subcommand.
+TEST(ProgramConventionsSuggestionTest, SubcommandOptionsAreSuggested) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"status", "--domian", "5"},
+                                                                {"--domian", "5", "status"}}) {
+    const ProcessResult run = RunToCompletion(ProgramNamed("handpick-monitor"), args);
+    EXPECT_EQ(run.exit_code, 2) << args.front() << "\n" << run.err;
+    EXPECT_TRUE(Contains(run.err, "unknown option --domian; did you mean --domain?"))
+        << args.front() << "\n"
+        << run.err;
+  }
+}
+
 // A subcommand's options are taken before it as well as after it: each order of `before`
 // (ahead of the subcommand) and `after` must do the same, which `shows` (on stdout or stderr)
 // proves. No hardware or robot is there, so the runs fail at run time (exit 1), never with 2.
@@ -153,13 +181,6 @@ const std::vector<BothOrders> kBothOrders = {
      {"--device", "/nonexistent/tty"},
      "scanning /nonexistent/tty at 1000000 bit/s, Protocol 1.0, ids 3-4"},
 };
-
-const Program& ProgramNamed(const std::string& name) {
-  const auto found = std::find_if(kPrograms.begin(), kPrograms.end(),
-                                  [&](const Program& p) { return p.name == name; });
-  if (found == kPrograms.end()) throw std::runtime_error(name + " is not in HANDPICK_PROGRAMS");
-  return *found;
-}
 
 TEST(ProgramConventionsOrderTest, SubcommandOptionsWorkBeforeOrAfterTheSubcommand) {
   for (const BothOrders& c : kBothOrders) {
