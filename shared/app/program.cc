@@ -33,30 +33,34 @@ const CLI::Option* SubcommandOption(const CLI::App& app, const std::string& name
   return nullptr;
 }
 
-// Moves the options written before the subcommand that only the subcommand knows (e.g.
-// `handpick-monitor --domain 5 status`) to just after it, so the subcommand parses them as if
-// written there: its own defaults, environment variables and counts stay in force. `args`
-// holds the arguments without the program name, in order.
+// Moves the options written before the subcommand that the subcommand knows and the program
+// does not (e.g. `handpick-monitor --domain 5 status`) to just after it, so the subcommand
+// parses them as if written there: its own defaults, environment variables and counts stay in
+// force. `args` holds the arguments without the program name, in order.
 void MoveSubcommandOptionsAfterSubcommand(const CLI::App& app, std::vector<std::string>& args) {
-  std::vector<std::string> moved;
+  std::vector<std::vector<std::string>> foreign;  // each: the option, then its value if any
   std::vector<std::string> kept;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& token = args[i];
     if (token == "--") return;
-    if (Subcommand(app, token) != nullptr) {
-      if (moved.empty()) return;
-      kept.push_back(token);
-      kept.insert(kept.end(), moved.begin(), moved.end());
+    if (const CLI::App* sub = Subcommand(app, token)) {
+      std::vector<std::string> after = {token};
+      for (const auto& option : foreign) {
+        auto& to = sub->get_option_no_throw(OptionName(option.front())) ? after : kept;
+        to.insert(to.end(), option.begin(), option.end());
+      }
+      kept.insert(kept.end(), after.begin(), after.end());
       kept.insert(kept.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
       args = std::move(kept);
       return;
     }
     const std::string name = OptionName(token);
     const CLI::Option* own = name.empty() ? nullptr : app.get_option_no_throw(name);
-    const CLI::Option* foreign = name.empty() || own ? nullptr : SubcommandOption(app, name);
-    std::vector<std::string>& to = foreign ? moved : kept;
+    const CLI::Option* other = name.empty() || own ? nullptr : SubcommandOption(app, name);
+    if (other) foreign.push_back({});
+    std::vector<std::string>& to = other ? foreign.back() : kept;
     to.push_back(token);
-    const CLI::Option* option = own ? own : foreign;
+    const CLI::Option* option = own ? own : other;
     const bool value_follows = option && option->get_items_expected_min() > 0 &&
                                token.find('=') == std::string::npos && i + 1 < args.size();
     if (value_follows) to.push_back(args[++i]);
@@ -80,28 +84,29 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   return d[a.size()][b.size()];
 }
 
-// The option names `unknown` could have meant: those of `app` and of the subcommands parsed
-// (whose unknown options fall through to their parent).
-void CollectOptionNames(const CLI::App& app, std::vector<std::string>& names) {
+// The long option names (without "--") `unknown` could have meant: those of `app` and of the
+// subcommands parsed (whose unknown options fall through to their parent).
+void CollectLongNames(const CLI::App& app, std::vector<std::string>& names) {
   for (const CLI::Option* option : app.get_options()) {
-    for (const std::string& l : option->get_lnames()) names.push_back("--" + l);
-    for (const std::string& s : option->get_snames()) names.push_back("-" + s);
+    names.insert(names.end(), option->get_lnames().begin(), option->get_lnames().end());
   }
-  for (const CLI::App* sub : app.get_subcommands()) CollectOptionNames(*sub, names);
+  for (const CLI::App* sub : app.get_subcommands()) CollectLongNames(*sub, names);
 }
 
-// The known option nearest to `unknown` (a typo: at most 2 edits, fewer than half its
-// letters), or "".
+// The known long option nearest to `unknown` if it is a typo of it (at most a third of its
+// letters edited, at least one), or "".
 std::string NearestOption(const CLI::App& app, const std::string& unknown) {
+  const std::string letters =
+      unknown.substr(std::min(unknown.find_first_not_of('-'), unknown.size()));
   std::vector<std::string> names;
-  CollectOptionNames(app, names);
+  CollectLongNames(app, names);
   std::string nearest;
-  std::size_t best = std::min<std::size_t>(3, (unknown.size() + 1) / 2);
+  std::size_t best = std::max<std::size_t>(1, letters.size() / 3) + 1;
   for (const std::string& name : names) {
-    const std::size_t distance = EditDistance(unknown, name);
+    const std::size_t distance = EditDistance(letters, name);
     if (distance < best) {
       best = distance;
-      nearest = name;
+      nearest = "--" + name;
     }
   }
   return nearest;
