@@ -31,8 +31,7 @@ namespace handpick::monitor {
 namespace {
 
 constexpr const char* kCommonFooter =
-    "DDS options go after the subcommand; --log-level, --config, --print-config and --version "
-    "before or after it. Logs go to stderr, data to stdout.";
+    "Every option goes before or after the subcommand. Logs go to stderr, data to stdout.";
 
 // A monitor is a passive observer: where it shares a machine with the control path (the
 // station's laptop, a test host) it must not take CPU time from it. Twenty monitors woken by

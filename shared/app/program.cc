@@ -1,12 +1,134 @@
 #include "shared/app/program.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "shared/config/config_loader.h"
 #include "shared/logging/logging.h"
 
 namespace handpick::app {
+namespace {
+
+// "--domain=5" -> "--domain"; a token that is not an option -> "".
+std::string OptionName(const std::string& token) {
+  if (token.size() < 2 || token[0] != '-') return {};
+  return token.substr(0, token.find('='));
+}
+
+// The subcommand of `app` called `name`, or nullptr.
+const CLI::App* Subcommand(const CLI::App& app, const std::string& name) {
+  const auto named = app.get_subcommands(
+      [&](const CLI::App* sub) { return !sub->get_name().empty() && sub->check_name(name); });
+  return named.empty() ? nullptr : named.front();
+}
+
+// The option `name` of any subcommand of `app`, or nullptr.
+const CLI::Option* SubcommandOption(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (const CLI::Option* option = sub->get_option_no_throw(name)) return option;
+  }
+  return nullptr;
+}
+
+// Moves the options written before the subcommand that the subcommand knows and the program
+// does not (e.g. `handpick-monitor --domain 5 status`) to just after it, so the subcommand
+// parses them as if written there: its own defaults, environment variables and counts stay in
+// force. `args` holds the arguments without the program name, in order.
+void MoveSubcommandOptionsAfterSubcommand(const CLI::App& app, std::vector<std::string>& args) {
+  std::vector<std::vector<std::string>> foreign;  // each: the option, then its value if any
+  std::vector<std::string> kept;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& token = args[i];
+    if (token == "--") return;
+    if (const CLI::App* sub = Subcommand(app, token)) {
+      std::vector<std::string> after = {token};
+      for (const auto& option : foreign) {
+        auto& to = sub->get_option_no_throw(OptionName(option.front())) ? after : kept;
+        to.insert(to.end(), option.begin(), option.end());
+      }
+      kept.insert(kept.end(), after.begin(), after.end());
+      kept.insert(kept.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+      args = std::move(kept);
+      return;
+    }
+    const std::string name = OptionName(token);
+    const CLI::Option* own = name.empty() ? nullptr : app.get_option_no_throw(name);
+    const CLI::Option* other = name.empty() || own ? nullptr : SubcommandOption(app, name);
+    if (other) foreign.push_back({});
+    std::vector<std::string>& to = other ? foreign.back() : kept;
+    to.push_back(token);
+    const CLI::Option* option = own ? own : other;
+    const bool value_follows = option && option->get_items_expected_min() > 0 &&
+                               token.find('=') == std::string::npos && i + 1 < args.size();
+    if (value_follows) to.push_back(args[++i]);
+  }
+}
+
+// Edits (insert, delete, replace, swap two neighbours) that turn `a` into `b`.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t replace = d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, replace});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The long option names (without "--") `unknown` could have meant: those of `app` and of the
+// subcommands parsed (whose unknown options fall through to their parent).
+void CollectLongNames(const CLI::App& app, std::vector<std::string>& names) {
+  for (const CLI::Option* option : app.get_options()) {
+    names.insert(names.end(), option->get_lnames().begin(), option->get_lnames().end());
+  }
+  for (const CLI::App* sub : app.get_subcommands()) CollectLongNames(*sub, names);
+}
+
+// The known long option nearest to `unknown` if it is a typo of it (at most a third of its
+// letters edited, at least one), or "".
+std::string NearestOption(const CLI::App& app, const std::string& unknown) {
+  const std::string letters =
+      unknown.substr(std::min(unknown.find_first_not_of('-'), unknown.size()));
+  std::vector<std::string> names;
+  CollectLongNames(app, names);
+  std::string nearest;
+  std::size_t best = std::max<std::size_t>(1, letters.size() / 3) + 1;
+  for (const std::string& name : names) {
+    const std::size_t distance = EditDistance(letters, name);
+    if (distance < best) {
+      best = distance;
+      nearest = "--" + name;
+    }
+  }
+  return nearest;
+}
+
+// "unknown option --domian; did you mean --domain?" for each left-over option; "" when no
+// left-over option has a near known name (CLI11's own message then says what was not expected).
+std::string UnknownOptionHints(const CLI::App& app) {
+  std::string hints;
+  bool any_near = false;
+  for (const std::string& token : app.remaining(true)) {
+    const std::string name = OptionName(token);
+    if (name.empty()) continue;
+    const std::string nearest = NearestOption(app, name);
+    any_near = any_near || !nearest.empty();
+    hints += app.get_name() + ": unknown option " + name +
+             (nearest.empty() ? std::string() : "; did you mean " + nearest + "?") + "\n";
+  }
+  return any_near ? hints : std::string();
+}
+
+}  // namespace
 
 void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
   app.add_option("--config", flags.config_file,
@@ -22,10 +144,23 @@ void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
 
 int RunProgram(CLI::App& app, int argc, char** argv, CommonFlags& flags,
                const std::function<int()>& body) {
+  std::vector<std::string> args(argv + std::min(argc, 1), argv + argc);
+  MoveSubcommandOptionsAfterSubcommand(app, args);
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
   try {
-    app.parse(argc, argv);
+    app.parse(args);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // A misspelt option is the likely cause of the error, even when CLI11 first trips over
+    // something else (its value taken as a positional argument, a required option missing).
+    const std::string hints = UnknownOptionHints(app);
+    std::cerr << hints;
+    if (hints.empty() || dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) {
+      app.exit(e);
+    } else {
+      std::cerr << "Run with --help for more information.\n";
+    }
+    return kExitUsage;
   }
   const std::string name = app.get_name();
   try {

@@ -2,13 +2,15 @@
 // HANDPICK_PROGRAMS list of handpick_program): --help and --version exit 0 on stdout with
 // nothing on stderr; --help lists --config, --print-config, --log-level, --version and documents
 // the exit codes; programs that talk DDS list --domain; --print-config prints the effective
-// configuration on stdout. Known gaps are listed below with their owner; a listed gap that
-// gets fixed fails the test too, so the list stays true.
+// configuration on stdout; a usage error exits 2 with its reason on stderr. Known gaps are listed
+// below with their owner; a listed gap that gets fixed fails the test too, so the list stays true.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,9 +59,27 @@ const std::set<std::pair<std::string, Convention>> kKnownGaps = {
     {"handpick-hand", Convention::kExitCodesInHelp},
     {"handpick-hand-eval", Convention::kExitCodesInHelp},
     {"handpick-camera", Convention::kExitCodesInHelp},
-    // A required subcommand / --link makes `--print-config` alone a usage error (exit 2).
-    {"handpick-virtual-bus", Convention::kPrintConfigAlone},
 };
+
+// One usage error per program and a word its message must hold; programs not listed get a bad
+// --log-level. Each must exit 2 with the message on stderr, before doing any work.
+const std::map<std::string, std::pair<std::vector<std::string>, std::string>> kUsageErrors = {
+    {"robot_server", {{"--dds-identity", "robot"}, "needs --dds-security"}},
+    {"operator_station", {{"--dds-security", "/tmp"}, "needs --dds-identity"}},
+    {"handpick-monitor", {{"status", "--dds-security", "/tmp"}, "needs --dds-identity"}},
+    {"handpick-camera", {{"--dds-identity", "robot"}, "needs --dds-security"}},
+    {"handpick-hand", {{"/nonexistent/take.ndjson.gz"}, "/nonexistent/take.ndjson.gz"}},
+    {"handpick-hand-eval", {{"--data-dir", "/nonexistent"}, "/nonexistent"}},
+    {"handpick-dxl", {{"read", "1"}, "ITEM"}},
+    {"handpick-virtual-bus", {{"--baud", "fast"}, "--baud"}},
+};
+
+const Program& ProgramNamed(const std::string& name) {
+  const auto found = std::find_if(kPrograms.begin(), kPrograms.end(),
+                                  [&](const Program& p) { return p.name == name; });
+  if (found == kPrograms.end()) throw std::runtime_error(name + " is not in HANDPICK_PROGRAMS");
+  return *found;
+}
 
 bool Contains(const std::string& text, const std::string& word) {
   return text.find(word) != std::string::npos;
@@ -106,6 +126,79 @@ TEST_P(ProgramConventionsTest, PrintConfigAlonePrintsTheConfigurationOnStdout) {
                    "print its configuration for `--print-config` alone (exit 0, stdout only)");
 }
 
+TEST_P(ProgramConventionsTest, UsageErrorExitsTwoWithTheReasonOnStderr) {
+  const Program& p = GetParam();
+  const auto listed = kUsageErrors.find(p.name);
+  const auto [args, reason] = listed != kUsageErrors.end()
+                                  ? listed->second
+                                  : std::pair<std::vector<std::string>, std::string>{
+                                        {"--log-level", "loud"}, "unknown log level 'loud'"};
+  const ProcessResult run = RunToCompletion(p, args);
+  EXPECT_EQ(run.exit_code, 2) << p.name << " " << args.front() << "\n" << run.err;
+  EXPECT_TRUE(Contains(run.err, reason)) << p.name << " stderr:\n" << run.err;
+}
+
+TEST_P(ProgramConventionsTest, UnknownOptionSuggestsTheNearestOne) {
+  const Program& p = GetParam();
+  const ProcessResult run = RunToCompletion(p, {"--log-levle", "debug"});
+  EXPECT_EQ(run.exit_code, 2) << p.name << "\n" << run.err;
+  EXPECT_TRUE(Contains(run.err, "unknown option --log-levle; did you mean --log-level?"))
+      << p.name << " stderr:\n"
+      << run.err;
+}
+
+// A subcommand's options count as near names too, before or after the subcommand.
+TEST(ProgramConventionsSuggestionTest, SubcommandOptionsAreSuggested) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"status", "--domian", "5"},
+                                                                {"--domian", "5", "status"}}) {
+    const ProcessResult run = RunToCompletion(ProgramNamed("handpick-monitor"), args);
+    EXPECT_EQ(run.exit_code, 2) << args.front() << "\n" << run.err;
+    EXPECT_TRUE(Contains(run.err, "unknown option --domian; did you mean --domain?"))
+        << args.front() << "\n"
+        << run.err;
+  }
+}
+
+// A subcommand's options are taken before it as well as after it: each order of `before`
+// (ahead of the subcommand) and `after` must do the same, which `shows` (on stdout or stderr)
+// proves. No hardware or robot is there, so the runs fail at run time (exit 1), never with 2.
+struct BothOrders {
+  std::string program;
+  std::string subcommand;
+  std::vector<std::string> before;
+  std::vector<std::string> after;
+  std::string shows;
+};
+const std::vector<BothOrders> kBothOrders = {
+    {"handpick-monitor",
+     "status",
+     {"--domain", "229"},
+     {"--once", "--timeout", "0.2"},
+     "no robot on domain 229"},
+    {"handpick-dxl",
+     "scan",
+     {"--ids", "3-4", "--yes"},
+     {"--device", "/nonexistent/tty"},
+     "scanning /nonexistent/tty at 1000000 bit/s, Protocol 1.0, ids 3-4"},
+};
+
+TEST(ProgramConventionsOrderTest, SubcommandOptionsWorkBeforeOrAfterTheSubcommand) {
+  for (const BothOrders& c : kBothOrders) {
+    std::vector<std::string> ahead = c.before;
+    ahead.push_back(c.subcommand);
+    ahead.insert(ahead.end(), c.after.begin(), c.after.end());
+    std::vector<std::string> behind = {c.subcommand};
+    behind.insert(behind.end(), c.before.begin(), c.before.end());
+    behind.insert(behind.end(), c.after.begin(), c.after.end());
+    for (const auto& args : {ahead, behind}) {
+      const ProcessResult run = RunToCompletion(ProgramNamed(c.program), args);
+      EXPECT_EQ(run.exit_code, 1) << c.program << " " << args.front() << "\n" << run.err;
+      EXPECT_TRUE(Contains(run.out + run.err, c.shows)) << c.program << " " << args.front() << "\n"
+                                                        << run.out << run.err;
+    }
+  }
+}
+
 // The programs of kDdsPrograms.
 class DdsProgramConventionsTest : public ::testing::TestWithParam<Program> {};
 
@@ -133,6 +226,9 @@ TEST(ProgramConventionsListTest, EveryKnownProgramIsChecked) {
   }
   for (const auto& [name, convention] : kKnownGaps) {
     EXPECT_EQ(names.count(name), 1u) << "kKnownGaps names " << name << ", not a program";
+  }
+  for (const auto& [name, usage_error] : kUsageErrors) {
+    EXPECT_EQ(names.count(name), 1u) << "kUsageErrors names " << name << ", not a program";
   }
   for (const auto& [name, subcommands] : kDdsPrograms) {
     EXPECT_EQ(names.count(name), 1u) << "kDdsPrograms names " << name << ", not a program";
