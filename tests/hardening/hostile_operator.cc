@@ -24,6 +24,7 @@ HostileOperator::HostileOperator(const dds::DdsFlags& flags,
       heartbeat_period_(heartbeat_period),
       participant_(dds::MakeParticipant(flags)),
       target_writer_(participant_),
+      command_writer_(participant_),
       session_id_(static_cast<std::uint64_t>(dds::WallClockMicros())) {}
 
 handpick_TargetPose HostileOperator::ValidTarget(const handpick_Vec3& position_m) {
@@ -70,6 +71,15 @@ void HostileOperator::Repeat(std::chrono::milliseconds duration, const handpick_
     Write(position_m ? ValidTarget(*position_m) : Heartbeat());
     std::this_thread::sleep_for(heartbeat_period_);
   }
+}
+
+void HostileOperator::Rearm() {
+  auto command = dds::MakeSample<handpick_OperatorCommand>(flags_.robot_id);
+  command.session_id = session_id_;
+  command.seq = ++command_seq_;
+  command.kind = handpick_CMD_REARM;
+  command.time_us = dds::WallClockMicros();
+  if (!command_writer_.Write(command).ok()) ++write_failures_;
 }
 
 }  // namespace handpick::hardening

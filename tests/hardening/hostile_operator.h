@@ -28,6 +28,8 @@ class HostileOperator {
   void Stream(const handpick_Vec3& position_m, std::chrono::milliseconds duration);
   // Hand-less heartbeats for `duration`.
   void Hold(std::chrono::milliseconds duration);
+  // Re-arms tracking after the robot saw this operator's link lost (CMD_REARM of its session).
+  void Rearm();
 
  private:
   handpick_TargetPose Heartbeat();
@@ -39,8 +41,10 @@ class HostileOperator {
   std::chrono::milliseconds heartbeat_period_;
   dds::Participant participant_;
   dds::Writer<handpick_TargetPose> target_writer_;
+  dds::Writer<handpick_OperatorCommand> command_writer_;
   std::uint64_t session_id_ = 0;
   std::uint64_t seq_ = 0;
+  std::uint64_t command_seq_ = 0;
   std::uint64_t write_failures_ = 0;
 };
 

@@ -107,8 +107,11 @@ TEST_F(IncomingFieldsDdsTest, EveryBadNumberInATargetIsRefusedAndNothingMoves) {
   // The control: the same target without the bad value is followed.
   const handpick_JointState before = LatestJoints();
   const std::int64_t sent_us = dds::WallClockMicros();
-  // Streamed until the goals move, up to 10 s: a loaded machine may take a while to re-arm.
+  // Streamed until the goals move, up to 10 s. A loaded machine may have stalled this test's
+  // heartbeats past the robot's 200 ms hold: it then waits for a re-arm, as after a link loss.
   for (int slice = 0; slice < 20 && MaxGoalChange(sent_us, before) <= 0.01; ++slice) {
+    const auto latest = observer_->LatestStatus(kRobotId);
+    if (latest && latest->rearm_required) operator_->Rearm();
     operator_->Stream(system_testing::kValidPositionM, 500ms);
   }
   EXPECT_GT(MaxGoalChange(sent_us, before), 0.01) << "a valid target did not move the goals";
