@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "shared/dds/text_field.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::station {
 namespace {
@@ -13,17 +14,13 @@ namespace {
 constexpr std::array<std::string_view, 4> kJointItems = {"waist", "shoulder", "elbow",
                                                          "wrist_pitch"};
 
-std::string_view ResultWord(handpick_SelfCheckResult result) {
-  switch (result) {
-    case handpick_CHECK_PASSED:
-      return "ok";
-    case handpick_CHECK_FAILED:
-      return "FAILED";
-    case handpick_CHECK_RUNNING:
-      return "running";
-    case handpick_CHECK_NOT_RUN:
-      return "-";
-  }
+// By the value's IDL name: a hostile or newer robot's value outside the enum is "?", and the
+// field is never loaded as the enum type (that would be undefined for such a value).
+std::string_view ResultWord(std::string_view result_name) {
+  if (result_name == "CHECK_PASSED") return "ok";
+  if (result_name == "CHECK_FAILED") return "FAILED";
+  if (result_name == "CHECK_RUNNING") return "running";
+  if (result_name == "CHECK_NOT_RUN") return "-";
   return "?";
 }
 
@@ -38,11 +35,12 @@ std::string SelfCheckLine(const handpick_RobotStatus& status) {
     const handpick_SelfCheckItem& item = status.self_check[i];
     const auto known = std::find(kJointItems.begin(), kJointItems.end(), dds::TextOf(item.name));
     if (known == kJointItems.end()) continue;
-    any_result = any_result || item.result != handpick_CHECK_NOT_RUN;
+    const std::string_view result = wire::SelfCheckResultName(item.result);
+    any_result = any_result || result != "CHECK_NOT_RUN";
     line += line.empty() ? "check " : ", ";
     line += *known;
     line += ' ';
-    line += ResultWord(item.result);
+    line += ResultWord(result);
   }
   return any_result ? line : std::string();
 }

@@ -80,10 +80,15 @@ class FieldCheck {
                    static_cast<long long>(high));
     }
   }
-  // `name` is the value's IDL name, UNKNOWN when this build has none.
-  void Enum(const char* field, std::string_view name, int value) {
+  // `name` is the value's IDL name, UNKNOWN when this build has none. The field is read as the
+  // 32-bit integer it is on the wire: loading a value outside the enum as the enum is undefined.
+  template <class E>
+  void Enum(const char* field, std::string_view name, const E& value) {
+    static_assert(sizeof(E) == sizeof(std::int32_t));
     if (!problem_ && name == kUnknownEnumName) {
-      problem_.Set("%s %s is %d, not a value this program knows", type_, field, value);
+      std::int32_t raw = 0;
+      std::memcpy(&raw, &value, sizeof raw);
+      problem_.Set("%s %s is %d, not a value this program knows", type_, field, raw);
     }
   }
   template <std::size_t N>
