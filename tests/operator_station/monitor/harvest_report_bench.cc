@@ -88,7 +88,7 @@ nlohmann::json MeasureReport(const std::filesystem::path& dir, double hours) {
   const auto faults = db.Faults({});
   const double read_s = Since(start);
   start = Clock::now();
-  const auto figures = report::ComputeFigures(picks, sessions, faults);
+  const auto figures = harvest_log::ComputeFigures(picks, sessions, faults);
   const std::string page = report::ReportPage(figures, {db_path.string(), "all rows", 0});
   const double draw_s = Since(start);
   return {{"hours", hours},
