@@ -7,6 +7,8 @@
 #include <string>
 
 #include "shared/dds/link_clock.h"
+#include "shared/dds/reader.h"
+#include "shared/dds/status.h"
 #include "shared/wire/sample_check.h"
 
 namespace handpick::monitor {
@@ -24,6 +26,19 @@ class BelievedSamples {
       return refused_.Admit(sample, dds::MonotonicMicros());
     }
     return true;
+  }
+  // Takes everything `reader` holds, in batches until it is empty, and passes each believable
+  // sample to `add`; the first DDS error ends it and is returned.
+  template <class T, class Add>
+  dds::Status TakeBelieved(dds::Reader<T>& reader, Add&& add) {
+    while (true) {
+      const auto taken = reader.Take();
+      if (!taken.ok()) return taken.status();
+      for (const T& sample : taken->samples) {
+        if (Believe(sample)) add(sample);
+      }
+      if (taken->samples.empty() && taken->not_alive_notices == 0) return {};
+    }
   }
   // Logs the samples dropped since the last line, when a line is due.
   void Report();

@@ -197,14 +197,9 @@ class LogFeed {
   }
   template <class T>
   bool Take(dds::Reader<T>& reader) {
-    while (true) {
-      const auto taken = reader.Take();
-      if (!taken.ok()) return Fail(taken.status());
-      for (const T& sample : taken->samples) {
-        if (believed_.Believe(sample)) batch_.emplace_back(sample);
-      }
-      if (taken->samples.empty() && taken->not_alive_notices == 0) return true;
-    }
+    const dds::Status status =
+        believed_.TakeBelieved(reader, [this](const T& sample) { batch_.emplace_back(sample); });
+    return status.ok() || Fail(status);
   }
   HarvestLogBuilder& BuilderOf(const char* robot_id) {
     auto& builder = builders_[robot_id];

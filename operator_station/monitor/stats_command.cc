@@ -66,14 +66,9 @@ class StatsFeed {
  private:
   template <class T>
   bool Drain(dds::Reader<T>& reader, StatsCollector& collector) {
-    while (true) {
-      const auto taken = reader.Take();
-      if (!taken.ok()) return Fail(taken.status());
-      for (const T& sample : taken->samples) {
-        if (believed_.Believe(sample)) collector.Add(sample);
-      }
-      if (taken->samples.empty() && taken->not_alive_notices == 0) return true;
-    }
+    const dds::Status status =
+        believed_.TakeBelieved(reader, [&](const T& sample) { collector.Add(sample); });
+    return status.ok() || Fail(status);
   }
   static bool Fail(const dds::Status& status) {
     logging::Get("monitor")->error("{}", status.ToString());
