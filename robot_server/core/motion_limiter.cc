@@ -21,6 +21,12 @@ MotionLimiter MotionLimiter::FromConfig(const config::MotionConfig& config) {
                         LimitFromConfig(config.elbow()), LimitFromConfig(config.wrist_pitch())});
 }
 
+JointVector MotionLimiter::max_speeds() const {
+  JointVector speeds;
+  for (int j = 0; j < 4; ++j) speeds[j] = limits_[j].max_speed_rad_s;
+  return speeds;
+}
+
 void MotionLimiter::Reset(const JointVector& position) {
   position_ = position;
   velocity_.setZero();

@@ -32,6 +32,8 @@ class MotionLimiter {
 
   const JointVector& position() const { return position_; }
   const JointVector& velocity() const { return velocity_; }
+  // Each joint's speed limit (rad/s), before the operator's speed setting.
+  JointVector max_speeds() const;
   // True when every joint is within `tolerance_rad` of `goal` and nearly at rest.
   bool Arrived(const JointVector& goal, double tolerance_rad) const;
 

@@ -26,12 +26,6 @@ JointVector PoseToJoints(const config::JointPoseDeg& pose) {
 
 Eigen::Vector3d PointToVector(const config::PointM& p) { return {p.x_m(), p.y_m(), p.z_m()}; }
 
-JointVector MaxSpeeds(const config::MotionConfig& motion) {
-  return JointVector(
-      DegToRad(motion.waist().max_speed_deg_s()), DegToRad(motion.shoulder().max_speed_deg_s()),
-      DegToRad(motion.elbow().max_speed_deg_s()), DegToRad(motion.wrist_pitch().max_speed_deg_s()));
-}
-
 AbortReason AbortReasonFor(RobotMode mode) {
   return mode == RobotMode::kEmergencyStop ? AbortReason::kEmergencyStop : AbortReason::kServoFault;
 }
@@ -110,7 +104,7 @@ RobotController::RobotController(const config::RobotConfig& config, std::uint32_
       joint_check_(
           config.self_check(), ik_.model(),
           hardware::GravityLoadModel(config.servo_bus(), hardware::GeometryOf(config.arm())),
-          MaxSpeeds(config.motion())) {
+          limiter_.max_speeds()) {
   const kinematics::IkResult ready =
       ik_.Solve(PointToVector(config.harvest().ready_position()), JointVector::Zero());
   if (!ready.ok()) {
