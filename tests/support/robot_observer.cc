@@ -117,16 +117,16 @@ std::optional<handpick_RobotStatus> RobotObserver::WaitForStatusFrom(
   return found;
 }
 
-std::optional<handpick_Fault> RobotObserver::WaitForFault(const std::string& robot_id,
-                                                          std::int64_t since_us,
-                                                          const FaultTest& test,
-                                                          std::chrono::milliseconds timeout) const {
-  std::optional<handpick_Fault> found;
+template <class T, class Test>
+std::optional<T> RobotObserver::WaitForFirst(const std::vector<T>& samples,
+                                             const std::string& robot_id, const Test& test,
+                                             std::chrono::milliseconds timeout) const {
+  std::optional<T> found;
   PollUntil(
       [&] {
-        for (const handpick_Fault& fault : faults_) {
-          if (OfRobot(fault, robot_id) && fault.time_us >= since_us && test(fault)) {
-            found = fault;
+        for (const T& sample : samples) {
+          if (OfRobot(sample, robot_id) && test(sample)) {
+            found = sample;
             return true;
           }
         }
@@ -136,21 +136,19 @@ std::optional<handpick_Fault> RobotObserver::WaitForFault(const std::string& rob
   return found;
 }
 
+std::optional<handpick_Fault> RobotObserver::WaitForFault(const std::string& robot_id,
+                                                          std::int64_t since_us,
+                                                          const FaultTest& test,
+                                                          std::chrono::milliseconds timeout) const {
+  return WaitForFirst(
+      faults_, robot_id,
+      [&](const handpick_Fault& fault) { return fault.time_us >= since_us && test(fault); },
+      timeout);
+}
+
 std::optional<handpick_HarvestEvent> RobotObserver::WaitForHarvestEvent(
     const std::string& robot_id, const HarvestTest& test, std::chrono::milliseconds timeout) const {
-  std::optional<handpick_HarvestEvent> found;
-  PollUntil(
-      [&] {
-        for (const handpick_HarvestEvent& event : harvest_events_) {
-          if (OfRobot(event, robot_id) && test(event)) {
-            found = event;
-            return true;
-          }
-        }
-        return false;
-      },
-      timeout);
-  return found;
+  return WaitForFirst(harvest_events_, robot_id, test, timeout);
 }
 
 bool RobotObserver::WaitForJointStates(const std::string& robot_id, std::int64_t since_us,

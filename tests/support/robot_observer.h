@@ -72,6 +72,10 @@ class RobotObserver {
                                                         std::chrono::milliseconds timeout) const;
   // Polls `ready` (under the lock) every few milliseconds until it is true or `timeout`.
   bool PollUntil(const std::function<bool()>& ready, std::chrono::milliseconds timeout) const;
+  // The first of `samples` (a member, read under the lock) of `robot_id` passing `test`.
+  template <class T, class Test>
+  std::optional<T> WaitForFirst(const std::vector<T>& samples, const std::string& robot_id,
+                                const Test& test, std::chrono::milliseconds timeout) const;
 
   dds::Participant participant_;
   dds::Reader<handpick_RobotStatus> status_reader_;
