@@ -20,5 +20,5 @@ handpick_library(handpick_console
     video_message.cc
     video_relay.cc
     ${console_page_source}
-  DEPS handpick_web handpick_wire handpick_harvest_figures handpick_harvest_log handpick_dds handpick_stats handpick_config handpick_app
+  DEPS handpick_web handpick_wire handpick_harvest_figures handpick_harvest_log handpick_dds handpick_stats handpick_config handpick_app handpick_thread_priority
        handpick_logging nlohmann_json::nlohmann_json Eigen3::Eigen CLI11::CLI11)

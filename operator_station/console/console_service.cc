@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "operator_station/console/console_page.h"
+#include "shared/app/thread_priority.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/logging/logging.h"
 #include "shared/wire/sample_json.h"
@@ -96,6 +97,7 @@ ConsoleCounters ConsoleService::counters() const {
 }
 
 void ConsoleService::PushLoop() {
+  app::LeaveRealtimeClass();  // the pages' 10 Hz snapshots yield to the control path
   const auto period = std::chrono::microseconds(
       static_cast<std::int64_t>(1e6 / std::clamp(options_.push_rate_hz, 1.0, 100.0)));
   auto next = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 #include "operator_station/console/video_relay.h"
 
+#include "shared/app/thread_priority.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
@@ -88,6 +89,7 @@ std::size_t VideoRelay::viewers() const {
 }
 
 void VideoRelay::RelayLoop() {
+  app::LeaveRealtimeClass();  // video signalling yields to the control path
   for (;;) {
     {
       std::lock_guard lock(mutex_);

@@ -9,6 +9,7 @@
 
 #include "operator_station/station/station_node.h"
 #include "shared/app/program.h"
+#include "shared/app/thread_priority.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
 
@@ -38,8 +39,10 @@ int main(int argc, char** argv) {
   bool fast = false;
   station::StationOptions options;
   options.station_id = HostName();
+  int realtime_priority = 0;
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
+  app::AddRealtimePriorityFlag(app, realtime_priority);
   app.add_option("--source", source,
                  "Hand source: scripted, leapc, the Leap tracking service's WebSocket "
                  "(ws://HOST[:PORT][/PATH], e.g. ws://127.0.0.1:6437/v6.json; reconnects when "
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
     options.interactive = isatty(STDIN_FILENO) && isatty(STDERR_FILENO);
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
+    app::EnterRealtimeClass(realtime_priority, "station");
     station::StationNode node(std::move(options));
     const int code = node.Run(g_stop);
     const station::SessionSummary summary = node.Summary();

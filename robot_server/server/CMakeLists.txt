@@ -4,4 +4,5 @@ handpick_library(handpick_robot_node
           operator_link_timing.cc
   DEPS handpick_robot_core handpick_dds handpick_joint_bus_factory handpick_tool_drivers
        handpick_app handpick_logging handpick_harvest_log Threads::Threads)
-handpick_program(robot_server SOURCES main.cc DEPS handpick_robot_node handpick_hardware_config_check)
+handpick_program(robot_server SOURCES main.cc
+  DEPS handpick_robot_node handpick_hardware_config_check handpick_thread_priority)

@@ -9,6 +9,7 @@
 #include "robot_server/server/robot_node.h"
 #include "shared/app/program.h"
 #include "shared/app/state_directory.h"
+#include "shared/app/thread_priority.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/dds_flags.h"
 
@@ -54,8 +55,10 @@ int main(int argc, char** argv) {
   std::string state_dir = app::DefaultStateDirectory().string();
   harvest_log::Retention retention;
   bool no_harvest_log = false;
+  int realtime_priority = 0;
   app::AddCommonFlags(app, common);
   dds::AddDdsFlags(app, dds_flags);
+  app::AddRealtimePriorityFlag(app, realtime_priority);
   app.add_option("--hardware", hardware,
                  "Servo bus: sim (simulated arm) or dynamixel:DEVICE (e.g. dynamixel:/dev/ttyUSB0, "
                  "or a handpick-virtual-bus link); default from the config (sim)");
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
     RequireServoDevice(config.servo_bus());
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
+    app::EnterRealtimeClass(realtime_priority, "robot");
     robot::RobotNode node({config, dds_flags, duration_s, state_dir, retention, !no_harvest_log});
     return node.Run(g_stop);
   });

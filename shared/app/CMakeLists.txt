@@ -6,3 +6,7 @@ target_compile_definitions(handpick_app PRIVATE HANDPICK_VERSION="${PROJECT_VERS
 # cache in another clone.
 set_source_files_properties(data_paths.cc PROPERTIES COMPILE_DEFINITIONS
   "HANDPICK_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";HANDPICK_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/deploy\"")
+# Apart from handpick_app so the web server and the log writers can leave the real-time class
+# without linking the programs' command-line layer.
+handpick_library(handpick_thread_priority SOURCES thread_priority.cc
+  DEPS handpick_logging CLI11::CLI11)

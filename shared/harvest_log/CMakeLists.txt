@@ -3,7 +3,7 @@
 find_package(SQLite3 REQUIRED)
 handpick_library(handpick_harvest_log
   SOURCES harvest_log_builder.cc harvest_log_db.cc harvest_log_writer.cc
-  DEPS handpick_idl handpick_wire handpick_kinematics handpick_logging SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  DEPS handpick_idl handpick_wire handpick_kinematics handpick_logging handpick_thread_priority SQLite::SQLite3 nlohmann_json::nlohmann_json)
 
 # The day's figures from the log's rows (picks per hour, time per fruit, phases, faults): pure,
 # shared by the monitor's report and the console's session tiles.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "shared/app/thread_priority.h"
 #include "shared/logging/logging.h"
 
 namespace handpick::harvest_log {
@@ -20,10 +21,10 @@ std::filesystem::path AsidePath(const std::filesystem::path& path, std::int64_t 
 
 HarvestLogWriter::HarvestLogWriter(std::filesystem::path path, Retention retention,
                                    std::function<std::int64_t()> now_us)
-    : path_(std::move(path)),
-      retention_(retention),
-      now_us_(std::move(now_us)),
-      thread_([this] { Run(); }) {}
+    : path_(std::move(path)), retention_(retention), now_us_(std::move(now_us)), thread_([this] {
+        app::LeaveRealtimeClass();  // SQLite commits are not on the control path
+        Run();
+      }) {}
 
 HarvestLogWriter::~HarvestLogWriter() {
   stop_.store(true, std::memory_order_release);

@@ -18,6 +18,6 @@ handpick_library(handpick_web NO_UNITY
     tls_identity.cc
     access_setup.cc
   DEPS handpick_web_access Boost::headers Threads::Threads OpenSSL::SSL OpenSSL::Crypto
-       handpick_logging)
+       handpick_logging handpick_thread_priority)
 target_compile_definitions(handpick_web PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                                                 BOOST_BEAST_SEPARATE_COMPILATION)

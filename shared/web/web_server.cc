@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "shared/app/thread_priority.h"
 #include "shared/logging/logging.h"
 #include "shared/web/http_session.h"
 #include "shared/web/server_context.h"
@@ -203,7 +204,10 @@ void WebServer::Start() {
   impl_->Listen();
   impl_->running = true;
   impl_->AcceptNext();
-  impl_->thread = std::thread([this]() { impl_->io.run(); });
+  impl_->thread = std::thread([this]() {
+    app::LeaveRealtimeClass();  // pages never hold a core the control path may need
+    impl_->io.run();
+  });
 }
 
 void WebServer::Stop() {

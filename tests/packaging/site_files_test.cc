@@ -78,6 +78,17 @@ TEST(SiteFilesTest, UnitsStartTheInstalledProgramsWithTheirSiteConfig) {
   ExpectUnitStarts("handpick-operator.service", "operator_station", "operator.pbtxt");
 }
 
+// The control programs ask for the real-time class, and the unit's limit lets the unprivileged
+// user have that priority (without it they warn and run in the ordinary class).
+TEST(SiteFilesTest, ControlUnitsRunTheControlPathInTheRealtimeClassTheyAreAllowed) {
+  for (const char* unit : {"handpick-robot.service", "handpick-operator.service"}) {
+    const std::string text = ReadFile(SourceDir() / "deploy/systemd" / unit);
+    const std::string asked = Capture(text, R"(\nExecStart=.*--realtime-priority (\d+))");
+    EXPECT_FALSE(asked.empty()) << unit;
+    EXPECT_EQ(Capture(text, R"(\nLimitRTPRIO=(\d+))"), asked) << unit;
+  }
+}
+
 TEST(SiteFilesTest, RobotUnitRunsAsTheDialoutSystemUser) {
   const std::string text = ReadFile(SourceDir() / "deploy/systemd/handpick-robot.service");
   EXPECT_EQ(Capture(text, R"(\nUser=(\S+))"), "handpick");

@@ -4,7 +4,7 @@
 // as in handpick_system_latency) with the monitors over without; targets x1.10 and x1.20.
 // Reports; exit 1 only when the run itself broke.
 //   handpick_soak_monitors [--seconds 60] [--monitors 20] [--rate 120] [--dds-profile NAME]
-//                          [--json]
+//                          [--realtime-priority 40] [--json]
 #include <fmt/format.h>
 #include <signal.h>
 
@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "shared/app/thread_priority.h"
 #include "tests/soak/soak_report.h"
 #include "tests/support/dds_test_env.h"
 
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   o.warmup_s = 5;
   int monitors = 20;
   bool json = false;
+  o.realtime_priority = app::kServiceRealtimePriority;
   app.add_option("--seconds", o.seconds, "Measured seconds per phase")
       ->check(CLI::Range(1.0, 3600.0));
   app.add_option("--monitors", monitors, "Monitors in the loaded phase")->check(CLI::Range(1, 100));
@@ -45,6 +47,11 @@ int main(int argc, char** argv) {
   app.add_option("--dds-profile", profile,
                  "DDS profile of every program, a file of deploy/dds without .xml "
                  "(wifi-unicast: the Wi-Fi profile on this machine)");
+  app.add_option("--realtime-priority", o.realtime_priority,
+                 "robot_server's and operator_station's --realtime-priority, as the installed "
+                 "services run them; 0 = the ordinary class")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
   app.add_flag("--json", json, "Print one JSON object instead of the table");
   CLI11_PARSE(app, argc, argv);
   signal(SIGPIPE, SIG_IGN);
@@ -69,6 +76,7 @@ int main(int argc, char** argv) {
     if (json) {
       const nlohmann::json report = {{"seconds", o.seconds},
                                      {"monitors", monitors},
+                                     {"realtime_priority", o.realtime_priority},
                                      {"baseline", soak::PhaseJson(baseline, period_us)},
                                      {"loaded", soak::PhaseJson(loaded, period_us)},
                                      {"loop_period_p99_ratio", loop_ratio},
@@ -78,6 +86,8 @@ int main(int argc, char** argv) {
       std::printf("%s\n", report.dump().c_str());
       return 0;
     }
+    std::printf("robot_server and operator_station at --realtime-priority %d%s\n",
+                o.realtime_priority, o.realtime_priority > 0 ? " (SCHED_FIFO)" : " (ordinary)");
     soak::PrintPhase(
         fmt::format("no monitors, {:.0f} s at {:.0f} targets/s", o.seconds, o.target_rate_hz),
         baseline, period_us);

@@ -95,7 +95,9 @@ PhaseResult RunPhase(std::uint32_t domain, const PhaseOptions& o) {
       system_testing::WriteTestFile("soak-station-" + o.label + ".pbtxt", StationConfig(o));
   PhaseResult result;
   LoopJitterMeter meter(domain, robot_id, 1e6 / o.loop_rate_hz);
-  auto robot = system_testing::StartRobot(domain, robot_id, {"--config", robot_config.string()});
+  const std::string priority = std::to_string(o.realtime_priority);
+  auto robot = system_testing::StartRobot(
+      domain, robot_id, {"--config", robot_config.string(), "--realtime-priority", priority});
   const double total_s = o.warmup_s + o.seconds;
   auto monitors = StartMonitors(domain, o.monitors, total_s);
   const int fruits = static_cast<int>(std::min(1000.0, total_s + 5));  // more than it visits
@@ -103,7 +105,7 @@ PhaseResult RunPhase(std::uint32_t domain, const PhaseOptions& o) {
   auto station = system_testing::StartStation(
       domain, robot_id,
       {"--config", station_config.string(), "--fruits", std::to_string(fruits), "--auto-start",
-       "--json", "--duration", fmt::format("{}", total_s + 5)});
+       "--json", "--duration", fmt::format("{}", total_s + 5), "--realtime-priority", priority});
   Watch(*robot, meter, o, &result);
   result.loop = meter.Summary();
   const auto summary = system_testing::ReadJsonLine(*station, 60s);

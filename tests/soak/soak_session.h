@@ -20,6 +20,7 @@ struct PhaseOptions {
   double loop_rate_hz = 100;     // robot control loop (control.loop_rate_hz)
   double warmup_s = 10;          // tracking before RSS and timing start counting
   int monitors = 0;              // handpick-monitor stats processes subscribed meanwhile
+  int realtime_priority = 0;     // robot_server's and operator_station's --realtime-priority
   std::string label = "soak";    // robot id suffix and log prefix
   bool progress = true;          // one line on stderr per minute
 };

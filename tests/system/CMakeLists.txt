@@ -37,3 +37,9 @@ target_compile_definitions(handpick_system_latency PRIVATE
   HANDPICK_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 add_dependencies(handpick_system_latency ${HANDPICK_SYSTEM_PROGRAMS} handpick_dds_latency_floor
   handpick-camera)
+
+# --realtime-priority reaches Cyclone's receive threads and not the console's.
+handpick_test(realtime_priority_test LABEL integration COST 8 TIMEOUT 120
+  SOURCES realtime_priority_test.cc
+  DEPS handpick_system_test_support)
+add_dependencies(realtime_priority_test robot_server operator_station)

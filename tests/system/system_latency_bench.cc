@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "shared/app/thread_priority.h"
 #include "tests/robot_server/camera/camera_rig.h"
 #include "tests/support/built_program.h"
 #include "tests/support/dds_test_env.h"
@@ -42,6 +43,7 @@ struct BenchOptions {
   bool compare_camera = false;
   bool camera_viewer = false;
   bool camera_recorder = true;
+  int realtime_priority = app::kServiceRealtimePriority;  // of robot_server and the station
 };
 
 // The targets of the issue, on loopback, and the seed's figure for comparison.
@@ -72,7 +74,9 @@ json RunPipeline(const BenchOptions& o, std::uint32_t domain, bool harvest_log =
   // A state folder of this run: a pick the last run's stop interrupted would hold the arm.
   const auto state = TestDirectory() / ("bench-state-" + std::to_string(domain));
   std::filesystem::remove_all(state);
-  std::vector<std::string> robot_args = {"--state-dir", state.string()};
+  const std::string priority = std::to_string(o.realtime_priority);
+  std::vector<std::string> robot_args = {"--state-dir", state.string(), "--realtime-priority",
+                                         priority};
   if (!harvest_log) robot_args.push_back("--no-harvest-log");
   std::unique_ptr<ChildProcess> bus;
   if (o.hardware == "virtual-bus") {
@@ -86,7 +90,8 @@ json RunPipeline(const BenchOptions& o, std::uint32_t domain, bool harvest_log =
   auto station =
       StartStation(domain, "bench-arm",
                    {"--config", config, "--fruits", std::to_string(fruits), "--auto-start",
-                    "--json", "--duration", fmt::format("{}", o.seconds + kAutoStartAllowanceS)});
+                    "--json", "--duration", fmt::format("{}", o.seconds + kAutoStartAllowanceS),
+                    "--realtime-priority", priority});
   const auto summary =
       ReadJsonLine(*station, std::chrono::seconds(static_cast<int>(o.seconds) + 120));
   station->WaitForExit(10s);
@@ -130,21 +135,19 @@ void Report(const BenchOptions& o, const json& summary, const Latency& pipe, con
   const bool met = pipe.samples > 0 && pipe.p50_ms <= kTargetP50Ms && pipe.p99_ms <= kTargetP99Ms &&
                    added_p50 <= kTargetAddedP50Ms;
   if (o.json) {
-    const json report = {{"rate_hz", o.rate_hz},
-                         {"streamed_s", streamed_s},
-                         {"hardware", o.hardware},
-                         {"pipeline", ToJson(pipe)},
-                         {"dds_floor", ToJson(floor)},
-                         {"added_p50_ms", added_p50},
-                         {"added_p99_ms", pipe.p99_ms - floor.p99_ms},
-                         {"targets_met", met},
-                         {"seed_mean_ms", kSeedMeanMs},
+    const json report = {{"rate_hz", o.rate_hz},      {"streamed_s", streamed_s},
+                         {"hardware", o.hardware},    {"realtime_priority", o.realtime_priority},
+                         {"pipeline", ToJson(pipe)},  {"dds_floor", ToJson(floor)},
+                         {"added_p50_ms", added_p50}, {"added_p99_ms", pipe.p99_ms - floor.p99_ms},
+                         {"targets_met", met},        {"seed_mean_ms", kSeedMeanMs},
                          {"station_summary", summary}};
     std::printf("%s\n", report.dump().c_str());
     return;
   }
-  std::printf("end-to-end latency, hand frame captured -> goal on the servo bus (%s)\n",
-              o.hardware.c_str());
+  std::printf(
+      "end-to-end latency, hand frame captured -> goal on the servo bus (%s, "
+      "--realtime-priority %d)\n",
+      o.hardware.c_str(), o.realtime_priority);
   std::printf("%.0f frames/s streamed for %.1f s; floor %.1f s\n", o.rate_hz, streamed_s,
               o.floor_seconds);
   std::printf("%-28s %8s %9s %9s %9s\n", "", "samples", "p50 ms", "p99 ms", "max ms");
@@ -185,13 +188,16 @@ int CompareAlternately(const BenchOptions& o, const char* condition,
   }
   if (o.json) {
     std::printf("%s\n", json({{"runs", runs},
+                              {"realtime_priority", o.realtime_priority},
                               {"p50_ratio_on_off", p50[1] / p50[0]},
                               {"p99_ratio_on_off", p99[1] / p99[0]}})
                             .dump()
                             .c_str());
   } else {
-    std::printf("on / off: p50 x%.2f, p99 x%.2f (means of two runs each)\n", p50[1] / p50[0],
-                p99[1] / p99[0]);
+    std::printf(
+        "on / off: p50 x%.2f, p99 x%.2f (means of two runs each; robot_server and the station at "
+        "--realtime-priority %d)\n",
+        p50[1] / p50[0], p99[1] / p99[0], o.realtime_priority);
   }
   return 0;
 }
@@ -262,6 +268,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 3600.0));
   app.add_option("--hardware", o.hardware, "Servo bus of robot_server")
       ->check(CLI::IsMember({"sim", "virtual-bus"}));
+  app.add_option("--realtime-priority", o.realtime_priority,
+                 "robot_server's and operator_station's --realtime-priority, as the installed "
+                 "services run them; 0 = the ordinary class")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
   app.add_flag("--json", o.json, "Print the report as one JSON line");
   app.add_flag("--compare-harvest-log", o.compare_harvest_log,
                "Latency with robot_server's harvest log off and on (twice each) instead");

@@ -1,0 +1,116 @@
+// The real-time class of the control path: entered by the calling thread, inherited by the
+// threads it starts, left by the threads that serve people, and refused without the right
+// without stopping the program. Each case runs in a child process, so the class never leaks
+// into the test runner.
+#include "shared/app/thread_priority.h"
+
+#include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <functional>
+#include <thread>
+
+namespace handpick::app {
+namespace {
+
+constexpr int kPriority = 40;
+
+struct Scheduling {
+  int policy = -1;
+  int priority = -1;
+};
+
+Scheduling ThisThread() {
+  Scheduling s;
+  sched_param param{};
+  pthread_getschedparam(pthread_self(), &s.policy, &param);
+  s.priority = param.sched_priority;
+  return s;
+}
+
+// Runs `child` in a forked process; its return value is the exit code (0 = every check held;
+// a failed check prints what and returns non-zero).
+int InChild(const std::function<int()>& child) {
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) _exit(child());
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+int Expect(bool held, const char* what) {
+  if (!held) std::fprintf(stderr, "check failed: %s\n", what);
+  return held ? 0 : 1;
+}
+
+// True when this process may enter SCHED_FIFO at kPriority (root, CAP_SYS_NICE or rtprio).
+bool MayEnterRealtime() {
+  return InChild([] {
+           sched_param param{};
+           param.sched_priority = kPriority;
+           return pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0 ? 0 : 1;
+         }) == 0;
+}
+
+TEST(ThreadPriorityTest, ZeroLeavesTheOrdinaryClass) {
+  EXPECT_EQ(InChild([] {
+              EnterRealtimeClass(0, "test");
+              return Expect(ThisThread().policy == SCHED_OTHER, "priority 0 keeps SCHED_OTHER");
+            }),
+            0);
+}
+
+TEST(ThreadPriorityTest, ThreadsStartedAfterwardsInheritTheClassAndPeopleServingOnesLeaveIt) {
+  if (!MayEnterRealtime())
+    GTEST_SKIP() << "this process may not use SCHED_FIFO " << kPriority
+                 << " (needs root, CAP_SYS_NICE or RLIMIT_RTPRIO)";
+  EXPECT_EQ(InChild([] {
+              EnterRealtimeClass(kPriority, "test");
+              const Scheduling main = ThisThread();
+              int failures = Expect(main.policy == SCHED_FIFO && main.priority == kPriority,
+                                    "the calling thread is SCHED_FIFO 40");
+              Scheduling started, left;
+              std::thread([&] {
+                started = ThisThread();
+                LeaveRealtimeClass();
+                left = ThisThread();
+              }).join();
+              failures += Expect(started.policy == SCHED_FIFO && started.priority == kPriority,
+                                 "a thread started afterwards inherits SCHED_FIFO 40");
+              failures += Expect(left.policy == SCHED_OTHER, "LeaveRealtimeClass: SCHED_OTHER");
+              failures += Expect(ThisThread().policy == SCHED_FIFO,
+                                 "leaving in one thread leaves the others in the class");
+              return failures;
+            }),
+            0);
+}
+
+TEST(ThreadPriorityTest, WithoutTheRightTheProgramRunsOnInTheOrdinaryClass) {
+  EXPECT_EQ(InChild([] {
+              const rlimit none{0, 0};
+              setrlimit(RLIMIT_RTPRIO, &none);
+              // root ignores the limit: become nobody, as an unprivileged user would run it
+              if (geteuid() == 0 && setuid(65534) != 0) return 2;
+              EnterRealtimeClass(kPriority, "test");
+              return Expect(ThisThread().policy == SCHED_OTHER,
+                            "refused: the thread stays SCHED_OTHER and the call returns");
+            }),
+            0);
+}
+
+TEST(ThreadPriorityTest, LeavingIsANoOpInTheOrdinaryClass) {
+  EXPECT_EQ(InChild([] {
+              LeaveRealtimeClass();
+              return Expect(ThisThread().policy == SCHED_OTHER, "still SCHED_OTHER");
+            }),
+            0);
+}
+
+}  // namespace
+}  // namespace handpick::app
