@@ -1,5 +1,7 @@
 #include "robot_server/core/harvest_sequencer.h"
 
+#include <utility>
+
 namespace handpick::robot {
 namespace {
 
@@ -68,16 +70,29 @@ ToolCommand HarvestSequencer::RestTools() const {
 
 void HarvestSequencer::Start(const PickPlan& plan, std::int64_t now_us) {
   plan_ = plan;
+  hold_ = plan.start;  // before the grip takes effect, the arm holds where the pick begins
   pick_start_us_ = now_us;
   Enter(HarvestPhase::kGrip, now_us);
 }
 
 void HarvestSequencer::Enter(HarvestPhase phase, std::int64_t now_us) {
+  if (record_first_) {
+    held_ = Current();
+    awaiting_record_ = true;
+  }
   phase_ = phase;
   phase_start_us_ = now_us;
 }
 
+void HarvestSequencer::ConfirmPhaseRecorded(std::int64_t now_us) {
+  if (!awaiting_record_) return;
+  awaiting_record_ = false;
+  took_effect_ = true;
+  phase_start_us_ = now_us;
+}
+
 HarvestStep HarvestSequencer::Current() const {
+  if (awaiting_record_) return held_;
   HarvestStep step;
   step.phase = phase_;
   if (phase_ == HarvestPhase::kIdle) {
@@ -109,8 +124,11 @@ bool HarvestSequencer::PhaseDone(std::int64_t now_us, bool arm_arrived) const {
 
 HarvestStep HarvestSequencer::Update(std::int64_t now_us, bool arm_arrived) {
   if (phase_ == HarvestPhase::kIdle) return Current();
+  // As when entered without a record: the phase's goal goes out once before the arm's arrival
+  // (which so far refers to the goal before) can end it.
+  if (std::exchange(took_effect_, false)) return Current();
   const double elapsed_ms = static_cast<double>(now_us - phase_start_us_) / 1000.0;
-  if (!PhaseDone(now_us, arm_arrived)) {
+  if (awaiting_record_ || !PhaseDone(now_us, arm_arrived)) {
     if (elapsed_ms > config_.step_timeout_ms()) {
       hold_ = Current().joint_goal;
       return Finish(PickOutcome::kAborted, AbortReason::kStepTimeout, now_us);
@@ -135,6 +153,8 @@ HarvestStep HarvestSequencer::Abort(AbortReason reason, const JointVector& hold,
 HarvestStep HarvestSequencer::Finish(PickOutcome outcome, AbortReason reason,
                                      std::int64_t now_us) {
   last_duration_s_ = static_cast<double>(now_us - pick_start_us_) / 1e6;
+  awaiting_record_ = false;
+  took_effect_ = false;
   phase_ = HarvestPhase::kIdle;
   HarvestStep step = Current();
   step.finished = outcome;

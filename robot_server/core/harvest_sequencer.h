@@ -59,8 +59,19 @@ class HarvestSequencer {
   // Ends the pick at once: cutter off, the arm holds at `hold`.
   HarvestStep Abort(AbortReason reason, const JointVector& hold, std::int64_t now_us);
 
+  // Write-ahead for the pick journal: from now on a new phase of a pick takes effect only once
+  // the caller confirms it is recorded (ConfirmPhaseRecorded). Until then Update keeps the
+  // outputs of the phase before, so a crash in between never leaves the arm in a phase the
+  // journal does not know. The end of a pick is not held: the arm is back by then.
+  void RecordPhasesBeforeActing() { record_first_ = true; }
+  // The pending phase is recorded: it takes effect, and its own time starts, at `now_us`.
+  void ConfirmPhaseRecorded(std::int64_t now_us);
+
   bool active() const { return phase_ != HarvestPhase::kIdle; }
-  HarvestPhase phase() const { return phase_; }
+  // The phase in effect: the one whose goal and tools Update returns.
+  HarvestPhase phase() const { return awaiting_record_ ? held_.phase : phase_; }
+  // The phase to record: the one awaiting its record, else phase().
+  HarvestPhase phase_to_record() const { return phase_; }
   // Tool command at rest (gripper open, twist at rest, cutter off).
   ToolCommand RestTools() const;
   // Duration of the last finished pick, seconds.
@@ -75,6 +86,10 @@ class HarvestSequencer {
   config::HarvestConfig config_;
   PickPlan plan_;
   HarvestPhase phase_ = HarvestPhase::kIdle;
+  bool record_first_ = false;
+  bool awaiting_record_ = false;  // phase_ is entered but not yet recorded
+  bool took_effect_ = false;      // recorded since the last Update: its goal has not gone out
+  HarvestStep held_;              // the outputs in effect meanwhile: the phase before's
   std::int64_t pick_start_us_ = 0;
   std::int64_t phase_start_us_ = 0;
   JointVector hold_ = JointVector::Zero();

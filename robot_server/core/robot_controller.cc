@@ -540,6 +540,11 @@ void RobotController::RunPick(const SafetyDecision& decision, std::int64_t now_u
   }
 }
 
+void RobotController::ConfirmPhaseRecorded(std::int64_t now_us) {
+  sequencer_.ConfirmPhaseRecorded(now_us);
+  status_.phase = sequencer_.phase();
+}
+
 const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
   const SafetyDecision decision = safety_.Evaluate(now_us);
   FollowLinkChanges(decision, now_us);
@@ -564,6 +569,7 @@ const ControlOutput& RobotController::Tick(std::int64_t now_us, double dt_s) {
     output_.tools.cutter_on = false;
   }
   status_.phase = sequencer_.phase();
+  status_.phase_to_record = sequencer_.phase_to_record();
   status_.arm_moving = limiter_.velocity().cwiseAbs().maxCoeff() > kMovingRadPerS;
   output_.setpoint = limiter_.position();
   output_.speed_rad_s = limiter_.velocity().cwiseAbs();

@@ -70,7 +70,8 @@ struct SelfCheck {
 
 struct ControllerStatus {
   RobotMode mode = RobotMode::kIdle;
-  HarvestPhase phase = HarvestPhase::kIdle;
+  HarvestPhase phase = HarvestPhase::kIdle;            // in effect
+  HarvestPhase phase_to_record = HarvestPhase::kIdle;  // awaiting the journal, else == phase
   bool tracking = false;
   bool has_target = false;
   bool arm_moving = false;  // the setpoint stream is still moving
@@ -115,6 +116,11 @@ class RobotController {
   // The last run stopped during a pick (the caller reports it): hold in safe stop, cutter off,
   // gripper at rest, until a fault reset.
   void HoldAfterInterruptedPick(std::int64_t now_us);
+  // Write-ahead for the caller's pick journal: each new phase of a pick waits, holding the
+  // phase before's goal and tools, until ConfirmPhaseRecorded (status().phase_to_record is the
+  // phase to write).
+  void RecordPhasesBeforeActing() { sequencer_.RecordPhasesBeforeActing(); }
+  void ConfirmPhaseRecorded(std::int64_t now_us);
 
   // One control cycle: the setpoint for the bus and the tool command.
   const ControlOutput& Tick(std::int64_t now_us, double dt_s);

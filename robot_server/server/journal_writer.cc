@@ -46,6 +46,7 @@ void JournalWriter::WritePending() {
             "fix the state directory (--state-dir)",
             journal_.path().string(), std::strerror(error));
   }
+  settled_.store(SettledKey(record), std::memory_order_release);
   done_.store(posted, std::memory_order_release);
   done_.notify_all();
 }

@@ -70,6 +70,7 @@ RobotNode::RobotNode(const RobotNodeOptions& options)
       harvest_log_(harvest_log_writer_ ? static_cast<harvest_log::RowSink&>(*harvest_log_writer_)
                                        : no_harvest_log_,
                    kinematics::ArmModel::FromConfig(options.config.arm())) {
+  controller_.RecordPhasesBeforeActing();
   waitset_.AttachData(targets_.handle(), kWakeTargets);
   waitset_.AttachData(commands_.handle(), kWakeCommands);
   waitset_.AttachData(gestures_.handle(), kWakeGestures);
@@ -192,14 +193,24 @@ void RobotNode::JournalPick() {
                   served_session_id_};
     journal_post_pending_ = true;
   }
-  if (status.phase != journaled_.phase || status.pick_number != journaled_.pick_number) {
+  const HarvestPhase phase = status.phase_to_record;
+  if (phase != journaled_.phase || status.pick_number != journaled_.pick_number) {
     const std::int64_t wall = dds::WallClockMicros();
-    const bool starting = !journaled_.in_progress() && status.phase != HarvestPhase::kIdle;
-    journaled_ = {status.pick_number, status.phase, starting ? wall : journaled_.started_time_us,
-                  wall, starting ? served_session_id_ : journaled_.session_id};
+    const bool starting = !journaled_.in_progress() && phase != HarvestPhase::kIdle;
+    journaled_ = {status.pick_number, phase, starting ? wall : journaled_.started_time_us, wall,
+                  starting ? served_session_id_ : journaled_.session_id};
     journal_post_pending_ = true;
   }
   if (journal_post_pending_ && journal_writer_.TryPost(journaled_)) journal_post_pending_ = false;
+}
+
+void RobotNode::ActOnJournaledPhase(std::int64_t now_us) {
+  const ControllerStatus& status = controller_.status();
+  if (status.phase == status.phase_to_record || journal_post_pending_) return;
+  if (journaled_.phase == status.phase_to_record && journaled_.pick_number == status.pick_number &&
+      journal_writer_.Settled(journaled_)) {
+    controller_.ConfirmPhaseRecorded(now_us);
+  }
 }
 
 int RobotNode::Run(const std::atomic<bool>& stop) {
@@ -242,6 +253,7 @@ void RobotNode::Cycle(std::int64_t now_us, bool periodic) {
   if (periodic) ReadServos(now_us);
   const double dt_s = static_cast<double>(now_us - last_cycle_us_) / 1e6;
   last_cycle_us_ = now_us;
+  ActOnJournaledPhase(now_us);
   last_output_ = controller_.Tick(now_us, dt_s);
   JournalPick();
   WriteActuators(last_output_, now_us);

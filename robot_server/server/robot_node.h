@@ -64,8 +64,11 @@ class RobotNode {
   // Reads the journal of the last run; reports and holds when it stopped mid-pick.
   void ReportInterruptedPick(std::int64_t now_us);
   void PublishInterruptedPick(const PickRecord& record, JournalRead read);
-  // Posts the pick's phase to the journal writer when it changed (never blocks).
+  // Posts the pick's phase to record to the journal writer when it changed (never blocks).
   void JournalPick();
+  // Lets the pick's pending phase take effect once the journal holds it (write-ahead: a kill
+  // at any instant finds the journal at, or one ahead of, the phase the arm is in).
+  void ActOnJournaledPhase(std::int64_t now_us);
   void Cycle(std::int64_t now_us, bool periodic);
   void TakeTargets(std::int64_t now_us);
   void TakeCommands(std::int64_t now_us);

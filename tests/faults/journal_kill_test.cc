@@ -2,10 +2,11 @@
 // runs a pick and is SIGKILLed a few milliseconds before, at or after one of its phase changes
 // (timed by a calibration pick), then restarts on the same servos and state directory. After
 // each kill the journal must hold a whole record of that pick in the phase the robot had shown
-// before the change, or a later one (the write is off the control loop, so it may trail the
-// status by one phase, never by more, and never lose the pick once it showed a second phase),
-// and the restarted robot must report exactly what the journal holds: the interrupted pick in
-// its phase, or no pick when the journal says it ended.
+// before the kill, or the next one: the write is off the control loop, but a phase takes effect
+// only once its record is written (write-ahead), so the journal never trails what the arm did
+// and at most holds the next phase, recorded and not yet begun. The restarted robot must report
+// exactly what the journal holds: the interrupted pick in its phase, or no pick when the
+// journal says it ended.
 //
 // CI runs five kill points (kCiKillPoints); HANDPICK_JOURNAL_SWEEP=full (the bench test
 // faults_journal_kill_sweep) runs every phase change of a pick, its end included, at eight
@@ -306,9 +307,10 @@ TEST(JournalKillTest, AKillAtAnyInstantOfAPhaseChangeLosesNoPhase) {
       // The pick ended: the journal says so, or still holds its last phase.
       EXPECT_TRUE(!record.in_progress() || record.phase == HarvestPhase::kReturn) << line;
     } else {
-      // The phase before the shown one (its write may not have landed) or a later one; the
-      // pick itself is never lost once a phase after its first is shown.
-      EXPECT_GE(journaled, shown - 1) << "the journal lost a phase: " << line;
+      // The shown phase, or the next one recorded but not yet begun (or its status not yet
+      // delivered when the kill came): never one the arm had left.
+      EXPECT_GE(journaled, shown) << "the journal trails the arm: " << line;
+      EXPECT_LE(journaled, shown + 1) << "the journal is ahead by more than one phase: " << line;
     }
 
     // The restarted robot reports what the journal holds, no more and no less.

@@ -126,5 +126,63 @@ TEST(HarvestNames, EveryPhaseAndReasonHasText) {
   }
 }
 
+// Write-ahead for the pick journal: a new phase's goal and tools wait for its record.
+TEST_F(HarvestSequencerTest, ANewPhaseWaitsForItsRecordHoldingThePhaseBefore) {
+  sequencer_.RecordPhasesBeforeActing();
+  sequencer_.Start(plan_, 0);
+  EXPECT_EQ(sequencer_.phase_to_record(), HarvestPhase::kGrip);
+  EXPECT_EQ(sequencer_.phase(), HarvestPhase::kIdle);
+  HarvestStep step = sequencer_.Update(500 * kMs, true);  // past the settle time: still held
+  EXPECT_EQ(step.phase, HarvestPhase::kIdle);
+  EXPECT_EQ(step.joint_goal, plan_.start);
+  EXPECT_EQ(step.tools.gripper_deg, sequencer_.RestTools().gripper_deg);
+  sequencer_.ConfirmPhaseRecorded(510 * kMs);
+  EXPECT_EQ(sequencer_.phase(), HarvestPhase::kGrip);
+  step = sequencer_.Update(520 * kMs, true);
+  EXPECT_EQ(step.phase, HarvestPhase::kGrip);
+  EXPECT_NE(step.tools.gripper_deg, sequencer_.RestTools().gripper_deg);  // closing now
+  // The grip's settle time counts from its record, not from when it was entered.
+  step = sequencer_.Update((510 + 390) * kMs, true);
+  EXPECT_EQ(sequencer_.phase_to_record(), HarvestPhase::kGrip);
+  step = sequencer_.Update((510 + 410) * kMs, true);
+  EXPECT_EQ(sequencer_.phase_to_record(), HarvestPhase::kCut);
+  EXPECT_EQ(step.phase, HarvestPhase::kGrip);
+  EXPECT_FALSE(step.tools.cutter_on) << "the cutter waits for the cut's record";
+  sequencer_.ConfirmPhaseRecorded(930 * kMs);
+  EXPECT_TRUE(sequencer_.Update(940 * kMs, true).tools.cutter_on);
+}
+
+TEST_F(HarvestSequencerTest, ARecordThatNeverComesAbortsAtTheStepTimeoutHoldingStill) {
+  sequencer_.RecordPhasesBeforeActing();
+  sequencer_.Start(plan_, 0);
+  HarvestStep step = sequencer_.Update(5'000 * kMs, true);
+  EXPECT_EQ(step.finished, PickOutcome::kNone);
+  step = sequencer_.Update(6'100 * kMs, true);
+  EXPECT_EQ(step.finished, PickOutcome::kAborted);
+  EXPECT_EQ(step.abort_reason, AbortReason::kStepTimeout);
+  EXPECT_EQ(step.joint_goal, plan_.start);
+  EXPECT_FALSE(step.tools.cutter_on);
+}
+
+TEST_F(HarvestSequencerTest, WithRecordsConfirmedAtOnceThePickRunsAsWithout) {
+  sequencer_.RecordPhasesBeforeActing();
+  sequencer_.Start(plan_, 0);
+  std::vector<HarvestPhase> order;
+  for (std::int64_t t = 0; t < 60'000 * kMs; t += 10 * kMs) {
+    sequencer_.ConfirmPhaseRecorded(t);
+    const HarvestStep step = sequencer_.Update(t, true);
+    if (order.empty() || order.back() != step.phase) order.push_back(step.phase);
+    if (step.finished != PickOutcome::kNone) {
+      EXPECT_EQ(step.finished, PickOutcome::kCompleted);
+      break;
+    }
+  }
+  const std::vector<HarvestPhase> expected = {HarvestPhase::kGrip,     HarvestPhase::kCut,
+                                              HarvestPhase::kTwist,    HarvestPhase::kRetreat,
+                                              HarvestPhase::kToBasket, HarvestPhase::kRelease,
+                                              HarvestPhase::kReturn,   HarvestPhase::kIdle};
+  EXPECT_EQ(order, expected);
+}
+
 }  // namespace
 }  // namespace handpick::robot
