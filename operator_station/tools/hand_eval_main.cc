@@ -1,9 +1,13 @@
 // handpick-hand-eval: evaluates the configured hand pipeline and prints markdown tables:
 // filters (scripted ground truth and real recordings), gestures (scripted labels, the Leap
 // service's keyTaps, no-tap recordings) and robustness (target steps, malformed input).
-//   handpick-hand-eval [--config FILE] [--data-dir DIR] [--tune] [--section NAME]... [--tap-seeds
-//   S...]
+//   handpick-hand-eval [--config FILE] [--recordings DIR] [--section NAME]... [--tap-seeds S...]
+// The recordings are the project's shared data, not part of the clone: --recordings DIR, else
+// $HANDPICK_LEAP_RECORDINGS, else ../shared/data/leap beside the source tree.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -19,12 +23,15 @@ int main(int argc, char** argv) {
                "handpick-hand-eval"};
   app::CommonFlags common;
   tools::EvaluationSettings settings;
-  std::string data_dir = settings.data_dir.string();
+  std::string recordings_flag;
   std::vector<std::string> sections = {"filters", "gestures", "taps", "robustness"};
   app::AddCommonFlags(cli, common);
-  cli.add_option("--data-dir", data_dir, "Folder of the shared Leap recordings (*.ndjson.gz)")
-      ->check(CLI::ExistingDirectory)
-      ->capture_default_str();
+  cli.add_option("--recordings,--data-dir", recordings_flag,
+                 fmt::format("Folder of the 17 shared Leap recordings (*.ndjson.gz), the "
+                             "project's shared data outside the clone; default ${} if set, else "
+                             "{}",
+                             tools::kLeapRecordingsEnv,
+                             tools::DefaultLeapDataDir().lexically_normal().string()));
   cli.add_option("--section", sections,
                  "Sections to print: filters, tuning, gestures, taps (double taps injected into "
                  "the real recordings), robustness")
@@ -46,9 +53,12 @@ int main(int argc, char** argv) {
   return app::RunProgram(cli, argc, argv, common, [&]() -> int {
     const config::OperatorConfig config = config::LoadOperatorConfig(common.config_path());
     if (common.print_config) return app::PrintConfig(config);
-    settings.data_dir = data_dir;
+    settings.data_dir = tools::LeapRecordingsDir(recordings_flag);
+    const bool needs_recordings = std::any_of(sections.begin(), sections.end(),
+                                              [](const std::string& s) { return s != "tuning"; });
     const std::vector<tools::CapturedStream> recordings =
-        tools::CaptureRecordings(settings.data_dir);
+        needs_recordings ? tools::CaptureRecordings(settings.data_dir)
+                         : std::vector<tools::CapturedStream>{};
     for (const std::string& section : sections) {
       if (section == "filters")
         std::cout << tools::FilterSection(config.hand(), settings, recordings);

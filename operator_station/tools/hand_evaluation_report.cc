@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
+#include <system_error>
 
 #include "operator_station/sources/hand_source_config.h"
 #include "operator_station/tools/corrupted_copy.h"
@@ -69,6 +71,37 @@ MarkdownTable FilterTable(const std::vector<FilterVariant>& variants,
 
 std::filesystem::path DefaultLeapDataDir() { return HANDPICK_DEFAULT_LEAP_DATA_DIR; }
 
+std::filesystem::path LeapRecordingsDir(const std::string& flag) {
+  if (!flag.empty()) return flag;
+  if (const char* env = std::getenv(kLeapRecordingsEnv); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return DefaultLeapDataDir();
+}
+
+void CheckLeapRecordings(const std::filesystem::path& data_dir) {
+  std::error_code error;
+  std::string missing;
+  std::size_t missing_count = 0;
+  for (const std::string& name : LeapRecordingNames()) {
+    if (std::filesystem::is_regular_file(data_dir / (name + ".ndjson.gz"), error)) continue;
+    missing += (missing.empty() ? "" : ", ") + name + ".ndjson.gz";
+    ++missing_count;
+  }
+  if (missing_count == 0) return;
+  const std::string what = !std::filesystem::is_directory(data_dir, error)
+                               ? "the folder does not exist"
+                               : fmt::format("{} of its {} recordings are missing: {}",
+                                             missing_count, LeapRecordingNames().size(), missing);
+  throw std::invalid_argument(fmt::format(
+      "shared Leap recordings not found at {} ({}). They are the project's shared data, not "
+      "part of the clone (by default ../shared/data/leap beside the source tree, {}): give "
+      "--recordings DIR or set {}=DIR to the folder holding HandSplay-110fps.ndjson.gz ... "
+      "wave.ndjson.gz",
+      data_dir.string(), what, DefaultLeapDataDir().lexically_normal().string(),
+      kLeapRecordingsEnv));
+}
+
 bool MeetsFilterTarget(const FilterScore& candidate, const FilterScore& baseline) {
   return candidate.lag_ms && baseline.lag_ms && *candidate.lag_ms < *baseline.lag_ms &&
          candidate.jitter_local_mm && baseline.jitter_local_mm &&
@@ -119,6 +152,7 @@ const std::vector<std::string>& LeapRecordingNames() {
 bool IsNoTapRecording(const std::string& name) { return name != "wave"; }
 
 std::vector<CapturedStream> CaptureRecordings(const std::filesystem::path& data_dir) {
+  CheckLeapRecordings(data_dir);
   std::vector<CapturedStream> captures;
   for (const std::string& name : LeapRecordingNames()) {
     CapturedStream capture = CaptureRecording(data_dir / (name + ".ndjson.gz"));

@@ -21,7 +21,7 @@ const std::vector<std::string>& LeapRecordingNames();
 // has one service keyTap from a clap, Waiting has fingers tapping a table).
 bool IsNoTapRecording(const std::string& name);
 
-// Captures of every recording in `data_dir` (throws std::runtime_error if one is missing).
+// Captures of every recording in `data_dir` (CheckLeapRecordings first).
 std::vector<CapturedStream> CaptureRecordings(const std::filesystem::path& data_dir);
 
 // One scripted capture per seed at `frame_rate_hz`, with the scripted settings of `base`.
@@ -29,8 +29,20 @@ std::vector<CapturedStream> CaptureScriptedRuns(const config::HandPipelineConfig
                                                 const std::vector<std::uint64_t>& seeds,
                                                 double frame_rate_hz, std::uint32_t fruits);
 
-// The shared real Leap recordings beside this source tree (../shared/data/leap).
+// The shared real Leap recordings beside this source tree (../shared/data/leap): they are the
+// project's shared data, not part of the clone.
 std::filesystem::path DefaultLeapDataDir();
+
+// The environment variable that points the evaluation at the recordings' folder.
+inline constexpr const char* kLeapRecordingsEnv = "HANDPICK_LEAP_RECORDINGS";
+
+// Where the recordings are: `flag` (--recordings) when given, else $HANDPICK_LEAP_RECORDINGS when
+// set and not empty, else DefaultLeapDataDir().
+std::filesystem::path LeapRecordingsDir(const std::string& flag);
+
+// Throws std::invalid_argument when `data_dir` is not a folder or lacks one of the recordings,
+// naming the folder, the missing files and the two ways to point at the right folder.
+void CheckLeapRecordings(const std::filesystem::path& data_dir);
 
 struct EvaluationSettings {
   std::filesystem::path data_dir = DefaultLeapDataDir();
