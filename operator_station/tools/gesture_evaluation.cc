@@ -1,5 +1,7 @@
 #include "operator_station/tools/gesture_evaluation.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -92,6 +94,43 @@ void Accumulate(const InjectedTapScore& part, InjectedTapScore* total) {
   total->injected += part.injected;
   total->found += part.found;
   total->false_double_taps += part.false_double_taps;
+}
+
+double FoundPercent(const InjectedTapScore& score) {
+  return score.injected == 0
+             ? 0
+             : 100.0 * static_cast<double>(score.found) / static_cast<double>(score.injected);
+}
+
+TapEvaluation EvaluateInjectedTaps(const config::HandPipelineConfig& base,
+                                   const std::vector<CapturedStream>& recordings,
+                                   const TapEvaluationGrid& grid) {
+  TapEvaluation evaluation;
+  for (const double depth_mm : grid.depths_mm) {
+    for (const double duration_ms : grid.durations_ms) {
+      evaluation.cell_names.push_back(fmt::format("{:g} mm, {:g} ms", depth_mm, duration_ms));
+    }
+  }
+  evaluation.cells.resize(evaluation.cell_names.size());
+  for (const CapturedStream& r : recordings) {
+    TapEvaluation::Row row{r.name, {}, {}, 0};
+    for (const double depth_mm : grid.depths_mm) {
+      for (const double duration_ms : grid.durations_ms) {
+        TapInjection injection;
+        injection.depth_mm = depth_mm;
+        injection.tap_duration_ms = duration_ms;
+        row.cells.push_back(ScoreInjectedTaps(base, r, injection, grid.seeds));
+        Accumulate(row.cells.back(), &row.all);
+        Accumulate(row.cells.back(), &evaluation.cells[row.cells.size() - 1]);
+      }
+    }
+    row.untouched_double_taps =
+        EventTimes(RunPipeline(base, r.frames), hand::GestureType::kDoubleTap).size();
+    Accumulate(row.all, &evaluation.all);
+    evaluation.untouched_double_taps += row.untouched_double_taps;
+    evaluation.rows.push_back(std::move(row));
+  }
+  return evaluation;
 }
 
 TapAgreement CompareWithServiceTaps(std::span<const hand::HandPipelineOutput> outputs,

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "handpick/config/hand.pb.h"
@@ -64,6 +65,33 @@ InjectedTapScore ScoreInjectedTaps(const config::HandPipelineConfig& base,
 
 // Adds `part` to `total`.
 void Accumulate(const InjectedTapScore& part, InjectedTapScore* total);
+
+// found / injected in percent (0 when nothing was injected).
+double FoundPercent(const InjectedTapScore& score);
+
+// The real-hand tap evaluation: every recording × depth × duration, one copy per seed, and the
+// recordings untouched (hand motion alone).
+struct TapEvaluationGrid {
+  std::vector<double> depths_mm = {15, 20, 25};
+  std::vector<double> durations_ms = {120, 170, 220};
+  std::vector<std::uint64_t> seeds = {1, 2, 3};
+};
+struct TapEvaluation {
+  struct Row {
+    std::string recording;
+    std::vector<InjectedTapScore> cells;  // depth-major: depths_mm × durations_ms
+    InjectedTapScore all;                 // the row's cells summed
+    std::size_t untouched_double_taps = 0;
+  };
+  std::vector<std::string> cell_names;  // "15 mm, 120 ms", as the rows' cells
+  std::vector<Row> rows;                // one per recording, in their order
+  std::vector<InjectedTapScore> cells;  // each cell summed over the recordings
+  InjectedTapScore all;
+  std::size_t untouched_double_taps = 0;
+};
+TapEvaluation EvaluateInjectedTaps(const config::HandPipelineConfig& base,
+                                   const std::vector<CapturedStream>& recordings,
+                                   const TapEvaluationGrid& grid);
 
 // Times of every event of `type` in `outputs`, µs.
 std::vector<std::int64_t> EventTimes(std::span<const hand::HandPipelineOutput> outputs,

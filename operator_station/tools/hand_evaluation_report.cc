@@ -381,84 +381,70 @@ std::string FoundCell(const InjectedTapScore& score) {
   return fmt::format("{} / {}", score.found, score.injected);
 }
 
-double FoundPercent(const InjectedTapScore& score) {
-  return 100.0 * static_cast<double>(score.found) /
-         static_cast<double>(std::max<std::size_t>(1, score.injected));
-}
-
-struct TapTotals {
-  InjectedTapScore all;
-  std::vector<InjectedTapScore> per_cell;  // depth-major, as the columns
-  std::size_t untouched_double_taps = 0;
-  std::size_t recordings_without_taps = 0;  // recordings where no double tap could be placed
-};
-
-// One recording's row: found / injected per depth × duration, then the false double taps.
-std::vector<std::string> TapRow(const config::HandPipelineConfig& base, const EvaluationSettings& s,
-                                const CapturedStream& r, TapTotals* totals) {
-  std::vector<std::string> cells = {r.name, RecordingMotion(r.name)};
-  InjectedTapScore row;
-  std::size_t cell = 0;
-  for (const double depth_mm : s.tap_depths_mm) {
-    for (const double duration_ms : s.tap_durations_ms) {
-      TapInjection injection;
-      injection.depth_mm = depth_mm;
-      injection.tap_duration_ms = duration_ms;
-      const InjectedTapScore score = ScoreInjectedTaps(base, r, injection, s.tap_seeds);
-      Accumulate(score, &row);
-      Accumulate(score, &totals->per_cell[cell++]);
-      cells.push_back(FoundCell(score));
+// The lowest found share among `scores` as "P % (name, found / injected)".
+std::string Lowest(const std::vector<std::pair<std::string, InjectedTapScore>>& scores) {
+  const std::pair<std::string, InjectedTapScore>* lowest = nullptr;
+  for (const auto& named : scores) {
+    if (named.second.injected > 0 &&
+        (lowest == nullptr || FoundPercent(named.second) < FoundPercent(lowest->second))) {
+      lowest = &named;
     }
   }
-  Accumulate(row, &totals->all);
-  if (row.injected == 0) ++totals->recordings_without_taps;
-  const std::size_t untouched =
-      EventTimes(RunPipeline(base, r.frames), hand::GestureType::kDoubleTap).size();
-  totals->untouched_double_taps += untouched;
-  cells.push_back(FormatNumber(FoundPercent(row), 1));
-  cells.push_back(std::to_string(row.false_double_taps));
-  cells.push_back(std::to_string(untouched));
-  return cells;
+  return lowest == nullptr ? "–"
+                           : fmt::format("{:.1f} % ({}, {})", FoundPercent(lowest->second),
+                                         lowest->first, FoundCell(lowest->second));
 }
 
 }  // namespace
 
 std::string TapSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                        const std::vector<CapturedStream>& recordings) {
+  const TapEvaluation e =
+      EvaluateInjectedTaps(base, recordings, {s.tap_depths_mm, s.tap_durations_ms, s.tap_seeds});
   std::vector<std::string> headers = {"recording", "hand motion"};
-  for (const double depth_mm : s.tap_depths_mm) {
-    for (const double duration_ms : s.tap_durations_ms) {
-      headers.push_back(fmt::format("{:g} mm, {:g} ms", depth_mm, duration_ms));
-    }
-  }
+  headers.insert(headers.end(), e.cell_names.begin(), e.cell_names.end());
   for (const char* h : {"found (%)", "false double taps (copies)", "double taps (untouched)"}) {
     headers.push_back(h);
   }
   MarkdownTable table(headers);
-  TapTotals totals;
-  totals.per_cell.resize(s.tap_depths_mm.size() * s.tap_durations_ms.size());
-  for (const CapturedStream& r : recordings) table.AddRow(TapRow(base, s, r, &totals));
+  std::vector<std::pair<std::string, InjectedTapScore>> per_recording, per_cell;
+  std::size_t without_taps = 0;
+  for (const TapEvaluation::Row& row : e.rows) {
+    std::vector<std::string> cells = {row.recording, RecordingMotion(row.recording)};
+    for (const InjectedTapScore& cell : row.cells) cells.push_back(FoundCell(cell));
+    cells.push_back(FormatNumber(FoundPercent(row.all), 1));
+    cells.push_back(std::to_string(row.all.false_double_taps));
+    cells.push_back(std::to_string(row.untouched_double_taps));
+    table.AddRow(cells);
+    per_recording.emplace_back(row.recording, row.all);
+    if (row.all.injected == 0) ++without_taps;
+  }
   std::vector<std::string> all = {"**all**", ""};
-  for (const InjectedTapScore& cell : totals.per_cell) all.push_back(FoundCell(cell));
-  all.push_back(FormatNumber(FoundPercent(totals.all), 1));
-  all.push_back(std::to_string(totals.all.false_double_taps));
-  all.push_back(std::to_string(totals.untouched_double_taps));
+  for (std::size_t i = 0; i < e.cells.size(); ++i) {
+    all.push_back(FoundCell(e.cells[i]));
+    per_cell.emplace_back(e.cell_names[i], e.cells[i]);
+  }
+  all.push_back(FormatNumber(FoundPercent(e.all), 1));
+  all.push_back(std::to_string(e.all.false_double_taps));
+  all.push_back(std::to_string(e.untouched_double_taps));
   table.AddRow(all);
+  std::string seeds;
+  for (const std::uint64_t seed : s.tap_seeds) seeds += (seeds.empty() ? "" : " ") + std::to_string(seed);
   return fmt::format(
              "## Real-hand taps\n\nIndex-finger double taps injected into each recording: the "
              "fingertip dips along the palm normal (sin² profile) and returns, two taps {:g}–{:g} "
              "ms apart onset to onset, up to {} double taps per copy inside hand tracks, spaced "
-             "the refractory time + 300 ms; {} copies (seeds) per cell; found / injected.\n\n",
+             "the refractory time + 300 ms; {} copies (seeds {}) per cell; found / injected.\n\n",
              TapInjection{}.min_interval_ms, TapInjection{}.max_interval_ms,
-             TapInjection{}.double_taps, s.tap_seeds.size()) +
+             TapInjection{}.double_taps, s.tap_seeds.size(), seeds) +
          table.ToString() +
          fmt::format(
-             "\nFound: **{} of {} ({:.1f} %)**; false double taps on the copies: **{}**, on the "
-             "untouched recordings (hand motion alone): **{}**; recordings with no room for a "
-             "double tap: {}\n\n",
-             totals.all.found, totals.all.injected, FoundPercent(totals.all),
-             totals.all.false_double_taps, totals.untouched_double_taps,
-             totals.recordings_without_taps);
+             "\nFound: **{} of {} ({:.1f} %)**; lowest per recording: **{}**; lowest per depth × "
+             "duration: **{}**; false double taps on the copies: **{}**, on the untouched "
+             "recordings (hand motion alone): **{}**; recordings with no room for a double tap: "
+             "{}\n\n",
+             e.all.found, e.all.injected, FoundPercent(e.all), Lowest(per_recording),
+             Lowest(per_cell), e.all.false_double_taps, e.untouched_double_taps, without_taps);
 }
 
 std::string RobustnessSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,

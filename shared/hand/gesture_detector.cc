@@ -44,6 +44,8 @@ GestureParams ToParams(const config::GestureConfig& config) {
                                                              : HarvestGestureKind::kDoubleTap;
   params.press_depth_mm = config.press_depth_mm();
   params.tap_return_fraction = config.tap_return_fraction();
+  params.partner_depth_mm = config.partner_depth_mm();
+  params.partner_return_fraction = config.partner_return_fraction();
   params.min_tap_duration_ms = config.min_tap_duration_ms();
   params.max_tap_duration_ms = config.max_tap_duration_ms();
   params.min_tap_width_ms = config.min_tap_width_ms();
@@ -67,6 +69,13 @@ std::vector<config::ConfigIssue> ValidateGestureConfig(const config::GestureConf
   if (!(config.min_tap_duration_ms() < config.max_tap_duration_ms())) {
     issues.push_back(FieldIssue(field_prefix + ".min_tap_duration_ms",
                                 "min_tap_duration_ms must be below max_tap_duration_ms"));
+  }
+  if (config.partner_depth_mm() > config.press_depth_mm() ||
+      config.partner_return_fraction() > config.tap_return_fraction()) {
+    issues.push_back(FieldIssue(field_prefix + ".partner_depth_mm",
+                                "a double tap's partner tap (partner_depth_mm, "
+                                "partner_return_fraction) must not need more than a full tap "
+                                "(press_depth_mm, tap_return_fraction)"));
   }
   if (!(config.min_tap_width_ms() < config.max_tap_width_ms())) {
     issues.push_back(FieldIssue(field_prefix + ".min_tap_width_ms",
@@ -95,10 +104,8 @@ bool GestureDetector::Update(std::int64_t timestamp_us, const HandState& hand,
   if (!level_mm || (last_timestamp_us_ && timestamp_us <= *last_timestamp_us_)) return false;
   last_timestamp_us_ = timestamp_us;
   history_.Push({timestamp_us, *level_mm});
-  if (TapEndsNow()) {
-    last_tap_us_ = timestamp_us;
-    CompleteTap(timestamp_us, events);
-  }
+  const TapFound tap = TapEndsNow();
+  if (tap.level != TapLevel::kNone) CompleteTap(timestamp_us, tap, events);
   if (std::isfinite(hand.pinch_strength)) TrackPinch(timestamp_us, hand.pinch_strength, events);
   return true;
 }
@@ -107,6 +114,7 @@ void GestureDetector::HandLost() {
   history_.Clear();
   last_tap_us_.reset();
   pending_tap_us_.reset();
+  partner_us_.reset();
   pinching_.reset();
 }
 
@@ -160,8 +168,9 @@ double GestureDetector::HalfDepthWidthMs(std::size_t start, const Dip& dip) cons
   return (crossing_us(right, right + 1) - crossing_us(left, left - 1)) * 1e-3;
 }
 
-bool GestureDetector::IsTap(std::size_t start, const Dip& dip, double max_step_speed_mm_s) const {
-  if (dip.depth_mm < params_.press_depth_mm || max_step_speed_mm_s > params_.max_tap_speed_mm_s) {
+bool GestureDetector::IsTap(std::size_t start, const Dip& dip, double max_step_speed_mm_s,
+                            const TapCriteria& criteria) const {
+  if (dip.depth_mm < criteria.depth_mm || max_step_speed_mm_s > params_.max_tap_speed_mm_s) {
     return false;
   }
   // A tap comes back up within its width of its deepest point; a dip that lingers and then
@@ -171,7 +180,7 @@ bool GestureDetector::IsTap(std::size_t start, const Dip& dip, double max_step_s
     return false;
   }
   const double peak_mm = history_[dip.peak].level_mm;
-  const double least_mm = params_.tap_return_fraction * dip.depth_mm;
+  const double least_mm = criteria.return_fraction * dip.depth_mm;
   if (peak_mm - history_[start].level_mm < least_mm ||
       peak_mm - history_.newest().level_mm < least_mm) {
     return false;  // a knee in the level (a curl that stops), not down and back up
@@ -187,32 +196,68 @@ double GestureDetector::StepSpeedMmS(std::size_t i) const {
          static_cast<double>(b.timestamp_us - a.timestamp_us);
 }
 
-bool GestureDetector::TapEndsNow() const {
-  if (history_.size() < 3) return false;
+GestureDetector::TapFound GestureDetector::TapEndsNow() const {
+  TapFound found;
+  if (history_.size() < 3) return found;
   const std::int64_t now_us = history_.newest().timestamp_us;
   const std::int64_t min_span_us = MsToUs(params_.min_tap_duration_ms);
   const std::size_t first = FirstTapStart();
+  const TapCriteria full{params_.press_depth_mm, params_.tap_return_fraction};
+  const TapCriteria partner{params_.partner_depth_mm, params_.partner_return_fraction};
   // Latest start first, so the fastest step from each start to now accumulates as we go.
   double max_step_speed_mm_s = StepSpeedMmS(history_.size() - 2);
   for (std::size_t start = history_.size() - 2; start-- > first;) {
     max_step_speed_mm_s = std::max(max_step_speed_mm_s, StepSpeedMmS(start));
     if (now_us - history_[start].timestamp_us < min_span_us) continue;
-    if (IsTap(start, DeepestDip(start), max_step_speed_mm_s)) return true;
+    const Dip dip = DeepestDip(start);
+    if (IsTap(start, dip, max_step_speed_mm_s, full)) {
+      return {TapLevel::kFull, history_[start].timestamp_us};
+    }
+    if (found.level == TapLevel::kNone && IsTap(start, dip, max_step_speed_mm_s, partner)) {
+      found = {TapLevel::kPartner, history_[start].timestamp_us};
+    }
   }
-  return false;
+  return found;
 }
 
-void GestureDetector::CompleteTap(std::int64_t timestamp_us, GestureEvents* events) {
-  if (InRefractory(timestamp_us)) return;
-  events->Push(GestureType::kTap, timestamp_us);
-  const std::int64_t interval_us = pending_tap_us_ ? timestamp_us - *pending_tap_us_ : -1;
-  const bool doubles = interval_us >= MsToUs(params_.min_double_tap_interval_ms) &&
-                       interval_us <= MsToUs(params_.max_double_tap_interval_ms);
-  if (!doubles) {
-    pending_tap_us_ = timestamp_us;
+bool GestureDetector::PairsWith(std::optional<std::int64_t> other_us,
+                                std::int64_t timestamp_us) const {
+  if (!other_us) return false;
+  const std::int64_t interval_us = timestamp_us - *other_us;
+  return interval_us >= MsToUs(params_.min_double_tap_interval_ms) &&
+         interval_us <= MsToUs(params_.max_double_tap_interval_ms);
+}
+
+void GestureDetector::CompleteTap(std::int64_t timestamp_us, const TapFound& tap,
+                                  GestureEvents* events) {
+  if (tap.level == TapLevel::kPartner) {
+    // Alone it is no tap: it pairs with the full tap before it, or waits for one after it.
+    if (!InRefractory(timestamp_us) && PairsWith(pending_tap_us_, timestamp_us)) {
+      last_tap_us_ = timestamp_us;
+      events->Push(GestureType::kTap, timestamp_us);
+      EmitDoubleTap(timestamp_us, events);
+    } else if (!partner_us_ || tap.start_us > *partner_us_) {
+      partner_us_ = timestamp_us;  // a new dip (not the one already seen)
+    }
     return;
   }
+  last_tap_us_ = timestamp_us;
+  // A partner seen before this tap's own dip began pairs with it; it is used up either way.
+  const std::optional<std::int64_t> partner_us =
+      partner_us_ && *partner_us_ < tap.start_us ? partner_us_ : std::nullopt;
+  partner_us_.reset();
+  if (InRefractory(timestamp_us)) return;
+  events->Push(GestureType::kTap, timestamp_us);
+  if (PairsWith(pending_tap_us_, timestamp_us) || PairsWith(partner_us, timestamp_us)) {
+    EmitDoubleTap(timestamp_us, events);
+  } else {
+    pending_tap_us_ = timestamp_us;
+  }
+}
+
+void GestureDetector::EmitDoubleTap(std::int64_t timestamp_us, GestureEvents* events) {
   pending_tap_us_.reset();
+  partner_us_.reset();
   events->Push(GestureType::kDoubleTap, timestamp_us);
   refractory_until_us_ = timestamp_us + MsToUs(params_.refractory_ms);
   if (params_.harvest == HarvestGestureKind::kDoubleTap) TriggerHarvest(timestamp_us, events);
