@@ -44,7 +44,6 @@ GestureParams ToParams(const config::GestureConfig& config) {
                                                              : HarvestGestureKind::kDoubleTap;
   params.press_depth_mm = config.press_depth_mm();
   params.tap_return_fraction = config.tap_return_fraction();
-  params.partner_depth_mm = config.partner_depth_mm();
   params.partner_return_fraction = config.partner_return_fraction();
   params.min_tap_duration_ms = config.min_tap_duration_ms();
   params.max_tap_duration_ms = config.max_tap_duration_ms();
@@ -70,12 +69,10 @@ std::vector<config::ConfigIssue> ValidateGestureConfig(const config::GestureConf
     issues.push_back(FieldIssue(field_prefix + ".min_tap_duration_ms",
                                 "min_tap_duration_ms must be below max_tap_duration_ms"));
   }
-  if (config.partner_depth_mm() > config.press_depth_mm() ||
-      config.partner_return_fraction() > config.tap_return_fraction()) {
-    issues.push_back(FieldIssue(field_prefix + ".partner_depth_mm",
-                                "a double tap's partner tap (partner_depth_mm, "
-                                "partner_return_fraction) must not need more than a full tap "
-                                "(press_depth_mm, tap_return_fraction)"));
+  if (config.partner_return_fraction() > config.tap_return_fraction()) {
+    issues.push_back(FieldIssue(field_prefix + ".partner_return_fraction",
+                                "partner_return_fraction (a double tap's weaker tap) must not be "
+                                "above tap_return_fraction (a full tap)"));
   }
   if (!(config.min_tap_width_ms() < config.max_tap_width_ms())) {
     issues.push_back(FieldIssue(field_prefix + ".min_tap_width_ms",
@@ -169,8 +166,8 @@ double GestureDetector::HalfDepthWidthMs(std::size_t start, const Dip& dip) cons
 }
 
 bool GestureDetector::IsTap(std::size_t start, const Dip& dip, double max_step_speed_mm_s,
-                            const TapCriteria& criteria) const {
-  if (dip.depth_mm < criteria.depth_mm || max_step_speed_mm_s > params_.max_tap_speed_mm_s) {
+                            double return_fraction) const {
+  if (dip.depth_mm < params_.press_depth_mm || max_step_speed_mm_s > params_.max_tap_speed_mm_s) {
     return false;
   }
   // A tap comes back up within its width of its deepest point; a dip that lingers and then
@@ -180,7 +177,7 @@ bool GestureDetector::IsTap(std::size_t start, const Dip& dip, double max_step_s
     return false;
   }
   const double peak_mm = history_[dip.peak].level_mm;
-  const double least_mm = criteria.return_fraction * dip.depth_mm;
+  const double least_mm = return_fraction * dip.depth_mm;
   if (peak_mm - history_[start].level_mm < least_mm ||
       peak_mm - history_.newest().level_mm < least_mm) {
     return false;  // a knee in the level (a curl that stops), not down and back up
@@ -202,18 +199,17 @@ GestureDetector::TapFound GestureDetector::TapEndsNow() const {
   const std::int64_t now_us = history_.newest().timestamp_us;
   const std::int64_t min_span_us = MsToUs(params_.min_tap_duration_ms);
   const std::size_t first = FirstTapStart();
-  const TapCriteria full{params_.press_depth_mm, params_.tap_return_fraction};
-  const TapCriteria partner{params_.partner_depth_mm, params_.partner_return_fraction};
   // Latest start first, so the fastest step from each start to now accumulates as we go.
   double max_step_speed_mm_s = StepSpeedMmS(history_.size() - 2);
   for (std::size_t start = history_.size() - 2; start-- > first;) {
     max_step_speed_mm_s = std::max(max_step_speed_mm_s, StepSpeedMmS(start));
     if (now_us - history_[start].timestamp_us < min_span_us) continue;
     const Dip dip = DeepestDip(start);
-    if (IsTap(start, dip, max_step_speed_mm_s, full)) {
+    if (IsTap(start, dip, max_step_speed_mm_s, params_.tap_return_fraction)) {
       return {TapLevel::kFull, history_[start].timestamp_us};
     }
-    if (found.level == TapLevel::kNone && IsTap(start, dip, max_step_speed_mm_s, partner)) {
+    if (found.level == TapLevel::kNone &&
+        IsTap(start, dip, max_step_speed_mm_s, params_.partner_return_fraction)) {
       found = {TapLevel::kPartner, history_[start].timestamp_us};
     }
   }

@@ -6,10 +6,11 @@
 // down and back up by a fair share of its depth, of a tap's width, without tracking jumps, all
 // within the tap duration. A tap completes in the first frame where the recent levels show one;
 // a double tap is emitted in the frame its second tap completes. A double tap needs one full
-// tap; its partner (the tap before or after it, within the double-tap interval) may be a
-// weaker dip (hysteresis): a real fingertip moving on its own while it taps (drumming, a curl)
-// flattens one of the two dips, and one weak dip alone is never an event. Pure: time comes from
-// the frames' timestamps; the level history is a fixed ring, so Update() does not allocate.
+// tap; its partner (the tap before or after it, within the double-tap interval) may come back
+// up by less (hysteresis): a real fingertip moving on its own while it taps (drumming, a curl)
+// flattens one side of one of the two dips, and such a dip alone is never an event. Pure: time
+// comes from the frames' timestamps; the level history is a fixed ring, so Update() does not
+// allocate.
 #pragma once
 
 #include <cstdint>
@@ -31,9 +32,7 @@ struct GestureParams {
   HarvestGestureKind harvest = HarvestGestureKind::kDoubleTap;
   double press_depth_mm = 9.5;        // below the line from the dip's start to now
   double tap_return_fraction = 0.25;  // of the depth, both down and back up
-  // The other tap of a double tap, next to a full one: a shallower dip, a smaller return.
-  double partner_depth_mm = 9.5;
-  double partner_return_fraction = 0.25;
+  double partner_return_fraction = 0.1;  // the other tap of a double tap, next to a full one
   double min_tap_duration_ms = 0;     // the line's span
   double max_tap_duration_ms = 350;
   double min_tap_width_ms = 20;      // at half depth
@@ -85,11 +84,6 @@ class GestureDetector {
     double depth_mm = 0;
     std::size_t peak = 0;  // index of its deepest level
   };
-  // What a tap must show: a full tap, or the partner of one in a double tap.
-  struct TapCriteria {
-    double depth_mm;
-    double return_fraction;
-  };
   enum class TapLevel : std::uint8_t { kNone, kPartner, kFull };
   // The strongest tap the recent levels show, and the time its line starts.
   struct TapFound {
@@ -101,7 +95,7 @@ class GestureDetector {
   std::size_t FirstTapStart() const;
   Dip DeepestDip(std::size_t start) const;
   bool IsTap(std::size_t start, const Dip& dip, double max_step_speed_mm_s,
-             const TapCriteria& criteria) const;
+             double return_fraction) const;
   double HalfDepthWidthMs(std::size_t start, const Dip& dip) const;
   double BelowLineMm(std::size_t start, std::size_t i) const;
   double StepSpeedMmS(std::size_t i) const;  // from level i to level i + 1

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
 
 #include "operator_station/tools/filter_evaluation.h"
 #include "operator_station/tools/gesture_evaluation.h"
@@ -19,10 +22,12 @@
 namespace handpick::tools {
 namespace {
 
+// $HANDPICK_LEAP_RECORDINGS, else the shared data beside the source tree.
 std::filesystem::path DataDir() {
   const char* source_dir = std::getenv("HANDPICK_SOURCE_DIR");
-  return source_dir ? std::filesystem::path(source_dir) / ".." / "shared" / "data" / "leap"
-                    : DefaultLeapDataDir();
+  const char* env = std::getenv(kLeapRecordingsEnv);
+  if (source_dir == nullptr || (env != nullptr && *env != '\0')) return LeapRecordingsDir("");
+  return std::filesystem::path(source_dir) / ".." / "shared" / "data" / "leap";
 }
 
 class HandEvalTargetsTest : public ::testing::Test {
@@ -83,28 +88,68 @@ TEST_F(HandEvalTargetsTest, NoDoubleTapOnAnyRealNoTapRecording) {
 }
 
 // Real hands that tap: double taps injected into every shared recording by the independent tap
-// model (15-25 mm, 120-220 ms, 250-340 ms apart) are found at least 97 % of the time, none
-// where none was injected; deterministic seeds, so the figure is the evaluation's exactly.
+// model (15-25 mm, 120-220 ms, 250-340 ms apart), none found where none was injected. The issue's
+// goal is 97 % on every recording and in every depth × duration cell; the detector reaches it
+// overall and on most of them but not on all (the fingertip's own fast motion overlaps the taps
+// there: see /work/reports/real-taps.md). Those are listed with the figure reached as a floor, so
+// a regression fails, and a listed one that reaches 97 % fails too until it is taken off the list.
+// Deterministic seeds, so the figures are the evaluation's exactly.
 TEST_F(HandEvalTargetsTest, InjectedDoubleTapsOnRealHandsAreFound) {
+  constexpr double kGoalPercent = 97;
+  const std::map<std::string, double> below_goal_recordings = {
+      {"brian", 94.4}, {"test-paddle-rightwards", 92.6}, {"waiting-short", 95.2}};
+  const std::map<std::string, double> below_goal_cells = {{"15 mm, 170 ms", 96.7},
+                                                          {"15 mm, 220 ms", 93.3}};
   const EvaluationSettings settings;
-  InjectedTapScore total;
-  for (const CapturedStream& r : *recordings_) {
-    InjectedTapScore row;
-    for (const double depth_mm : settings.tap_depths_mm) {
-      for (const double duration_ms : settings.tap_durations_ms) {
-        TapInjection injection;
-        injection.depth_mm = depth_mm;
-        injection.tap_duration_ms = duration_ms;
-        Accumulate(ScoreInjectedTaps(*base_, r, injection, settings.tap_seeds), &row);
-      }
+  const TapEvaluation e =
+      EvaluateInjectedTaps(*base_, *recordings_,
+                           {settings.tap_depths_mm, settings.tap_durations_ms, settings.tap_seeds});
+  const auto expect_share = [&](const std::string& name, const InjectedTapScore& score,
+                                const std::map<std::string, double>& below_goal) {
+    const auto listed = below_goal.find(name);
+    const double percent = FoundPercent(score);
+    if (listed == below_goal.end()) {
+      EXPECT_GE(percent, kGoalPercent) << name << ": " << score.found << " / " << score.injected;
+    } else {
+      EXPECT_GE(percent, listed->second - 0.05) << name << " fell below the figure reached";
+      EXPECT_LT(percent, kGoalPercent) << name << " now meets the goal: take it off the list";
     }
-    EXPECT_GT(row.injected, 0u) << r.name << ": no room for a double tap";
-    EXPECT_EQ(row.false_double_taps, 0u) << r.name;
-    Accumulate(row, &total);
+  };
+  ASSERT_EQ(e.rows.size(), recordings_->size());
+  for (const TapEvaluation::Row& row : e.rows) {
+    EXPECT_GT(row.all.injected, 0u) << row.recording << ": no room for a double tap";
+    EXPECT_EQ(row.all.false_double_taps, 0u) << row.recording;
+    EXPECT_EQ(row.untouched_double_taps, 0u) << row.recording;
+    expect_share(row.recording, row.all, below_goal_recordings);
   }
-  ASSERT_GE(total.injected, 800u);
-  EXPECT_GE(static_cast<double>(total.found), 0.97 * static_cast<double>(total.injected))
-      << total.found << " of " << total.injected;
+  ASSERT_EQ(e.cells.size(), 9u);
+  for (std::size_t i = 0; i < e.cells.size(); ++i) {
+    expect_share(e.cell_names[i], e.cells[i], below_goal_cells);
+  }
+  ASSERT_GE(e.all.injected, 800u);
+  EXPECT_GE(FoundPercent(e.all), kGoalPercent) << e.all.found << " of " << e.all.injected;
+}
+
+// A missing recordings folder is a usage error that says where it looked and how to point at it.
+TEST(HandEvalRecordingsTest, MissingFolderNamesItAndBothWaysToPointAtIt) {
+  const std::filesystem::path missing = "/nonexistent/handpick-leap";
+  try {
+    CheckLeapRecordings(missing);
+    FAIL() << "no error for " << missing;
+  } catch (const std::invalid_argument& e) {
+    const std::string text = e.what();
+    for (const std::string& word :
+         {missing.string(), std::string("--recordings DIR"), std::string(kLeapRecordingsEnv),
+          std::string("does not exist")}) {
+      EXPECT_NE(text.find(word), std::string::npos) << word << " not in: " << text;
+    }
+  }
+  EXPECT_EQ(LeapRecordingsDir("/given"), std::filesystem::path("/given"));
+  ::setenv(kLeapRecordingsEnv, "/from-env", 1);
+  EXPECT_EQ(LeapRecordingsDir(""), std::filesystem::path("/from-env"));
+  EXPECT_EQ(LeapRecordingsDir("/given"), std::filesystem::path("/given"));
+  ::unsetenv(kLeapRecordingsEnv);
+  EXPECT_EQ(LeapRecordingsDir(""), DefaultLeapDataDir());
 }
 
 // Hand motion alone, the recordings as they are (waving, turning, grabbing, spreading, drumming

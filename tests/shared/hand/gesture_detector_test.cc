@@ -53,6 +53,17 @@ class GestureDetectorTest : public ::testing::Test {
         [](double) { return Vec(0, 200, 0); });
     Still(rest_ms);
   }
+  // A tap on a finger that curls away as it comes back up (from `from_mm`): up 2 mm in 60 ms,
+  // then down 24 mm in 100 ms: 10 mm below the line from its start to its end, but back up by
+  // only 20 % of that on the way in (a full tap needs 25 %), then `rest_ms` at the new level.
+  void FlattenedTap(double from_mm, double rest_ms) {
+    const auto level = [from_mm](double t) {
+      if (t < 60) return from_mm + 2 * std::sin(std::numbers::pi / 2 * t / 60);
+      const double s = std::min((t - 60) / 100, 1.0);
+      return from_mm + 2 - 24 * (1 - std::cos(std::numbers::pi * s)) / 2;
+    };
+    Run(160 + rest_ms, level, [](double) { return Vec(0, 200, 0); });
+  }
   void Feed(const HandState& hand) {
     GestureEvents events;
     detector_.Update(now_us_, hand, &events);
@@ -263,6 +274,45 @@ TEST_F(GestureDetectorTest, TrackingJumpsAreNoTaps) {
   EXPECT_TRUE(seen_.empty());
 }
 
+// Hysteresis: the other tap of a double tap may come back up by less than a full tap, before or
+// after the full one; alone, or two of them, such dips are nothing.
+TEST_F(GestureDetectorTest, AFlattenedTapAfterAFullTapMakesADoubleTap) {
+  Still(300);
+  Tap(60, 150);
+  FlattenedTap(0, 300);
+  EXPECT_THAT(Types(),
+              ::testing::ElementsAre(GestureType::kTap, GestureType::kTap, GestureType::kDoubleTap,
+                                     GestureType::kHarvestTrigger));
+}
+
+TEST_F(GestureDetectorTest, AFlattenedTapBeforeAFullTapMakesADoubleTap) {
+  Still(300);
+  FlattenedTap(0, 150);
+  EXPECT_TRUE(seen_.empty()) << "a flattened dip alone is no tap";
+  Run(
+      130, [](double t) { return -22 + 15 * (1 - std::abs(t - 60) / 60); },
+      [](double) { return Vec(0, 200, 0); });
+  Still(300);
+  EXPECT_THAT(Types(), ::testing::ElementsAre(GestureType::kTap, GestureType::kDoubleTap,
+                                              GestureType::kHarvestTrigger));
+}
+
+TEST_F(GestureDetectorTest, FlattenedTapsAloneAreNothing) {
+  Still(300);
+  FlattenedTap(0, 150);
+  FlattenedTap(-22, 300);
+  EXPECT_TRUE(seen_.empty());
+  // The same with the full return fraction required of a double tap's partner: no double tap.
+  params_.partner_return_fraction = params_.tap_return_fraction;
+  GestureDetector strict(params_);
+  std::swap(detector_, strict);
+  seen_.clear();
+  Still(300);
+  Tap(60, 150);
+  FlattenedTap(0, 300);
+  EXPECT_THAT(Types(), ::testing::ElementsAre(GestureType::kTap));
+}
+
 TEST_F(GestureDetectorTest, TwoTapsCloserThanOneTapCanTakeAreNoDoubleTap) {
   Still(300);
   Tap(40, 0);  // completes on the way up, ~60 ms in
@@ -277,15 +327,17 @@ TEST(GestureConfigTest, ValidatesThresholdOrderAndHarvestGesture) {
   config.set_min_tap_width_ms(200);
   config.set_pinch_off_strength(0.9);
   config.set_harvest_gesture(config::HARVEST_GESTURE_UNSPECIFIED);
+  config.set_partner_return_fraction(0.3);  // above tap_return_fraction (0.25)
   std::vector<std::string> fields;
   for (const auto& issue : ValidateGestureConfig(config, "hand.gestures"))
     fields.push_back(issue.field);
-  EXPECT_THAT(fields, ::testing::ElementsAre("hand.gestures.harvest_gesture",
-                                             "hand.gestures.min_tap_width_ms",
-                                             "hand.gestures.pinch_off_strength"));
+  EXPECT_THAT(fields, ::testing::ElementsAre(
+                          "hand.gestures.harvest_gesture", "hand.gestures.partner_return_fraction",
+                          "hand.gestures.min_tap_width_ms", "hand.gestures.pinch_off_strength"));
   config.set_harvest_gesture(config::PINCH);
   EXPECT_EQ(ToParams(config).harvest, HarvestGestureKind::kPinch);
   EXPECT_EQ(ToParams(config).min_tap_width_ms, 200);
+  EXPECT_EQ(ToParams(config).partner_return_fraction, 0.3);
 }
 
 }  // namespace
