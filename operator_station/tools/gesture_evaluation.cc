@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "operator_station/tools/hand_replay.h"
 
@@ -46,7 +48,8 @@ DoubleTapScore ScoreDoubleTaps(std::span<const hand::HandPipelineOutput> outputs
   DoubleTapScore score;
   score.labelled = labels.size();
   score.max_frame_interval_ms = MaxFrameIntervalMs(outputs);
-  std::vector<bool> used(labels.size(), false);
+  std::vector<bool>& used = score.label_found;
+  used.assign(labels.size(), false);
   for (const std::int64_t t_us : EventTimes(outputs, hand::GestureType::kDoubleTap)) {
     bool matched = false;
     for (std::size_t k = 0; k < labels.size() && !matched; ++k) {
@@ -74,18 +77,73 @@ void Accumulate(const DoubleTapScore& part, DoubleTapScore* total) {
   total->max_frame_interval_ms = std::max(total->max_frame_interval_ms, part.max_frame_interval_ms);
 }
 
+namespace {
+
+// The fastest frame-to-frame step of the fingertip's level within [start_us, end_us], mm/s.
+double FastestLevelStepMmS(std::span<const hand::HandFrame> frames, std::int64_t start_us,
+                           std::int64_t end_us) {
+  double fastest_mm_s = 0;
+  std::optional<double> previous_mm;
+  std::int64_t previous_us = 0;
+  for (const hand::HandFrame& frame : frames) {
+    const std::optional<double> level =
+        frame.hand ? hand::FingertipLevelMm(*frame.hand) : std::nullopt;
+    if (level && previous_mm && frame.timestamp_us >= start_us && frame.timestamp_us <= end_us) {
+      fastest_mm_s =
+          std::max(fastest_mm_s, std::abs(*level - *previous_mm) * 1e6 /
+                                     static_cast<double>(frame.timestamp_us - previous_us));
+    }
+    previous_mm = level;
+    previous_us = frame.timestamp_us;
+  }
+  return fastest_mm_s;
+}
+
+// What the detector saw around a missed double tap, and the fingertip's own motion in it.
+MissedDoubleTap DescribeMiss(const CapturedStream& recording, const InjectedCopy& copy,
+                             std::span<const hand::HandPipelineOutput> outputs,
+                             const sources::ScriptedEvent& label, std::uint64_t seed) {
+  MissedDoubleTap miss{seed, label.start_us, label.end_us, {}, 0, 0};
+  for (const std::int64_t t_us : EventTimes(outputs, hand::GestureType::kTap)) {
+    if (t_us >= label.start_us - 300'000 && t_us <= label.end_us + 300'000) {
+      miss.taps_ms.push_back(static_cast<double>(t_us - label.start_us) * 1e-3);
+    }
+  }
+  std::optional<double> lowest, highest;
+  for (const hand::HandFrame& frame : recording.frames) {
+    const std::optional<double> level =
+        frame.hand ? hand::FingertipLevelMm(*frame.hand) : std::nullopt;
+    if (!level || frame.timestamp_us < label.start_us || frame.timestamp_us > label.end_us) {
+      continue;
+    }
+    lowest = std::min(lowest.value_or(*level), *level);
+    highest = std::max(highest.value_or(*level), *level);
+  }
+  if (lowest) miss.own_range_mm = *highest - *lowest;
+  miss.fastest_step_mm_s = FastestLevelStepMmS(copy.frames, label.start_us, label.end_us);
+  return miss;
+}
+
+}  // namespace
+
 InjectedTapScore ScoreInjectedTaps(const config::HandPipelineConfig& base,
                                    const CapturedStream& recording, TapInjection injection,
-                                   const std::vector<std::uint64_t>& seeds) {
+                                   const std::vector<std::uint64_t>& seeds,
+                                   std::vector<MissedDoubleTap>* misses) {
   injection.spacing_ms = base.gestures().refractory_ms() + 300;
   InjectedTapScore score;
   for (const std::uint64_t seed : seeds) {
     injection.seed = seed;
     const InjectedCopy copy = InjectDoubleTaps(recording, injection);
-    const DoubleTapScore s = ScoreDoubleTaps(RunPipeline(base, copy.frames), copy.labels);
+    const std::vector<hand::HandPipelineOutput> outputs = RunPipeline(base, copy.frames);
+    const DoubleTapScore s = ScoreDoubleTaps(outputs, copy.labels);
     score.injected += s.labelled;
     score.found += s.detected;
     score.false_double_taps += s.false_triggers;
+    for (std::size_t i = 0; misses != nullptr && i < copy.labels.size(); ++i) {
+      if (!s.label_found[i])
+        misses->push_back(DescribeMiss(recording, copy, outputs, copy.labels[i], seed));
+    }
   }
   return score;
 }
@@ -119,7 +177,12 @@ TapEvaluation EvaluateInjectedTaps(const config::HandPipelineConfig& base,
         TapInjection injection;
         injection.depth_mm = depth_mm;
         injection.tap_duration_ms = duration_ms;
-        row.cells.push_back(ScoreInjectedTaps(base, r, injection, grid.seeds));
+        std::vector<MissedDoubleTap> misses;
+        row.cells.push_back(ScoreInjectedTaps(base, r, injection, grid.seeds, &misses));
+        for (MissedDoubleTap& miss : misses) {
+          evaluation.misses.push_back(
+              {r.name, evaluation.cell_names[row.cells.size() - 1], std::move(miss)});
+        }
         Accumulate(row.cells.back(), &row.all);
         Accumulate(row.cells.back(), &evaluation.cells[row.cells.size() - 1]);
       }

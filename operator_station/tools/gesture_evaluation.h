@@ -27,6 +27,7 @@ struct DoubleTapScore {
   std::size_t detected = 0;          // labels with a matching detection
   std::size_t false_triggers = 0;    // detections matching no label
   std::vector<double> latencies_ms;  // detection − labelled completion, per matched label
+  std::vector<bool> label_found;     // per labelled double tap, in order
   double max_frame_interval_ms = 0;  // of the stream, to compare the latency with
 };
 
@@ -57,11 +58,24 @@ struct InjectedTapScore {
   std::size_t false_double_taps = 0;  // detected double taps matching no injected one
 };
 
+// One injected double tap the detector missed, and what may explain it.
+struct MissedDoubleTap {
+  std::uint64_t seed = 0;
+  std::int64_t start_us = 0;     // the first tap's onset
+  std::int64_t end_us = 0;       // the second tap's end
+  std::vector<double> taps_ms;   // taps detected from 300 ms before to 300 ms after, ms
+                                 // from the onset
+  double own_range_mm = 0;       // the fingertip's own level range (untouched recording)
+  double fastest_step_mm_s = 0;  // the copy's fastest frame-to-frame level step (a jump?)
+};
+
 // Runs a fresh pipeline of `base` over one tap-injected copy of `recording` per seed (the copy's
-// double taps spaced the configured refractory time + 300 ms apart) and scores it.
+// double taps spaced the configured refractory time + 300 ms apart) and scores it; appends the
+// missed double taps to `misses` when given.
 InjectedTapScore ScoreInjectedTaps(const config::HandPipelineConfig& base,
                                    const CapturedStream& recording, TapInjection injection,
-                                   const std::vector<std::uint64_t>& seeds);
+                                   const std::vector<std::uint64_t>& seeds,
+                                   std::vector<MissedDoubleTap>* misses = nullptr);
 
 // Adds `part` to `total`.
 void Accumulate(const InjectedTapScore& part, InjectedTapScore* total);
@@ -77,6 +91,11 @@ struct TapEvaluationGrid {
   std::vector<std::uint64_t> seeds = {1, 2, 3};
 };
 struct TapEvaluation {
+  struct Miss {
+    std::string recording;
+    std::string cell;
+    MissedDoubleTap tap;
+  };
   struct Row {
     std::string recording;
     std::vector<InjectedTapScore> cells;  // depth-major: depths_mm × durations_ms
@@ -88,6 +107,7 @@ struct TapEvaluation {
   std::vector<InjectedTapScore> cells;  // each cell summed over the recordings
   InjectedTapScore all;
   std::size_t untouched_double_taps = 0;
+  std::vector<Miss> misses;  // every missed double tap, by recording, cell and seed
 };
 TapEvaluation EvaluateInjectedTaps(const config::HandPipelineConfig& base,
                                    const std::vector<CapturedStream>& recordings,

@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
                              tools::DefaultLeapDataDir().lexically_normal().string()));
   cli.add_option("--section", sections,
                  "Sections to print: filters, tuning, gestures, taps (double taps injected into "
-                 "the real recordings), robustness")
-      ->check(CLI::IsMember({"filters", "tuning", "gestures", "taps", "robustness"}))
+                 "the real recordings), tap-misses (each one the taps section misses, and why), "
+                 "robustness")
+      ->check(CLI::IsMember({"filters", "tuning", "gestures", "taps", "tap-misses", "robustness"}))
       ->capture_default_str();
   cli.add_option("--filter-seeds", settings.filter_seeds, "Scripted seeds of the filter tables");
   cli.add_option("--gesture-seeds", settings.gesture_seeds, "Scripted seeds per frame rate");
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
       if (section == "gestures")
         std::cout << tools::GestureSection(config.hand(), settings, recordings);
       if (section == "taps") std::cout << tools::TapSection(config.hand(), settings, recordings);
+      if (section == "tap-misses") {
+        std::cout << tools::TapMissesSection(config.hand(), settings, recordings);
+      }
       if (section == "robustness") {
         std::cout << tools::RobustnessSection(config.hand(), settings, recordings);
       }

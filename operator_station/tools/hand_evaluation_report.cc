@@ -447,6 +447,41 @@ std::string TapSection(const config::HandPipelineConfig& base, const EvaluationS
              Lowest(per_cell), e.all.false_double_taps, e.untouched_double_taps, without_taps);
 }
 
+std::string TapMissesSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                             const std::vector<CapturedStream>& recordings) {
+  const TapEvaluation e =
+      EvaluateInjectedTaps(base, recordings, {s.tap_depths_mm, s.tap_durations_ms, s.tap_seeds});
+  const double jump_mm_s = base.gestures().max_tap_speed_mm_s();
+  MarkdownTable table({"recording", "depth, duration", "seed", "first onset (s)",
+                       "taps detected (ms from the onset)", "fingertip's own range (mm)",
+                       "fastest step, tap included (mm/s)"});
+  std::size_t jumps = 0, own_motion = 0;
+  for (const TapEvaluation::Miss& m : e.misses) {
+    std::string taps;
+    for (const double t_ms : m.tap.taps_ms)
+      taps += fmt::format("{}{:+.0f}", taps.empty() ? "" : " ", t_ms);
+    const bool jump = m.tap.fastest_step_mm_s > jump_mm_s;
+    if (jump) ++jumps;
+    if (!jump && m.tap.own_range_mm >= s.tap_depths_mm.front()) ++own_motion;
+    table.AddRow({m.recording, m.cell, std::to_string(m.tap.seed),
+                  FormatNumber(static_cast<double>(m.tap.start_us) * 1e-6, 3),
+                  taps.empty() ? "none" : taps, FormatNumber(m.tap.own_range_mm, 1),
+                  FormatNumber(m.tap.fastest_step_mm_s, 0) + (jump ? " (jump)" : "")});
+  }
+  return fmt::format(
+             "## Missed injected double taps ({} of {}; seeds as the taps section)\n\nThe "
+             "fingertip's own motion is that of the untouched recording over the double tap "
+             "(the fingertip's level along the palm normal, relative to the palm); the fastest "
+             "step "
+             "is that of the copy, the taps included. A step faster than max_tap_speed_mm_s ({:g} "
+             "mm/s) is a tracking jump: no tap spans one. "
+             "{} misses span a tracking jump; {} others lie on own fingertip motion of at "
+             "least the shallowest tap ({:g} mm).\n\n",
+             e.misses.size(), e.all.injected, jump_mm_s, jumps, own_motion,
+             s.tap_depths_mm.front()) +
+         table.ToString() + "\n";
+}
+
 std::string RobustnessSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                               const std::vector<CapturedStream>& recordings) {
   config::HandPipelineConfig ungated = base;

@@ -78,6 +78,10 @@ std::string GestureSection(const config::HandPipelineConfig& base, const Evaluat
 // recordings (hand motion alone).
 std::string TapSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                        const std::vector<CapturedStream>& recordings);
+// Every injected double tap the taps section misses: where, when, the taps detected around it
+// and the fingertip's own motion there (its level range and fastest step: a tracking jump).
+std::string TapMissesSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                             const std::vector<CapturedStream>& recordings);
 // Robustness: the mapped target's largest step per recording, malformed input counted.
 std::string RobustnessSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                               const std::vector<CapturedStream>& recordings);

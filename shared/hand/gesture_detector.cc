@@ -10,8 +10,8 @@ namespace {
 
 std::int64_t MsToUs(double ms) { return static_cast<std::int64_t>(std::llround(ms * 1e3)); }
 
-// The index fingertip's offset from the palm along the palm normal, mm (grows as the finger
-// bends toward the side the palm faces); empty when the frame's geometry is unusable.
+}  // namespace
+
 std::optional<double> FingertipLevelMm(const HandState& hand) {
   const Eigen::Vector3d& tip = hand.finger(Finger::kIndex).tip_position_mm;
   const double normal_length = hand.palm_normal.norm();
@@ -21,8 +21,6 @@ std::optional<double> FingertipLevelMm(const HandState& hand) {
   }
   return (tip - hand.palm_position_mm).dot(hand.palm_normal / normal_length);
 }
-
-}  // namespace
 
 const char* ToString(GestureType type) {
   switch (type) {

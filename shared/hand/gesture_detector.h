@@ -45,6 +45,11 @@ struct GestureParams {
   double pinch_off_strength = 0.5;
 };
 
+// The index fingertip's offset from the palm along the palm normal, mm (grows as the finger
+// bends toward the side the palm faces): the level taps are dips of. Empty when the frame's
+// geometry is unusable.
+std::optional<double> FingertipLevelMm(const HandState& hand);
+
 // Parameters from `hand.gestures`.
 GestureParams ToParams(const config::GestureConfig& config);
 
