@@ -91,8 +91,9 @@ TEST_F(HandEvalTargetsTest, NoDoubleTapOnAnyRealNoTapRecording) {
 // model (15-25 mm, 120-220 ms, 250-340 ms apart), none found where none was injected. The issue's
 // goal is 97 % on every recording and in every depth × duration cell; the detector reaches it
 // overall and on most of them but not on all (the fingertip's own fast motion overlaps the taps
-// there: see /work/reports/real-taps.md). Those are listed with the figure reached as a floor, so
-// a regression fails, and a listed one that reaches 97 % fails too until it is taken off the list.
+// there: `handpick-hand-eval --section tap-misses` lists each miss). Those are listed with the
+// figure reached as a floor, so a regression fails, and a listed one that reaches 97 % fails too
+// until it is taken off the list.
 // Deterministic seeds, so the figures are the evaluation's exactly.
 TEST_F(HandEvalTargetsTest, InjectedDoubleTapsOnRealHandsAreFound) {
   constexpr double kGoalPercent = 97;
