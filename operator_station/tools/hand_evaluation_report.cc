@@ -429,7 +429,9 @@ std::string TapSection(const config::HandPipelineConfig& base, const EvaluationS
   all.push_back(std::to_string(e.untouched_double_taps));
   table.AddRow(all);
   std::string seeds;
-  for (const std::uint64_t seed : s.tap_seeds) seeds += (seeds.empty() ? "" : " ") + std::to_string(seed);
+  for (const std::uint64_t seed : s.tap_seeds) {
+    seeds += (seeds.empty() ? "" : " ") + std::to_string(seed);
+  }
   return fmt::format(
              "## Real-hand taps\n\nIndex-finger double taps injected into each recording: the "
              "fingertip dips along the palm normal (sin² profile) and returns, two taps {:g}–{:g} "
