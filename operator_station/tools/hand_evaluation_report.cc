@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
+#include <system_error>
 
 #include "operator_station/sources/hand_source_config.h"
 #include "operator_station/tools/corrupted_copy.h"
@@ -69,6 +71,37 @@ MarkdownTable FilterTable(const std::vector<FilterVariant>& variants,
 
 std::filesystem::path DefaultLeapDataDir() { return HANDPICK_DEFAULT_LEAP_DATA_DIR; }
 
+std::filesystem::path LeapRecordingsDir(const std::string& flag) {
+  if (!flag.empty()) return flag;
+  if (const char* env = std::getenv(kLeapRecordingsEnv); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return DefaultLeapDataDir();
+}
+
+void CheckLeapRecordings(const std::filesystem::path& data_dir) {
+  std::error_code error;
+  std::string missing;
+  std::size_t missing_count = 0;
+  for (const std::string& name : LeapRecordingNames()) {
+    if (std::filesystem::is_regular_file(data_dir / (name + ".ndjson.gz"), error)) continue;
+    missing += (missing.empty() ? "" : ", ") + name + ".ndjson.gz";
+    ++missing_count;
+  }
+  if (missing_count == 0) return;
+  const std::string what = !std::filesystem::is_directory(data_dir, error)
+                               ? "the folder does not exist"
+                               : fmt::format("{} of its {} recordings are missing: {}",
+                                             missing_count, LeapRecordingNames().size(), missing);
+  throw std::invalid_argument(fmt::format(
+      "shared Leap recordings not found at {} ({}). They are the project's shared data, not "
+      "part of the clone (by default ../shared/data/leap beside the source tree, {}): give "
+      "--recordings DIR or set {}=DIR to the folder holding HandSplay-110fps.ndjson.gz ... "
+      "wave.ndjson.gz",
+      data_dir.string(), what, DefaultLeapDataDir().lexically_normal().string(),
+      kLeapRecordingsEnv));
+}
+
 bool MeetsFilterTarget(const FilterScore& candidate, const FilterScore& baseline) {
   return candidate.lag_ms && baseline.lag_ms && *candidate.lag_ms < *baseline.lag_ms &&
          candidate.jitter_local_mm && baseline.jitter_local_mm &&
@@ -119,6 +152,7 @@ const std::vector<std::string>& LeapRecordingNames() {
 bool IsNoTapRecording(const std::string& name) { return name != "wave"; }
 
 std::vector<CapturedStream> CaptureRecordings(const std::filesystem::path& data_dir) {
+  CheckLeapRecordings(data_dir);
   std::vector<CapturedStream> captures;
   for (const std::string& name : LeapRecordingNames()) {
     CapturedStream capture = CaptureRecording(data_dir / (name + ".ndjson.gz"));
@@ -347,84 +381,107 @@ std::string FoundCell(const InjectedTapScore& score) {
   return fmt::format("{} / {}", score.found, score.injected);
 }
 
-double FoundPercent(const InjectedTapScore& score) {
-  return 100.0 * static_cast<double>(score.found) /
-         static_cast<double>(std::max<std::size_t>(1, score.injected));
-}
-
-struct TapTotals {
-  InjectedTapScore all;
-  std::vector<InjectedTapScore> per_cell;  // depth-major, as the columns
-  std::size_t untouched_double_taps = 0;
-  std::size_t recordings_without_taps = 0;  // recordings where no double tap could be placed
-};
-
-// One recording's row: found / injected per depth × duration, then the false double taps.
-std::vector<std::string> TapRow(const config::HandPipelineConfig& base, const EvaluationSettings& s,
-                                const CapturedStream& r, TapTotals* totals) {
-  std::vector<std::string> cells = {r.name, RecordingMotion(r.name)};
-  InjectedTapScore row;
-  std::size_t cell = 0;
-  for (const double depth_mm : s.tap_depths_mm) {
-    for (const double duration_ms : s.tap_durations_ms) {
-      TapInjection injection;
-      injection.depth_mm = depth_mm;
-      injection.tap_duration_ms = duration_ms;
-      const InjectedTapScore score = ScoreInjectedTaps(base, r, injection, s.tap_seeds);
-      Accumulate(score, &row);
-      Accumulate(score, &totals->per_cell[cell++]);
-      cells.push_back(FoundCell(score));
+// The lowest found share among `scores` as "P % (name, found / injected)".
+std::string Lowest(const std::vector<std::pair<std::string, InjectedTapScore>>& scores) {
+  const std::pair<std::string, InjectedTapScore>* lowest = nullptr;
+  for (const auto& named : scores) {
+    if (named.second.injected > 0 &&
+        (lowest == nullptr || FoundPercent(named.second) < FoundPercent(lowest->second))) {
+      lowest = &named;
     }
   }
-  Accumulate(row, &totals->all);
-  if (row.injected == 0) ++totals->recordings_without_taps;
-  const std::size_t untouched =
-      EventTimes(RunPipeline(base, r.frames), hand::GestureType::kDoubleTap).size();
-  totals->untouched_double_taps += untouched;
-  cells.push_back(FormatNumber(FoundPercent(row), 1));
-  cells.push_back(std::to_string(row.false_double_taps));
-  cells.push_back(std::to_string(untouched));
-  return cells;
+  return lowest == nullptr ? "–"
+                           : fmt::format("{:.1f} % ({}, {})", FoundPercent(lowest->second),
+                                         lowest->first, FoundCell(lowest->second));
 }
 
 }  // namespace
 
 std::string TapSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
                        const std::vector<CapturedStream>& recordings) {
+  const TapEvaluation e =
+      EvaluateInjectedTaps(base, recordings, {s.tap_depths_mm, s.tap_durations_ms, s.tap_seeds});
   std::vector<std::string> headers = {"recording", "hand motion"};
-  for (const double depth_mm : s.tap_depths_mm) {
-    for (const double duration_ms : s.tap_durations_ms) {
-      headers.push_back(fmt::format("{:g} mm, {:g} ms", depth_mm, duration_ms));
-    }
-  }
+  headers.insert(headers.end(), e.cell_names.begin(), e.cell_names.end());
   for (const char* h : {"found (%)", "false double taps (copies)", "double taps (untouched)"}) {
     headers.push_back(h);
   }
   MarkdownTable table(headers);
-  TapTotals totals;
-  totals.per_cell.resize(s.tap_depths_mm.size() * s.tap_durations_ms.size());
-  for (const CapturedStream& r : recordings) table.AddRow(TapRow(base, s, r, &totals));
+  std::vector<std::pair<std::string, InjectedTapScore>> per_recording, per_cell;
+  std::size_t without_taps = 0;
+  for (const TapEvaluation::Row& row : e.rows) {
+    std::vector<std::string> cells = {row.recording, RecordingMotion(row.recording)};
+    for (const InjectedTapScore& cell : row.cells) cells.push_back(FoundCell(cell));
+    cells.push_back(FormatNumber(FoundPercent(row.all), 1));
+    cells.push_back(std::to_string(row.all.false_double_taps));
+    cells.push_back(std::to_string(row.untouched_double_taps));
+    table.AddRow(cells);
+    per_recording.emplace_back(row.recording, row.all);
+    if (row.all.injected == 0) ++without_taps;
+  }
   std::vector<std::string> all = {"**all**", ""};
-  for (const InjectedTapScore& cell : totals.per_cell) all.push_back(FoundCell(cell));
-  all.push_back(FormatNumber(FoundPercent(totals.all), 1));
-  all.push_back(std::to_string(totals.all.false_double_taps));
-  all.push_back(std::to_string(totals.untouched_double_taps));
+  for (std::size_t i = 0; i < e.cells.size(); ++i) {
+    all.push_back(FoundCell(e.cells[i]));
+    per_cell.emplace_back(e.cell_names[i], e.cells[i]);
+  }
+  all.push_back(FormatNumber(FoundPercent(e.all), 1));
+  all.push_back(std::to_string(e.all.false_double_taps));
+  all.push_back(std::to_string(e.untouched_double_taps));
   table.AddRow(all);
+  std::string seeds;
+  for (const std::uint64_t seed : s.tap_seeds) {
+    seeds += (seeds.empty() ? "" : " ") + std::to_string(seed);
+  }
   return fmt::format(
              "## Real-hand taps\n\nIndex-finger double taps injected into each recording: the "
              "fingertip dips along the palm normal (sin² profile) and returns, two taps {:g}–{:g} "
              "ms apart onset to onset, up to {} double taps per copy inside hand tracks, spaced "
-             "the refractory time + 300 ms; {} copies (seeds) per cell; found / injected.\n\n",
+             "the refractory time + 300 ms; {} copies (seeds {}) per cell; found / injected.\n\n",
              TapInjection{}.min_interval_ms, TapInjection{}.max_interval_ms,
-             TapInjection{}.double_taps, s.tap_seeds.size()) +
+             TapInjection{}.double_taps, s.tap_seeds.size(), seeds) +
          table.ToString() +
          fmt::format(
-             "\nFound: **{} of {} ({:.1f} %)**; false double taps on the copies: **{}**, on the "
-             "untouched recordings (hand motion alone): **{}**; recordings with no room for a "
-             "double tap: {}\n\n",
-             totals.all.found, totals.all.injected, FoundPercent(totals.all),
-             totals.all.false_double_taps, totals.untouched_double_taps,
-             totals.recordings_without_taps);
+             "\nFound: **{} of {} ({:.1f} %)**; lowest per recording: **{}**; lowest per depth × "
+             "duration: **{}**; false double taps on the copies: **{}**, on the untouched "
+             "recordings (hand motion alone): **{}**; recordings with no room for a double tap: "
+             "{}\n\n",
+             e.all.found, e.all.injected, FoundPercent(e.all), Lowest(per_recording),
+             Lowest(per_cell), e.all.false_double_taps, e.untouched_double_taps, without_taps);
+}
+
+std::string TapMissesSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
+                             const std::vector<CapturedStream>& recordings) {
+  const TapEvaluation e =
+      EvaluateInjectedTaps(base, recordings, {s.tap_depths_mm, s.tap_durations_ms, s.tap_seeds});
+  const double jump_mm_s = base.gestures().max_tap_speed_mm_s();
+  MarkdownTable table({"recording", "depth, duration", "seed", "first onset (s)",
+                       "taps detected (ms from the onset)", "fingertip's own range (mm)",
+                       "fastest step, tap included (mm/s)"});
+  std::size_t jumps = 0, own_motion = 0;
+  for (const TapEvaluation::Miss& m : e.misses) {
+    std::string taps;
+    for (const double t_ms : m.tap.taps_ms)
+      taps += fmt::format("{}{:+.0f}", taps.empty() ? "" : " ", t_ms);
+    const bool jump = m.tap.fastest_step_mm_s > jump_mm_s;
+    if (jump) ++jumps;
+    if (!jump && m.tap.own_range_mm >= s.tap_depths_mm.front()) ++own_motion;
+    table.AddRow({m.recording, m.cell, std::to_string(m.tap.seed),
+                  FormatNumber(static_cast<double>(m.tap.start_us) * 1e-6, 3),
+                  taps.empty() ? "none" : taps, FormatNumber(m.tap.own_range_mm, 1),
+                  FormatNumber(m.tap.fastest_step_mm_s, 0) + (jump ? " (jump)" : "")});
+  }
+  return fmt::format(
+             "## Missed injected double taps ({} of {}; seeds as the taps section)\n\nThe "
+             "fingertip's own motion is that of the untouched recording over the double tap "
+             "(the fingertip's level along the palm normal, relative to the palm); the fastest "
+             "step "
+             "is that of the copy, the taps included. A step faster than max_tap_speed_mm_s ({:g} "
+             "mm/s) is a tracking jump: no tap spans one. "
+             "{} misses span a tracking jump; {} others lie on own fingertip motion of at "
+             "least the shallowest tap ({:g} mm).\n\n",
+             e.misses.size(), e.all.injected, jump_mm_s, jumps, own_motion,
+             s.tap_depths_mm.front()) +
+         table.ToString() + "\n";
 }
 
 std::string RobustnessSection(const config::HandPipelineConfig& base, const EvaluationSettings& s,
