@@ -1,5 +1,6 @@
-# Tests of shared/wire: the topic catalog, the enum names, samples as JSON and their checks.
-handpick_test(wire_unit_test LABEL unit
+# Tests of shared/wire: the topic catalog, the enum names, samples as JSON and their checks
+# (also under ASan+UBSan: they read hostile samples field by field).
+handpick_test(wire_unit_test LABEL unit SANITIZE
   SOURCES
     sample_check_test.cc
     sample_json_test.cc
