@@ -1,0 +1,79 @@
+// The shown outputs of a whole session in the user documentation (<!-- output-of: docs-check:
+// NAME -->, see docs_pages.h) are what the programs print today: the scenarios below run the
+// real robot_server, handpick-monitor and operator_station on a test domain, as the demo does.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tests/packaging/docs_pages.h"
+#include "tests/support/dds_test_env.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path SourceDir() {
+  const char* dir = std::getenv("HANDPICK_SOURCE_DIR");
+  return dir == nullptr ? fs::path(".") : fs::path(dir);
+}
+
+std::string Joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text += " '" + word + "'";
+  return text;
+}
+
+// deploy/run-demo.sh's session with one fruit and no camera or console: the station's summary
+// and JSON line, then what the status view printed.
+std::string OneFruitSession() {
+  const std::string dds = Joined(handpick::testing::LoopbackArgs(handpick::testing::TestDomain(0)));
+  return "work=$(mktemp -d) || exit 1\n"
+         "robot_server" + dds + " --log-level warn --state-dir \"$work\" 2>\"$work/robot.log\" &\n"
+         "robot=$!\n"
+         "handpick-monitor status" + dds + " >\"$work/status.txt\" 2>/dev/null &\n"
+         "monitor=$!\n"
+         "STATE_DIRECTORY=\"$work/station\" operator_station" + dds +
+         " --source scripted --fruits 1 --auto-start --exit-when-done --json --log-level warn"
+         " --console-port 0\n"
+         "code=$?\n"
+         "kill $robot $monitor; wait\n"
+         "cat \"$work/status.txt\"; rm -rf \"$work\"\n"
+         "exit $code";
+}
+
+const std::map<std::string, std::string (*)()> kScenarios = {
+    {"docs-check: one-fruit-session", OneFruitSession},
+};
+
+TEST(DocsSessionOutputTest, ShownSessionOutputsAreWhatTheProgramsPrint) {
+  handpick::testing::PutInstalledProgramsOnPath();
+  std::map<std::string, std::string> printed_by_scenario;
+  int checked = 0;
+  for (const auto& page : handpick::testing::ReadDocPages(SourceDir())) {
+    for (const auto& shown : handpick::testing::ShownOutputs(page.text)) {
+      if (shown.command.rfind("docs-check:", 0) != 0) continue;
+      const std::string where = handpick::testing::Where(page, shown);
+      const auto scenario = kScenarios.find(shown.command);
+      if (scenario == kScenarios.end()) {
+        ADD_FAILURE() << where << ": no such scenario in " << __FILE__;
+        continue;
+      }
+      ++checked;
+      if (!printed_by_scenario.count(shown.command)) {
+        printed_by_scenario[shown.command] =
+            handpick::testing::RunShell(scenario->second(), SourceDir(), 120);
+      }
+      const std::string& printed = printed_by_scenario[shown.command];
+      for (const std::string& mismatch : handpick::testing::ShapeMismatches(shown.lines, printed)) {
+        ADD_FAILURE() << where << ": " << mismatch << "\nprinted:\n" << printed;
+      }
+    }
+  }
+  EXPECT_GT(checked, 0) << "no docs-check: markers in the pages, or the marker reader is broken";
+}
+
+}  // namespace
