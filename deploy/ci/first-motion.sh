@@ -3,7 +3,7 @@
 # joint state stamped after that start with a joint moving faster than 0.01 rad/s (the move to
 # picking-ready), and to the first one that applied a target of the station's (the arm follows
 # the hand), watched by handpick-monitor. For an already built tree (the demo's rebuild check
-# included); the figures are in the README's CI table.
+# included); the figures are in docs/benchmarks.md (the newcomer's table).
 #
 #   deploy/ci/first-motion.sh
 set -euo pipefail

@@ -1,5 +1,5 @@
 # Debian packages of handpick (cpack -G DEB in a build dir; deploy/ci/package.sh tests them):
-#   handpick-common    Cyclone DDS profiles, reference configs, README (architecture all)
+#   handpick-common    Cyclone DDS profiles, reference configs, README and docs/ (architecture all)
 #   handpick-robot     robot_server and the robot-side tools, /etc/handpick/robot.pbtxt,
 #                      handpick-robot.service, the udev rule of the Dynamixel adapter
 #   handpick-operator  operator_station, handpick-monitor and the hand tools,
@@ -24,6 +24,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/deploy/security/make-identities.sh)
           DESTINATION ${HANDPICK_DATA_DESTINATION}/security COMPONENT common)
 endif()
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/handpick-common
+        COMPONENT common)
+# The README links into docs/: the same layout beside it, so the links work where installed.
+file(GLOB HANDPICK_DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${HANDPICK_DOC_PAGES} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/handpick-common/docs
         COMPONENT common)
 
 # handpick_package_side(COMPONENT UNIT [SYSTEM_USER user] [UDEV_RULE file]): the site config,

@@ -1,6 +1,6 @@
-// Replay of the shared real Leap recordings: every file parses cleanly with the README's
-// frame counts, fields convert with the right units and hand choice, the service's own
-// gestures come through, and pacing and looping behave.
+// Replay of the shared real Leap recordings: every file parses cleanly with the frame counts of
+// their README (../shared/data/leap/README.md), fields convert with the right units and hand
+// choice, the service's own gestures come through, and pacing and looping behave.
 #include "operator_station/sources/recording_source.h"
 
 #include <gtest/gtest.h>

@@ -82,7 +82,8 @@ TEST(HandpickHandToolTest, RealRecordingLinesMatchTheSummary) {
   const ToolRun run = RunTool(file.string());
   EXPECT_EQ(run.exit_code, 0);
   ExpectConsistent(run, file.string());
-  EXPECT_EQ(nlohmann::json::parse(run.lines.back())["frames"], 530);  // the README's count
+  // 530: the count in the recordings' README (../shared/data/leap/README.md).
+  EXPECT_EQ(nlohmann::json::parse(run.lines.back())["frames"], 530);
 }
 
 TEST(HandpickHandToolTest, ScriptedOperatorDoubleTapsEveryFruit) {
