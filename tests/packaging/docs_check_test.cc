@@ -32,9 +32,7 @@ std::string ReadText(const fs::path& path) {
   return text.str();
 }
 
-std::string Relative(const fs::path& path) {
-  return fs::relative(path, SourceDir()).string();
-}
+std::string Relative(const fs::path& path) { return fs::relative(path, SourceDir()).string(); }
 
 const std::vector<std::string> kBuildExecutables = {
 #include "build_executables.inc"
@@ -56,8 +54,8 @@ TEST(DocsCheckTest, RelativeLinksAndAnchorsResolve) {
   for (const DocPage& page : handpick::testing::ReadDocPages(SourceDir())) {
     for (const auto& link : handpick::testing::RelativeLinks(page.text)) {
       ++checked;
-      const std::string where = Relative(page.path) + ":" + std::to_string(link.line) + ": (" +
-                                link.target + ")";
+      const std::string where =
+          Relative(page.path) + ":" + std::to_string(link.line) + ": (" + link.target + ")";
       const auto hash = link.target.find('#');
       const std::string file = link.target.substr(0, hash);
       const fs::path target = file.empty() ? page.path : page.path.parent_path() / file;
@@ -66,7 +64,8 @@ TEST(DocsCheckTest, RelativeLinksAndAnchorsResolve) {
         continue;
       }
       if (hash == std::string::npos) continue;
-      ASSERT_EQ(target.extension(), ".md") << where << ": an #anchor into a file that is not a page";
+      ASSERT_EQ(target.extension(), ".md")
+          << where << ": an #anchor into a file that is not a page";
       const std::string anchor = link.target.substr(hash + 1);
       const std::set<std::string> anchors = handpick::testing::HeadingAnchors(ReadText(target));
       EXPECT_TRUE(anchors.count(anchor) > 0)

@@ -1,13 +1,12 @@
 #include "tests/packaging/docs_pages.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -71,8 +70,8 @@ std::regex LinePattern(const std::string& shown) {
   std::string pattern;
   for (std::size_t i = 0; i < shown.size();) {
     const char c = shown[i];
-    const bool word_before = i > 0 && (std::isalnum(static_cast<unsigned char>(shown[i - 1])) ||
-                                       shown[i - 1] == '_');
+    const bool word_before =
+        i > 0 && (std::isalnum(static_cast<unsigned char>(shown[i - 1])) || shown[i - 1] == '_');
     std::smatch match;
     const std::string rest = shown.substr(i);
     if (!word_before && std::regex_search(rest, match, number)) {
@@ -280,8 +279,7 @@ std::vector<std::string> ShapeMismatches(const std::vector<std::string>& shown,
 std::string RunShell(const std::string& command, const fs::path& working_dir, int timeout_s) {
   // On lines of their own, so that a command ending in & cannot take the set-up with it.
   const std::string script = "cd '" + working_dir.string() + "' || exit 125\nexec 2>&1\n" + command;
-  const ProcessResult run =
-      RunProcess("/bin/sh", {"-c", script}, std::chrono::seconds(timeout_s));
+  const ProcessResult run = RunProcess("/bin/sh", {"-c", script}, std::chrono::seconds(timeout_s));
   if (run.timed_out) {
     throw std::runtime_error("`" + command + "` did not finish in " + std::to_string(timeout_s) +
                              " s; it printed:\n" + run.out);
@@ -309,8 +307,7 @@ void PutInstalledProgramsOnPath() {
 std::string Where(const DocPage& page, const ShownOutput& output) {
   const bool in_docs = page.path.parent_path().filename() == "docs";
   return (in_docs ? "docs/" : "") + page.path.filename().string() + ":" +
-         std::to_string(output.line) + ": `" +
-         output.command + "`";
+         std::to_string(output.line) + ": `" + output.command + "`";
 }
 
 }  // namespace handpick::testing

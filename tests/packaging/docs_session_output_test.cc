@@ -30,19 +30,23 @@ std::string Joined(const std::vector<std::string>& words) {
 // deploy/run-demo.sh's session with one fruit and no camera or console: the station's summary
 // and JSON line, then what the status view printed.
 std::string OneFruitSession() {
+  std::string script = R"(work=$(mktemp -d) || exit 1
+robot_server DDS --log-level warn --state-dir "$work" 2>"$work/robot.log" &
+robot=$!
+handpick-monitor status DDS >"$work/status.txt" 2>/dev/null &
+monitor=$!
+STATE_DIRECTORY="$work/station" operator_station DDS --source scripted --fruits 1 \
+  --auto-start --exit-when-done --json --log-level warn --console-port 0
+code=$?
+kill $robot $monitor; wait
+cat "$work/status.txt"; rm -rf "$work"
+exit $code
+)";
   const std::string dds = Joined(handpick::testing::LoopbackArgs(handpick::testing::TestDomain(0)));
-  return "work=$(mktemp -d) || exit 1\n"
-         "robot_server" + dds + " --log-level warn --state-dir \"$work\" 2>\"$work/robot.log\" &\n"
-         "robot=$!\n"
-         "handpick-monitor status" + dds + " >\"$work/status.txt\" 2>/dev/null &\n"
-         "monitor=$!\n"
-         "STATE_DIRECTORY=\"$work/station\" operator_station" + dds +
-         " --source scripted --fruits 1 --auto-start --exit-when-done --json --log-level warn"
-         " --console-port 0\n"
-         "code=$?\n"
-         "kill $robot $monitor; wait\n"
-         "cat \"$work/status.txt\"; rm -rf \"$work\"\n"
-         "exit $code";
+  for (auto at = script.find(" DDS "); at != std::string::npos; at = script.find(" DDS ")) {
+    script.replace(at, 5, dds + " ");
+  }
+  return script;
 }
 
 const std::map<std::string, std::string (*)()> kScenarios = {
