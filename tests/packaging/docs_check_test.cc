@@ -4,6 +4,7 @@
 // shown output block (<!-- output-of: ... -->, see docs_pages.h) is what the program prints
 // today, by shape. The blocks of a whole session are checked by docs_session_output_test.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -103,6 +104,8 @@ TEST(DocsCheckTest, NamedBuildProgramsAreTargetsOfThisBuild) {
 
 TEST(DocsCheckTest, ShownOutputsAreWhatTheProgramsPrint) {
   handpick::testing::PutInstalledProgramsOnPath();
+  // A command on the loopback profile sees only programs with this tag: none.
+  setenv("HANDPICK_DDS_TAG", ("docs-check-" + std::to_string(getpid())).c_str(), 1);
   int checked = 0;
   for (const DocPage& page : handpick::testing::ReadDocPages(SourceDir())) {
     for (const auto& shown : handpick::testing::ShownOutputs(page.text)) {

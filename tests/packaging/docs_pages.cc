@@ -62,16 +62,17 @@ std::string Anchor(const std::string& heading) {
   return anchor;
 }
 
-// One shown line as a pattern: numbers not glued to a word match any number, runs of spaces any
-// spacing, "…" anything; the rest is literal.
+// One shown line as a pattern: numbers not glued to a word (p99, ttyUSB0, libLeapC.so.6) match
+// any number, runs of spaces any spacing, "…" anything; the rest is literal. A log line may be
+// shown without its start (the time stamp and level).
 std::regex LinePattern(const std::string& shown) {
   static const std::regex number(R"(^[-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
   const std::string ellipsis = "\xE2\x80\xA6";
   std::string pattern;
   for (std::size_t i = 0; i < shown.size();) {
     const char c = shown[i];
-    const bool word_before =
-        i > 0 && (std::isalnum(static_cast<unsigned char>(shown[i - 1])) || shown[i - 1] == '_');
+    const bool word_before = i > 0 && (std::isalnum(static_cast<unsigned char>(shown[i - 1])) ||
+                                       shown[i - 1] == '_' || shown[i - 1] == '.');
     std::smatch match;
     const std::string rest = shown.substr(i);
     if (!word_before && std::regex_search(rest, match, number)) {
@@ -89,7 +90,7 @@ std::regex LinePattern(const std::string& shown) {
       ++i;
     }
   }
-  return std::regex(pattern);
+  return std::regex(R"((.*\s)?)" + pattern);
 }
 
 void CollectKeys(const nlohmann::json& value, const std::string& prefix,

@@ -5,7 +5,7 @@
 //   <!-- output-of: session [in DIR] -->        "$ COMMAND" lines, each followed by its output
 //   <!-- output-of: docs-check: NAME -->        the output of a scenario the test defines
 // Output is compared by shape: fixed text and JSON keys must match, numbers may differ, "…"
-// stands for any text.
+// stands for any text, and a log line may be shown without its time stamp and level.
 #pragma once
 
 #include <filesystem>
