@@ -6,11 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,17 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using handpick::testing::DocPage;
 
-fs::path SourceDir() {
-  const char* dir = std::getenv("HANDPICK_SOURCE_DIR");
-  return dir == nullptr ? fs::path(".") : fs::path(dir);
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using handpick::testing::ReadText;
+using handpick::testing::SourceDir;
 
 std::string Relative(const fs::path& path) { return fs::relative(path, SourceDir()).string(); }
 

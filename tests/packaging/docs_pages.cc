@@ -153,6 +153,19 @@ std::size_t FindShape(const std::string& shown, const std::vector<std::string>& 
 
 }  // namespace
 
+fs::path SourceDir() {
+  const char* dir = std::getenv("HANDPICK_SOURCE_DIR");
+  return dir == nullptr ? fs::path(".") : fs::path(dir);
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::vector<DocPage> ReadDocPages(const fs::path& source_dir) {
   std::vector<fs::path> paths{source_dir / "README.md"};
   for (const auto& entry : fs::directory_iterator(source_dir / "docs")) {
@@ -160,13 +173,7 @@ std::vector<DocPage> ReadDocPages(const fs::path& source_dir) {
   }
   std::sort(paths.begin() + 1, paths.end());
   std::vector<DocPage> pages;
-  for (const fs::path& path : paths) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path.string());
-    std::stringstream text;
-    text << in.rdbuf();
-    pages.push_back({fs::absolute(path), text.str()});
-  }
+  for (const fs::path& path : paths) pages.push_back({fs::absolute(path), ReadText(path)});
   return pages;
 }
 

@@ -15,6 +15,12 @@
 
 namespace handpick::testing {
 
+// $HANDPICK_SOURCE_DIR (ctest sets it), else the working directory.
+std::filesystem::path SourceDir();
+
+// The whole file; throws std::runtime_error when it cannot be read.
+std::string ReadText(const std::filesystem::path& path);
+
 struct DocPage {
   std::filesystem::path path;  // absolute
   std::string text;

@@ -16,10 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path SourceDir() {
-  const char* dir = std::getenv("HANDPICK_SOURCE_DIR");
-  return dir == nullptr ? fs::path(".") : fs::path(dir);
-}
+using handpick::testing::SourceDir;
 
 std::string Joined(const std::vector<std::string>& words) {
   std::string text;
