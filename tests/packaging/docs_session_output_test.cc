@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,8 +12,6 @@
 #include "tests/support/dds_test_env.h"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 using handpick::testing::SourceDir;
 
