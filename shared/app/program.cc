@@ -128,6 +128,30 @@ std::string UnknownOptionHints(const CLI::App& app) {
   return any_near ? hints : std::string();
 }
 
+// The meaning of each exit code, as --help states it; `only` names the one program a code
+// belongs to ("" = every program).
+struct ExitCodeMeaning {
+  ExitCode code;
+  const char* meaning;
+  const char* only;
+};
+constexpr ExitCodeMeaning kExitCodeMeanings[] = {
+    {kExitOk, "success", ""},
+    {kExitFailure, "the work failed at run time (device lost, peer gone, I/O error)", ""},
+    {kExitUsage, "bad command line or invalid configuration (the reason is on stderr)", ""},
+    {kExitUnreachable, "the target has no admissible solution", "handpick-kinematics"},
+};
+
+// "Exit codes: 0 success, 1 ..." for `program`'s --help footer.
+std::string ExitCodesHelp(const std::string& program) {
+  std::string text = "Exit codes:";
+  for (const ExitCodeMeaning& exit : kExitCodeMeanings) {
+    if (*exit.only != '\0' && program != exit.only) continue;
+    text += "\n  " + std::to_string(exit.code) + "  " + exit.meaning;
+  }
+  return text;
+}
+
 }  // namespace
 
 void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
@@ -144,6 +168,9 @@ void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
 
 int RunProgram(CLI::App& app, int argc, char** argv, CommonFlags& flags,
                const std::function<int()>& body) {
+  // The program's own footer is set by now (programs build their command line first).
+  const std::string footer = app.get_footer();
+  app.footer((footer.empty() ? std::string() : footer + "\n\n") + ExitCodesHelp(app.get_name()));
   std::vector<std::string> args(argv + std::min(argc, 1), argv + argc);
   MoveSubcommandOptionsAfterSubcommand(app, args);
   std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first

@@ -48,18 +48,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kDdsPrograms
 enum class Convention { kExitCodesInHelp, kPrintConfigAlone };
 
 // Gaps found by this test, reported to their owners; remove an entry when it is fixed.
-const std::set<std::pair<std::string, Convention>> kKnownGaps = {
-    // shared/app/program.cc: AddCommonFlags could add the exit-code table as the help footer.
-    {"robot_server", Convention::kExitCodesInHelp},
-    {"operator_station", Convention::kExitCodesInHelp},
-    {"handpick-monitor", Convention::kExitCodesInHelp},
-    {"handpick-dxl", Convention::kExitCodesInHelp},
-    {"handpick-kinematics", Convention::kExitCodesInHelp},
-    {"handpick-virtual-bus", Convention::kExitCodesInHelp},
-    {"handpick-hand", Convention::kExitCodesInHelp},
-    {"handpick-hand-eval", Convention::kExitCodesInHelp},
-    {"handpick-camera", Convention::kExitCodesInHelp},
-};
+const std::set<std::pair<std::string, Convention>> kKnownGaps = {};
 
 // One usage error per program and a word its message must hold; programs not listed get a bad
 // --log-level. Each must exit 2 with the message on stderr, before doing any work.
@@ -106,8 +95,13 @@ TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
   for (const char* flag : {"--config", "--print-config", "--log-level", "--version"}) {
     EXPECT_TRUE(Contains(help.out, flag)) << p.name << " --help does not list " << flag;
   }
-  ExpectConvention(p, Convention::kExitCodesInHelp, Contains(help.out, "Exit codes"),
-                   "document its exit codes (\"Exit codes\") in --help");
+  // The codes of README "Exit codes (every program)"; 3 is handpick-kinematics' alone.
+  const bool exit_codes = Contains(help.out, "Exit codes:") &&
+                          Contains(help.out, "\n  1  the work failed at run time") &&
+                          Contains(help.out, "\n  2  bad command line or invalid configuration") &&
+                          Contains(help.out, "\n  3  ") == (p.name == "handpick-kinematics");
+  ExpectConvention(p, Convention::kExitCodesInHelp, exit_codes,
+                   "document its exit codes (\"Exit codes:\" 1, 2 and only its own 3) in --help");
 }
 
 TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
