@@ -54,9 +54,15 @@ if [[ $(id -u) != 0 ]]; then
   sudo_cmd=(sudo)
 fi
 
+# One dpkg-query for the whole list (a second run asks nothing else): it prints the packages it
+# knows, installed or not; those not printed as installed are missing.
+declare -A installed=()
+while read -r name state; do
+  [[ $state == "install ok installed" ]] && installed[$name]=1
+done < <(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null || true)
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  [[ -n ${installed[$p]:-} ]] || missing+=("$p")
 done
 if ((${#missing[@]} == 0)); then
   echo "install-deps: all ${#packages[@]} packages present"

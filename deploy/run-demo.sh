@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# The first run installs the packages and builds the programs (a few minutes); later runs reuse
+# that build and start in seconds.
 # The whole handpick system on one machine with no hardware: robot_server on the simulated
 # arm (or, with --virtual-bus, on the real Dynamixel driver talking to handpick-virtual-bus
 # over a pseudo-terminal), operator_station with the scripted operator picking a tree of
@@ -28,18 +30,26 @@ while (($#)); do
     --source) source_args=(--source "$2"); shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --no-camera) camera=0; shift ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run-demo: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
 # The five programs the demo runs, and only what they need: the packages of
 # `install-deps.sh --demo` and, on a first run, a build without the tests (deploy/test.sh
-# later adds them to the same build directory and reuses every object).
+# later adds them to the same build directory and reuses every object). A later run asks dpkg
+# once (nothing is installed unless a package went missing) and only rebuilds what changed;
+# ninja configures again by itself when a CMakeLists.txt changed.
 source deploy/ccache-env.sh
 if [[ ! -f build/build.ninja ]]; then
-  echo "run-demo: installing dependencies and building (the first run takes a few minutes)" >&2
-  bash deploy/install-deps.sh --demo >&2
+  echo "run-demo: first run: installing packages and building the programs takes a few" \
+    "minutes (4 on 2 cores when last timed by deploy/ci/fresh-demo.sh, plus the download);" \
+    "later runs reuse the build and start in seconds" >&2
+else
+  echo "run-demo: reusing the build in build/ (only what changed is rebuilt)" >&2
+fi
+bash deploy/install-deps.sh --demo >&2
+if [[ ! -f build/build.ninja ]]; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDPICK_BUILD_TESTS=OFF \
     "${handpick_ccache_flags[@]}" >/dev/null
 fi
