@@ -55,8 +55,11 @@ const std::vector<CommandSpec>& CommandTable() {
       {"zero", 'z', handpick_CMD_ZERO_MODE, "zero mode: arm straight up"},
       {"ready", 'r', handpick_CMD_PICKING_READY_MODE, "picking-ready mode"},
       {"drop", 'd', handpick_CMD_DROP_MODE, "fruit-dropping mode: over the basket"},
-      {"tracking-on", 't', handpick_CMD_TRACKING_ON, "follow the hand (t toggles)"},
-      {"tracking-off", 'T', handpick_CMD_TRACKING_OFF, "stop following the hand"},
+      // t toggles (CommandByKey); T only ever turns tracking off, whatever the station
+      // believes the robot's state is.
+      {"tracking-on", 't', handpick_CMD_TRACKING_ON, "follow the hand (t toggles)",
+       "tracking on/off"},
+      {"tracking-off", 'T', handpick_CMD_TRACKING_OFF, "stop following the hand", "tracking off"},
       {"pick", 'p', handpick_CMD_PICK, "pick now (as the harvest gesture)"},
       {"speed", 's', handpick_CMD_SET_SPEED, "arm speed 0..1 (s cycles 0.3/0.6/1.0)"},
       {"gesture", 'g', handpick_CMD_SET_HARVEST_GESTURE,
@@ -111,7 +114,7 @@ std::string KeyHelp() {
   for (const CommandSpec& spec : CommandTable()) {
     help += "  ";
     help += spec.key == ' ' ? std::string("space/e") : std::string(1, spec.key);
-    help += " " + std::string(spec.name);
+    help += " " + std::string(spec.key_label.empty() ? spec.name : spec.key_label);
   }
   return help + "  q quit";
 }

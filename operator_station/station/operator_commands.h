@@ -16,6 +16,7 @@ struct CommandSpec {
   char key;               // terminal key
   handpick_CommandKind kind;
   std::string_view help;
+  std::string_view key_label = {};  // what KeyHelp() calls the key, when not `name`
 };
 
 // Every command the operator can give, in the order the help lists them.
@@ -40,7 +41,8 @@ struct TimedCommand {
 // Throws std::invalid_argument naming the bad item and the accepted names.
 std::vector<TimedCommand> ParseCommandScript(std::string_view script);
 
-// The key help shown by the interactive station.
+// The key help shown by the interactive station: "keys:  z zero  r ready ... t tracking on/off
+// T tracking off ...".
 std::string KeyHelp();
 
 }  // namespace handpick::station

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "operator_station/sources/scripted_operator.h"
+#include "operator_station/station/operator_commands.h"
 #include "operator_station/station/self_check_line.h"
 #include "shared/dds/text_field.h"
 
@@ -302,6 +303,17 @@ TEST_F(StationCoreTest, CommandsAndGesturesShareOneSequence) {
 
 // The hook the station calls instead of casting: it reaches the scripted operator through the
 // interface, and there it holds the script still.
+// README: `t` tracking on (or off again), `T` tracking off; the key help says the same.
+TEST(OperatorKeysTest, TTogglesTrackingAndCapitalTOnlyTurnsItOff) {
+  EXPECT_EQ(CommandByKey('t', false), handpick_CMD_TRACKING_ON);
+  EXPECT_EQ(CommandByKey('t', true), handpick_CMD_TRACKING_OFF);
+  EXPECT_EQ(CommandByKey('T', false), handpick_CMD_TRACKING_OFF);
+  EXPECT_EQ(CommandByKey('T', true), handpick_CMD_TRACKING_OFF);
+  const std::string help = KeyHelp();
+  EXPECT_NE(help.find("  t tracking on/off  T tracking off  "), std::string::npos) << help;
+  EXPECT_NE(help.find("  space/e e-stop  "), std::string::npos) << help;
+}
+
 TEST(HandSourceHooks, SetRobotBusyHoldsTheScriptedOperatorStill) {
   sources::ScriptedOperatorOptions options;
   options.realtime = false;
