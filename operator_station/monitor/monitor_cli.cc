@@ -71,7 +71,8 @@ CLI::App* AddStatusCommand(CLI::App& app, MonitorFlags& flags) {
   CLI::App* status = app.add_subcommand(
       "status",
       "Live view of every robot on the domain: mode, harvest phase, tracking, link, "
-      "latches, fruit count, last pick, speed, last fault, age of the status");
+      "latches, fruit count, last pick, speed, last fault, each joint's servo temperature "
+      "and load, age of the status");
   status->add_flag("--once", flags.status.once,
                    "Print the current status of each robot and exit (1 when none answers)");
   status
@@ -79,9 +80,14 @@ CLI::App* AddStatusCommand(CLI::App& app, MonitorFlags& flags) {
                    "With --once: seconds to wait for the statuses")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
+  status->add_flag("--json", flags.status.json,
+                   "One JSON object per robot and line: the status's fields, age_s and joints "
+                   "(name, temperature_c, load_fraction, stale)");
   AddMonitorDdsFlags(*status, flags.dds);
   status->footer(std::string("On a terminal the table is redrawn ~5 times a second; otherwise "
-                             "one line is printed per change. ") +
+                             "(and with --json) one line is printed per change of the status or "
+                             "of a temperature. TEMP_C and LOAD_% list the joints waist/"
+                             "shoulder/elbow/wrist_pitch (? = stale reading). ") +
                  kCommonFooter);
   return status;
 }

@@ -29,7 +29,7 @@ constexpr auto kRedrawPeriod = 200ms;  // ~5 Hz
 constexpr auto kDiscoverySettle = 500ms;
 constexpr std::string_view kClearScreen = "\x1b[H\x1b[2J";
 
-// Owns the status reader and the board of what it delivered.
+// Owns the status and joint-state readers and the board of what they delivered.
 class StatusFeed {
  public:
   StatusFeed(const dds::Participant& participant, const std::string& robot_id)
@@ -37,6 +37,9 @@ class StatusFeed {
         reader_(participant, {.robot_id = robot_id,
                               .max_samples_per_take = 64,
                               .qos = MonitorReaderQos(dds::Role::kStatus)}),
+        // The newest joint state per robot (KEEP_LAST 1, best effort), taken at each wake-up
+        // for the status: the 50 Hz stream never wakes the monitor by itself.
+        joints_reader_(participant, {.robot_id = robot_id, .max_samples_per_take = 64}),
         waitset_(participant) {
     waitset_.AttachData(reader_.handle(), kSampleArrived);
   }
@@ -57,8 +60,15 @@ class StatusFeed {
       if (!believed_.Believe(status)) continue;
       if (board_.Update(status, received_us)) on_change(std::string(dds::TextOf(status.robot_id)));
     }
+    const dds::Status joints =
+        believed_.TakeBelieved(joints_reader_, [&](const handpick_JointState& joint_state) {
+          if (board_.UpdateJoints(joint_state)) {
+            on_change(std::string(dds::TextOf(joint_state.robot_id)));
+          }
+        });
     believed_.Report();
-    return true;
+    if (!joints.ok()) logging::Get("monitor")->error("{}", joints.ToString());
+    return joints.ok();
   }
 
   // Status writers currently matched (one per robot server).
@@ -71,14 +81,17 @@ class StatusFeed {
  private:
   BelievedSamples believed_;
   dds::Reader<handpick_RobotStatus> reader_;
+  dds::Reader<handpick_JointState> joints_reader_;
   dds::WaitSet waitset_;
   RobotStatusBoard board_;
 };
 
 // --once is complete: the requested robot reported, or (no filter) at least one robot and as
-// many as there are status writers, after a short settle for late discoveries.
+// many as there are status writers, after a short settle for late discoveries; and each robot
+// shown sent its joints' feedback (until the deadline: then its servo columns show "-").
 bool OnceComplete(const StatusFeed& feed, const StatusOptions& options,
                   Clock::time_point first_seen) {
+  if (!feed.board().AllHaveJoints()) return false;
   if (!options.robot_id.empty()) return feed.board().Has(options.robot_id);
   if (feed.board().empty()) return false;
   return feed.board().size() >= feed.MatchedWriters() &&
@@ -115,7 +128,9 @@ int RunOnce(StatusFeed& feed, const StatusOptions& options, std::uint32_t domain
   const bool seen =
       options.robot_id.empty() ? !feed.board().empty() : feed.board().Has(options.robot_id);
   if (!seen) return ReportNothingSeen(feed, options, domain);
-  out << feed.board().Render(dds::MonotonicMicros()) << std::flush;
+  const std::int64_t now_us = dds::MonotonicMicros();
+  out << (options.json ? feed.board().RenderJson(now_us) : feed.board().Render(now_us))
+      << std::flush;
   return app::kExitOk;
 }
 
@@ -136,14 +151,18 @@ int RunRedraw(StatusFeed& feed, std::uint32_t domain, std::ostream& out) {
   return app::kExitOk;
 }
 
-// A pipe or file: the header once, then one line whenever a robot's shown state changes.
-int RunLines(StatusFeed& feed, std::ostream& out) {
-  bool header_printed = false;
+// A pipe or file (or --json): the header once, then one line whenever a robot's shown state
+// changes; with --json no header and the robot's JSON object as its line.
+int RunLines(StatusFeed& feed, bool json, std::ostream& out) {
+  bool header_printed = json;
   while (!StopRequested()) {
     const bool ok = feed.Poll(kStatusWaitSlice, [&](const std::string& robot_id) {
       if (!header_printed) out << StatusHeader() << "\n";
       header_printed = true;
-      out << feed.board().LineOf(robot_id, dds::MonotonicMicros()) << "\n" << std::flush;
+      const std::int64_t now_us = dds::MonotonicMicros();
+      out << (json ? feed.board().JsonOf(robot_id, now_us) : feed.board().LineOf(robot_id, now_us))
+          << "\n"
+          << std::flush;
     });
     if (!ok) return app::kExitFailure;
   }
@@ -156,8 +175,8 @@ int RunStatus(const dds::Participant& participant, const StatusOptions& options,
               std::ostream& out) {
   StatusFeed feed(participant, options.robot_id);
   if (options.once) return RunOnce(feed, options, participant.domain_id(), out);
-  if (options.redraw) return RunRedraw(feed, participant.domain_id(), out);
-  return RunLines(feed, out);
+  if (options.redraw && !options.json) return RunRedraw(feed, participant.domain_id(), out);
+  return RunLines(feed, options.json, out);
 }
 
 }  // namespace handpick::monitor

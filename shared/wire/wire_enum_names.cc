@@ -125,6 +125,17 @@ std::string_view CameraSignalKindName(const handpick_CameraSignalKind& value) {
   return NameAt(kCameraSignalKinds, value);
 }
 
+std::string_view JointSlotName(std::size_t joint) {
+  constexpr std::array<std::string_view, handpick_JOINT_COUNT> kNames = {"waist", "shoulder",
+                                                                         "elbow", "wrist_pitch"};
+  return joint < kNames.size() ? kNames[joint] : std::string_view();
+}
+
+std::string_view ToolSlotName(std::size_t tool) {
+  constexpr std::array<std::string_view, handpick_TOOL_COUNT> kNames = {"wrist_twist", "gripper"};
+  return tool < kNames.size() ? kNames[tool] : std::string_view();
+}
+
 std::string_view WithoutPrefix(std::string_view enum_name) {
   const std::size_t underscore = enum_name.find('_');
   if (underscore == std::string_view::npos) return enum_name;

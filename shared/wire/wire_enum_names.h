@@ -3,6 +3,7 @@
 // peer) is named "UNKNOWN".
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -25,6 +26,12 @@ std::string_view SelfCheckResultName(const handpick_SelfCheckResult& value);
 std::string_view HarvestOutcomeName(const handpick_HarvestOutcome& value);
 std::string_view CameraStateName(const handpick_CameraState& value);
 std::string_view CameraSignalKindName(const handpick_CameraSignalKind& value);
+
+// The servos of JointState's fixed arrays by position, as idl/handpick_robot.idl orders them:
+// joints[] "waist", "shoulder", "elbow", "wrist_pitch"; tools[] "wrist_twist", "gripper".
+// "" past the end.
+std::string_view JointSlotName(std::size_t joint);
+std::string_view ToolSlotName(std::size_t tool);
 
 // The name without its IDL prefix, for narrow displays: "MODE_PICKING_READY" -> "PICKING_READY".
 std::string_view WithoutPrefix(std::string_view enum_name);

@@ -81,9 +81,31 @@ TEST_F(MonitorIntegrationTest, StatusOnceShowsThePublishedRobot) {
   const auto lines = Lines(run.out);
   ASSERT_EQ(lines.size(), 2u) << run.out;  // header + one robot
   EXPECT_EQ(lines[0].rfind("ROBOT", 0), 0u) << run.out;
-  for (const char* part :
-       {"arm7", "picking_ready", "grip", " on ", " ok ", " 7 ", "4.2s", "50%", "bad_target"}) {
+  for (const char* part : {"arm7", "picking_ready", "grip", " on ", " ok ", " 7 ", "4.2s", "50%",
+                           "bad_target", " 31/33/35/37 ", " -20/-10/0/10 "}) {
     EXPECT_NE(lines[1].find(part), std::string::npos) << "'" << part << "' in: " << lines[1];
+  }
+}
+
+// The health check of the hardware guide, for scripts: one JSON object per robot.
+TEST_F(MonitorIntegrationTest, StatusOnceJsonCarriesTheServoTemperaturesAndLoads) {
+  UseDomain(5);
+  StartPublisher();
+  const ProcessResult run = Monitor({"status", "--once", "--json", "--timeout", "30"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto lines = Lines(run.out);
+  ASSERT_EQ(lines.size(), 1u) << run.out;  // one robot, no header
+  const json robot = json::parse(lines[0]);
+  EXPECT_EQ(robot["robot_id"], kRobotId);
+  EXPECT_EQ(robot["mode"], "MODE_PICKING_READY");
+  EXPECT_EQ(robot["fruit_count"], kFruitCount);
+  EXPECT_GE(robot["age_s"].get<double>(), 0.0);
+  ASSERT_EQ(robot["joints"].size(), 4u) << lines[0];
+  const char* names[] = {"waist", "shoulder", "elbow", "wrist_pitch"};
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_EQ(robot["joints"][j]["name"], names[j]);
+    EXPECT_DOUBLE_EQ(robot["joints"][j]["temperature_c"].get<double>(), JointTemperatureC(j));
+    EXPECT_DOUBLE_EQ(robot["joints"][j]["load_fraction"].get<double>(), JointLoadFraction(j));
   }
 }
 

@@ -54,7 +54,11 @@ handpick_JointState JointStateOf(const std::string& robot_id, std::uint64_t cycl
   auto s = dds::MakeSample<handpick_JointState>(robot_id);
   s.seq = cycle + 1;
   s.time_us = now_us;
-  for (int i = 0; i < 4; ++i) s.joints[i].position_rad = JointPosition(i);
+  for (int i = 0; i < 4; ++i) {
+    s.joints[i].position_rad = JointPosition(i);
+    s.joints[i].temperature_c = JointTemperatureC(i);
+    s.joints[i].load_fraction = JointLoadFraction(i);
+  }
   s.tools[1].goal_rad = kGripperGoalRad;
   s.cutter_on = true;
   s.applied_target_seq = TargetSeqOfCycle(cycle);

@@ -18,6 +18,9 @@ inline constexpr std::chrono::milliseconds kCyclePeriod{20};  // 50 Hz joint sta
 inline constexpr std::uint64_t kCyclesPerPick = 25;           // a pick every 0.5 s
 
 inline double JointPosition(int joint) { return 0.1 * (joint + 1); }
+// Servo feedback of each joint: 31, 33, 35, 37 degrees C; loads -20, -10, 0, +10 %.
+inline double JointTemperatureC(int joint) { return 31.0 + 2 * joint; }
+inline double JointLoadFraction(int joint) { return -0.2 + 0.1 * joint; }
 
 // A new target every second cycle: cycles 0,1 -> 1; 2,3 -> 2; ...
 inline std::uint64_t TargetSeqOfCycle(std::uint64_t cycle) { return cycle / 2 + 1; }
