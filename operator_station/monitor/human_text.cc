@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "shared/wire/sample_json.h"
+#include "shared/wire/wire_enum_names.h"
 
 namespace handpick::monitor {
 namespace {
@@ -13,11 +14,20 @@ bool IsArrayOfObjects(const nlohmann::json& value) {
   return value.is_array() && !value.empty() && value.front().is_object();
 }
 
-// "  joints:\n    [0] {...}\n    [1] {...}\n"
+// What element `i` of the array `key` is called: the servo of JointState's joints[] and
+// tools[] ("waist", "gripper"), otherwise its index ("[2]").
+std::string ElementLabel(const std::string& key, std::size_t i) {
+  const std::string_view servo = key == "joints"  ? wire::JointSlotName(i)
+                                 : key == "tools" ? wire::ToolSlotName(i)
+                                                  : std::string_view();
+  return servo.empty() ? "[" + std::to_string(i) + "]" : std::string(servo);
+}
+
+// "  joints:\n    waist {...}\n    shoulder {...}\n"
 std::string ArrayLines(const std::string& key, const nlohmann::json& array) {
   std::string text = std::string(kIndent) + key + ":\n";
   for (std::size_t i = 0; i < array.size(); ++i) {
-    text += std::string(kIndent) + std::string(kIndent) + "[" + std::to_string(i) + "] " +
+    text += std::string(kIndent) + std::string(kIndent) + ElementLabel(key, i) + " " +
             InlineText(array[i]) + "\n";
   }
   return text;

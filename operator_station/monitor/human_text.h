@@ -1,6 +1,6 @@
 // A readable multi-line rendering of a sample's JSON (shared/wire/sample_json.h) for `echo`
 // without --json: one "key: value" line per field, small objects inline, arrays of objects
-// one element per line. Pure.
+// one element per line (a servo by its name: "waist", "gripper"; others by index). Pure.
 #pragma once
 
 #include <nlohmann/json.hpp>
