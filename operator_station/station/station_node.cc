@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <stdexcept>
 #include <thread>
 
@@ -337,13 +338,7 @@ void StationNode::OnConsoleStartFailed(const std::string& why) {
 void StationNode::AnnounceConsole(const web::PreparedAccess& access) {
   const std::vector<std::string> urls =
       web::OpenUrls(access, options_.console_bind, console_->port());
-  for (const std::string& url : urls) std::fprintf(stderr, "console: open %s\n", url.c_str());
-  if (!access.fingerprint.empty()) {
-    std::fprintf(stderr,
-                 "console: its TLS certificate is %s; accept it in the browser only if the "
-                 "browser shows the same fingerprint\n",
-                 access.fingerprint.c_str());
-  }
+  web::AnnounceUrls(std::cerr, "console", urls, access);
   if (urls.empty()) return;
   try {
     console::WriteUrlFile(console::ConsoleUrlFile(false), urls.front());

@@ -93,7 +93,7 @@ PreparedAccess PrepareAccess(const AccessSettings& settings) {
 }
 
 std::vector<std::string> OpenUrls(const PreparedAccess& access, const std::string& bind_address,
-                                  std::uint16_t port) {
+                                  std::uint16_t port, UrlKind kind) {
   std::vector<std::string> hosts;
   if (bind_address == "0.0.0.0" || bind_address == "::") {
     hosts = Ipv4Addresses();
@@ -102,13 +102,27 @@ std::vector<std::string> OpenUrls(const PreparedAccess& access, const std::strin
   } else {
     hosts.push_back(bind_address);
   }
-  const std::string scheme = access.tls ? "https://" : "http://";
-  const std::string fragment = access.policy.token.empty() ? "" : "#token=" + access.policy.token;
+  const bool page = kind == UrlKind::kPage;
+  const std::string scheme =
+      page ? (access.tls ? "https://" : "http://") : (access.tls ? "wss://" : "ws://");
+  const std::string token = access.policy.token.empty()
+                                ? std::string()
+                                : (page ? "#token=" : "?token=") + access.policy.token;
   std::vector<std::string> urls;
   for (const std::string& host : hosts) {
-    urls.push_back(scheme + host + ":" + std::to_string(port) + "/" + fragment);
+    urls.push_back(scheme + host + ":" + std::to_string(port) + "/" + token);
   }
   return urls;
+}
+
+void AnnounceUrls(std::ostream& out, std::string_view what, const std::vector<std::string>& urls,
+                  const PreparedAccess& access) {
+  for (const std::string& url : urls) out << what << ": " << url << "\n";
+  if (!access.fingerprint.empty()) {
+    out << what << ": TLS certificate " << access.fingerprint
+        << " (accept it in the browser only if it shows the same)\n";
+  }
+  out << std::flush;
 }
 
 }  // namespace handpick::web

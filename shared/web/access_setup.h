@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shared/web/access_policy.h"
@@ -35,9 +37,19 @@ struct PreparedAccess {
 // Throws std::invalid_argument saying what to do when TLS is needed and cannot be had.
 PreparedAccess PrepareAccess(const AccessSettings& settings);
 
+// What the endpoint serves: a page (http(s)://, the token in the fragment, which the page
+// reads) or a WebSocket for programs such as Foxglove (ws(s)://, the token in the query).
+enum class UrlKind { kPage, kWebSocket };
+
 // The URLs to open, one per address of this machine the bind reaches (all of its IPv4 addresses
-// for 0.0.0.0 and ::), the token in the fragment: "https://192.168.1.20:8470/#token=...".
+// for 0.0.0.0 and ::): "https://192.168.1.20:8470/#token=...",
+// "wss://192.168.1.20:8765/?token=...".
 std::vector<std::string> OpenUrls(const PreparedAccess& access, const std::string& bind_address,
-                                  std::uint16_t port);
+                                  std::uint16_t port, UrlKind kind = UrlKind::kPage);
+
+// How every endpoint says where to open it, one line each: "<what>: <url>" per URL, then
+// "<what>: TLS certificate <fingerprint> (...)" when it has one.
+void AnnounceUrls(std::ostream& out, std::string_view what, const std::vector<std::string>& urls,
+                  const PreparedAccess& access);
 
 }  // namespace handpick::web

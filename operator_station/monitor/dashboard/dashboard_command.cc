@@ -55,11 +55,7 @@ int RunDashboard(const dds::Participant& participant, const DashboardOptions& op
     throw std::invalid_argument(std::string("dashboard: ") + e.what());
   }
   const std::vector<std::string> urls = web::OpenUrls(access, options.bind_address, service.port());
-  for (const std::string& url : urls) out << "dashboard: " << url << "\n";
-  if (!access.fingerprint.empty()) {
-    out << "dashboard: TLS certificate " << access.fingerprint
-        << " (accept it in the browser only if it shows the same)\n";
-  }
+  web::AnnounceUrls(out, "dashboard", urls, access);
   if (!urls.empty() && !access.policy.token.empty()) {
     try {
       console::WriteUrlFile(console::ConsoleUrlFile(true), urls.front());

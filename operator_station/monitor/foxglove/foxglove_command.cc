@@ -6,6 +6,7 @@
 #include "shared/config/config_loader.h"
 #include "shared/logging/logging.h"
 #include "shared/telemetry/telemetry_tap.h"
+#include "shared/web/access_setup.h"
 #include "shared/web/web_server.h"
 
 namespace handpick::foxglove_bridge {
@@ -85,15 +86,13 @@ int RunFoxglove(const dds::Participant& participant, const FoxgloveOptions& opti
                        message.log_time_ns, message.data);
       });
   server.Start();
-  const std::string url = (access.tls ? "wss://" : "ws://") + options.bind_address + ":" +
-                          std::to_string(server.port()) +
-                          (access.policy.token.empty() ? "" : "/?token=" + access.policy.token);
-  out << url << std::endl;
+  const std::vector<std::string> urls =
+      web::OpenUrls(access, options.bind_address, server.port(), web::UrlKind::kWebSocket);
+  web::AnnounceUrls(out, "foxglove", urls, access);
   logging::Get("foxglove")
       ->info(
-          "serving foxglove.websocket.v1 on {} (open it in Foxglove: Open connection -> "
-          "Foxglove WebSocket){}",
-          url, access.fingerprint.empty() ? "" : "; TLS certificate " + access.fingerprint);
+          "serving foxglove.websocket.v1 (open it in Foxglove: Open connection -> Foxglove "
+          "WebSocket, with the URL above)");
   StatusLine status(options.status_interval_s);
   while (!options.stop_requested()) {
     const dds::Status polled = tap.Poll(kPollSlice);

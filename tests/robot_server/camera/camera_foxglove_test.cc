@@ -39,8 +39,11 @@ TEST(CameraFoxglove, TheOfficialClientDecodesTheVideoChannel) {
                       WithDds({"--test-source", "--robot-id", "fox-cam"}, domain));
   ChildProcess monitor(testing::BuiltProgram(HANDPICK_MONITOR_PROGRAM),
                        WithDds({"foxglove", "--port", "0", "--status-interval", "1"}, domain));
-  const auto url = monitor.ReadLine(30s);
-  ASSERT_TRUE(url && url->rfind("ws://127.0.0.1:", 0) == 0) << "no ws:// URL from the monitor";
+  const auto line = monitor.ReadLine(30s);
+  const std::string announced = "foxglove: ";
+  ASSERT_TRUE(line && line->rfind(announced + "ws://127.0.0.1:", 0) == 0)
+      << "no ws:// URL from the monitor";
+  const std::optional<std::string> url = line->substr(announced.size());
   const char* source = std::getenv("HANDPICK_SOURCE_DIR");
   const auto script = std::filesystem::path(source ? source : ".") / "tests/js/foxglove_check.mjs";
   ChildProcess node(HANDPICK_NODE_PROGRAM,

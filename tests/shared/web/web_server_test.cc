@@ -10,10 +10,12 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "shared/web/access_setup.h"
 #include "tests/support/web_test_client.h"
 
 namespace handpick::web {
@@ -88,6 +90,37 @@ class WebServerTest : public ::testing::Test {
   std::vector<ClientPtr> opened_;
   std::atomic<int> closed_{0};
 };
+
+// The console, the dashboard and the Foxglove server say where to open them the same way.
+TEST(OpenUrls, PagesCarryTheTokenInTheFragmentWebSocketsInTheQuery) {
+  PreparedAccess access;
+  access.policy.token = "abc";
+  EXPECT_EQ(OpenUrls(access, "127.0.0.1", 8470),
+            std::vector<std::string>{"http://127.0.0.1:8470/#token=abc"});
+  EXPECT_EQ(OpenUrls(access, "::1", 8765, UrlKind::kWebSocket),
+            std::vector<std::string>{"ws://[::1]:8765/?token=abc"});
+  access.tls = TlsFiles{};
+  access.policy.token.clear();
+  EXPECT_EQ(OpenUrls(access, "127.0.0.1", 8470),
+            std::vector<std::string>{"https://127.0.0.1:8470/"});
+  EXPECT_EQ(OpenUrls(access, "127.0.0.1", 8765, UrlKind::kWebSocket),
+            std::vector<std::string>{"wss://127.0.0.1:8765/"});
+}
+
+TEST(AnnounceUrls, OneLinePerUrlThenTheCertificate) {
+  PreparedAccess access;
+  std::ostringstream plain;
+  AnnounceUrls(plain, "foxglove", {"ws://127.0.0.1:8765/"}, access);
+  EXPECT_EQ(plain.str(), "foxglove: ws://127.0.0.1:8765/\n");
+  access.fingerprint = "AB:CD";
+  std::ostringstream tls;
+  AnnounceUrls(tls, "dashboard",
+               {"https://10.0.0.2:8471/#token=t", "https://10.0.0.3:8471/#token=t"}, access);
+  EXPECT_EQ(tls.str(),
+            "dashboard: https://10.0.0.2:8471/#token=t\ndashboard: https://10.0.0.3:8471/#token=t\n"
+            "dashboard: TLS certificate AB:CD (accept it in the browser only if it shows the "
+            "same)\n");
+}
 
 TEST_F(WebServerTest, HttpRouteSeesMethodPathQueryAndBody) {
   StartServer();

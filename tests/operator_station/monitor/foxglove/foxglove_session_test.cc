@@ -26,16 +26,18 @@ std::string CheckScript() {
   return std::filesystem::path(source ? source : ".") / "tests/js/foxglove_check.mjs";
 }
 
-// Starts handpick-monitor foxglove on a free port and returns its URL from stdout.
+// Starts handpick-monitor foxglove on a free port and returns its URL from its announcement on
+// stdout ("foxglove: ws://127.0.0.1:PORT/", as the dashboard's "dashboard: http://...").
 std::optional<std::string> StartFoxglove(std::uint32_t domain,
                                          std::unique_ptr<ChildProcess>* monitor,
                                          std::vector<std::string> extra = {}) {
   std::vector<std::string> args = {"foxglove", "--port", "0", "--status-interval", "1"};
   args.insert(args.end(), extra.begin(), extra.end());
   *monitor = StartMonitor(domain, args);
-  std::optional<std::string> url = (*monitor)->ReadLine(30s);
-  if (!url || url->rfind("ws://127.0.0.1:", 0) != 0) return std::nullopt;
-  return url;
+  const std::string prefix = "foxglove: ws://127.0.0.1:";
+  const std::optional<std::string> line = (*monitor)->ReadLine(30s);
+  if (!line || line->rfind(prefix, 0) != 0) return std::nullopt;
+  return line->substr(prefix.size() - std::string("ws://127.0.0.1:").size());
 }
 
 // Runs the node check to its end; its JSON summary (empty object if it printed none).
@@ -97,7 +99,7 @@ TEST(FoxgloveSessionTest, BusyPortFailsWithAClearMessage) {
   std::unique_ptr<ChildProcess> first;
   const auto url = StartFoxglove(domain, &first);
   ASSERT_TRUE(url);
-  const std::string port = url->substr(url->rfind(':') + 1);
+  const std::string port = std::to_string(std::stoi(url->substr(url->rfind(':') + 1)));
   auto second = StartMonitor(domain, {"foxglove", "--port", port});
   EXPECT_EQ(second->WaitForExit(30s), 1) << "a second server on a busy port must fail";
   EXPECT_EQ(Stop(*first, 10s), 0);
