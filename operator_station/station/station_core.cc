@@ -1,5 +1,6 @@
 #include "operator_station/station/station_core.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace handpick::station {
@@ -112,14 +113,25 @@ const char* StationCore::StartupWaitWhat() const {
   return startup_step_ != nullptr ? startup_step_->what : "";
 }
 
-double StationCore::StartupWaitTimeoutS() const {
-  return startup_step_ != nullptr ? startup_step_->timeout_s : 0;
+double StationCore::StartupWaitTimeoutS() const { return step_wait_s_; }
+
+std::string StationCore::WorkNotDone() const {
+  if (!robot_seen_) return "robot '" + options_.robot_id + "' was never seen";
+  if (picks_completed_ == 0) return "no fruit was picked";
+  return {};
 }
 
 void StationCore::EnterStartupStep(SessionPhase phase, std::int64_t now_us) {
   phase_ = phase;
   startup_step_ = &StepOf(phase);
   step_deadline_us_ = now_us + static_cast<std::int64_t>(startup_step_->timeout_s * 1e6);
+  // --duration bounds the whole run, the waits of the start-up included.
+  if (options_.duration_s > 0) {
+    const auto end_us = start_us_ + static_cast<std::int64_t>(options_.duration_s * 1e6);
+    startup_cut_by_duration_ = end_us < step_deadline_us_;
+    step_deadline_us_ = std::min(step_deadline_us_, end_us);
+  }
+  step_wait_s_ = static_cast<double>(step_deadline_us_ - now_us) / 1e6;
   next_resend_us_ = now_us + kStartCommandResendUs;
 }
 

@@ -104,9 +104,14 @@ class StationCore {
   bool starting() const;
   // The robot is picking: a closed-loop hand source waits (HandSourceInterface::SetRobotBusy).
   bool robot_busy() const { return robot_busy_; }
-  // The start-up step waited for and its limit, for the message when it gave up.
+  // The start-up step waited for and how long it was given (its limit, or less when
+  // duration_s ends the run first), for the message when it gave up.
   const char* StartupWaitWhat() const;
   double StartupWaitTimeoutS() const;
+  bool StartupCutByDuration() const { return startup_cut_by_duration_; }
+  // Why the session's work counts as not done, for exit_when_done's exit code: the robot was
+  // never seen, or no fruit was picked; "" when it was done.
+  std::string WorkNotDone() const;
 
   const StationIdentity& identity() const { return identity_; }
   const handpick_RobotStatus& robot_status() const { return robot_status_; }
@@ -134,6 +139,8 @@ class StationCore {
   SessionPhase phase_ = SessionPhase::kWaitingForRobot;
   const StartupStep* startup_step_ = nullptr;  // the one waited for, or that timed out
   std::int64_t step_deadline_us_ = 0;
+  double step_wait_s_ = 0;
+  bool startup_cut_by_duration_ = false;
   std::int64_t next_resend_us_ = 0;
 
   handpick_RobotStatus robot_status_{};

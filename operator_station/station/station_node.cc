@@ -1,5 +1,7 @@
 #include "operator_station/station/station_node.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <poll.h>
 #include <termios.h>
 #include <unistd.h>
@@ -392,12 +394,40 @@ std::int64_t StationNode::Cycle() {
 bool StationNode::AutoStart(const std::atomic<bool>& stop) {
   logging::Get("station")->info("waiting for robot '{}' on domain {}", options_.config.robot_id(),
                                 options_.dds.domain_id);
-  while (!stop && core_.starting()) Cycle();
+  while (!stop && core_.starting()) HintWhileNoRobot(Cycle());
   if (core_.phase() == SessionPhase::kGaveUp) {
-    logging::Get("station")->error("gave up waiting {:.0f} s for {}", core_.StartupWaitTimeoutS(),
-                                   core_.StartupWaitWhat());
+    logging::Get("station")->error("{} waiting {:.0f} s for {}",
+                                   core_.StartupCutByDuration() ? "--duration ended" : "gave up",
+                                   core_.StartupWaitTimeoutS(), core_.StartupWaitWhat());
   }
   return core_.phase() == SessionPhase::kRunning;
+}
+
+namespace {
+// How often the station repeats what to check while it has not seen the robot.
+constexpr std::int64_t kNoRobotHintUs = 5'000'000;
+}  // namespace
+
+void StationNode::HintWhileNoRobot(std::int64_t now_us) {
+  if (core_.robot_seen()) return;
+  if (next_robot_hint_us_ == 0) next_robot_hint_us_ = now_us + kNoRobotHintUs;
+  if (now_us < next_robot_hint_us_) return;
+  next_robot_hint_us_ = now_us + kNoRobotHintUs;
+  const dds::DdsFlags& dds = options_.dds;
+  logging::Get("station")->warn(
+      "no robot '{}' on domain {} yet: is robot_server running with the same --domain, "
+      "--robot-id and DDS profile ({}{}) on both machines, and UDP open between them?",
+      options_.config.robot_id(), dds.domain_id,
+      dds.profile.empty() ? "here: Cyclone's default or CYCLONEDDS_URI" : "here: " + dds.profile,
+      dds.peers.empty() ? std::string() : fmt::format(", peers {}", fmt::join(dds.peers, " ")));
+}
+
+int StationNode::SessionExitCode() const {
+  if (!options_.exit_when_done) return app::kExitOk;
+  const std::string not_done = core_.WorkNotDone();
+  if (not_done.empty()) return app::kExitOk;
+  logging::Get("station")->error("--exit-when-done: the work was not done: {}", not_done);
+  return app::kExitFailure;
 }
 
 void StationNode::HandleKey(char key) {
@@ -498,6 +528,7 @@ void StationNode::RunSession(const std::atomic<bool>& stop) {
   while (!stop) {
     const std::int64_t now = Cycle();
     if (core_.phase() == SessionPhase::kDone) break;
+    HintWhileNoRobot(now);
     if (now >= next_status) {
       ShowStatus(false);
       next_status = now + status_period;
@@ -523,7 +554,7 @@ int StationNode::Run(const std::atomic<bool>& stop) {
   if (options_.interactive) std::fprintf(stderr, "\n");
   ShowStatus(true);
   LogConsoleCounters();
-  return app::kExitOk;
+  return SessionExitCode();
 }
 
 SessionSummary StationNode::Summary() const {

@@ -89,6 +89,11 @@ class StationNode final : private CommandSink {
   bool AutoStart(const std::atomic<bool>& stop);
   // The session proper, with the terminal's keys and status line, until stop, 'q' or done.
   void RunSession(const std::atomic<bool>& stop);
+  // Every kNoRobotHintUs while no status of the robot came: what to check (same domain,
+  // profile and robot id on both machines).
+  void HintWhileNoRobot(std::int64_t now_us);
+  // The exit code of a session that ran: with exit_when_done, 1 when its work was not done.
+  int SessionExitCode() const;
   // Waits up to `timeout` for the robot's samples, then takes them (PollRobot): taking them on
   // arrival keeps the echo stamps exact.
   void WaitForRobot(std::chrono::milliseconds timeout);
@@ -147,6 +152,7 @@ class StationNode final : private CommandSink {
   std::int64_t last_source_time_us_ = 0;  // hand thread only
   std::atomic<bool> robot_busy_{false};   // core_.robot_busy(), for the hand thread
   std::int64_t next_hand_sample_us_ = 0;
+  std::int64_t next_robot_hint_us_ = 0;  // 0 until the first cycle: first hint one period on
 
   // Shared between the hand thread and the main thread.
   mutable std::mutex shared_mutex_;

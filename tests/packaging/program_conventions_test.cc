@@ -193,6 +193,18 @@ TEST(ProgramConventionsOrderTest, SubcommandOptionsWorkBeforeOrAfterTheSubcomman
   }
 }
 
+// operator_station --auto-start --duration: the duration also ends the wait for a robot, a hint
+// says what to check every 5 s meanwhile, and --exit-when-done exits 1 as nothing was done.
+TEST(ProgramConventionsStationTest, TheDurationBoundsTheWaitForARobotWithAHintMeanwhile) {
+  const ProcessResult run = RunToCompletion(ProgramNamed("operator_station"),
+                                            {"--domain", "228", "--auto-start", "--exit-when-done",
+                                             "--duration", "6", "--console-port", "0"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_TRUE(Contains(run.err, "no robot 'arm1' on domain 228 yet: is robot_server running"))
+      << run.err;
+  EXPECT_TRUE(Contains(run.err, "--duration ended waiting 6 s for the robot")) << run.err;
+}
+
 // The programs of kDdsPrograms.
 class DdsProgramConventionsTest : public ::testing::TestWithParam<Program> {};
 

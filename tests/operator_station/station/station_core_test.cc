@@ -163,6 +163,26 @@ TEST_F(StationCoreTest, GivesUpWhenTheRobotNeverAppears) {
   EXPECT_TRUE(sink_.written.empty());
 }
 
+TEST_F(StationCoreTest, TheDurationAlsoBoundsTheWaitForTheRobot) {
+  StationCoreOptions options = AutoStart();
+  options.duration_s = 3;
+  Make(std::move(options));
+  EXPECT_EQ(TickAt(kStartUs + 3 * kSecondUs - 1), SessionPhase::kWaitingForRobot);
+  EXPECT_EQ(TickAt(kStartUs + 3 * kSecondUs), SessionPhase::kGaveUp);
+  EXPECT_TRUE(core_->StartupCutByDuration());
+  EXPECT_EQ(core_->StartupWaitTimeoutS(), 3);
+  EXPECT_EQ(core_->WorkNotDone(), "robot 'arm1' was never seen");
+}
+
+TEST_F(StationCoreTest, ADurationLongerThanTheStepLeavesItsOwnLimit) {
+  StationCoreOptions options = AutoStart();
+  options.duration_s = 600;
+  Make(std::move(options));
+  EXPECT_EQ(TickAt(kStartUs + 30 * kSecondUs), SessionPhase::kGaveUp);
+  EXPECT_FALSE(core_->StartupCutByDuration());
+  EXPECT_EQ(core_->StartupWaitTimeoutS(), 30);
+}
+
 TEST_F(StationCoreTest, ScriptTimesCountFromTrackingOn) {
   StationCoreOptions options = AutoStart();
   options.script = ParseCommandScript("1:speed=0.5,1:gesture=1,3:e-stop");
@@ -243,6 +263,18 @@ handpick_JointState Applied(std::uint64_t target_seq, std::int64_t latency_us) {
   state.applied_target_latency_us = latency_us;
   state.latency_uncertainty_us = 200;
   return state;
+}
+
+// --exit-when-done exits 1 unless the robot was seen and a fruit was picked.
+TEST_F(StationCoreTest, TheWorkIsDoneOnlyWithTheRobotSeenAndAFruitPicked) {
+  Make(Options());
+  EXPECT_EQ(core_->WorkNotDone(), "robot 'arm1' was never seen");
+  RobotAppears();
+  EXPECT_EQ(core_->WorkNotDone(), "no fruit was picked");
+  core_->OnHarvestEvent(Harvest(handpick_OUTCOME_ABORTED, kSecondUs));
+  EXPECT_EQ(core_->WorkNotDone(), "no fruit was picked");
+  core_->OnHarvestEvent(Harvest(handpick_OUTCOME_COMPLETED, kSecondUs));
+  EXPECT_EQ(core_->WorkNotDone(), "");
 }
 
 TEST_F(StationCoreTest, SummaryCountsThisSessionsPicksFaultsAndLatencies) {
