@@ -1,4 +1,4 @@
-handpick_library(handpick_app NO_UNITY SOURCES program.cc data_paths.cc state_directory.cc systemd_notify.cc
+handpick_library(handpick_app NO_UNITY SOURCES program.cc env_file.cc data_paths.cc state_directory.cc systemd_notify.cc
   DEPS handpick_config handpick_logging CLI11::CLI11 fmt::fmt)
 target_compile_definitions(handpick_app PRIVATE HANDPICK_VERSION="${PROJECT_VERSION}"
   HANDPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handpick")

@@ -2,12 +2,13 @@
 // into messages and documented exit codes.
 #pragma once
 
+#include <google/protobuf/message.h>
+
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
-
-#include <google/protobuf/message.h>
+#include <vector>
 
 #include "shared/app/cli_fwd.h"
 
@@ -24,6 +25,9 @@ enum ExitCode : int {
 // Flags every program takes.
 struct CommonFlags {
   std::string config_file;   // --config FILE; empty = built-in defaults
+  // --env-file FILE, repeatable: VAR=value lines (as /etc/default/handpick-*) set in the
+  // environment before the flags are read (shared/app/env_file.h).
+  std::vector<std::string> env_files;
   bool print_config = false;  // --print-config: print the effective config and exit
   std::string log_level = "info";
 
@@ -34,11 +38,13 @@ struct CommonFlags {
   }
 };
 
-// Adds --config, --print-config, --log-level and --version to `app`.
+// Adds --config, --env-file, --print-config, --log-level and --version to `app`.
 void AddCommonFlags(CLI::App& app, CommonFlags& flags);
 
-// Parses the command line, applies --log-level, then runs `body`. CLI errors, configuration
-// errors and any exception escaping `body` become one clear message on stderr and an exit code.
+// Applies the --env-file files, parses the command line, applies --log-level, logs where each
+// flag that reads a HANDPICK_* variable got its value, then runs `body`. CLI errors, a bad
+// environment file, configuration errors and any exception escaping `body` become one clear
+// message on stderr and an exit code.
 int RunProgram(CLI::App& app, int argc, char** argv, CommonFlags& flags,
                const std::function<int()>& body);
 

@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -62,6 +65,13 @@ const std::map<std::string, std::pair<std::vector<std::string>, std::string>> kU
     {"handpick-dxl", {{"read", "1"}, "ITEM"}},
     {"handpick-virtual-bus", {{"--baud", "fast"}, "--baud"}},
 };
+
+// Writes `text` to a file named `name` in the test's temporary folder; returns its path.
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
 
 const Program& ProgramNamed(const std::string& name) {
   const auto found = std::find_if(kPrograms.begin(), kPrograms.end(),
@@ -130,6 +140,18 @@ TEST_P(ProgramConventionsTest, UsageErrorExitsTwoWithTheReasonOnStderr) {
   const ProcessResult run = RunToCompletion(p, args);
   EXPECT_EQ(run.exit_code, 2) << p.name << " " << args.front() << "\n" << run.err;
   EXPECT_TRUE(Contains(run.err, reason)) << p.name << " stderr:\n" << run.err;
+}
+
+// --env-file is read before anything else: a bad line is a usage error naming file and line.
+TEST_P(ProgramConventionsTest, ABadEnvFileLineExitsTwoNamingTheFileAndLine) {
+  const Program& p = GetParam();
+  const std::string file = WriteTempFile(
+      p.name + ".env", "# site settings\nHANDPICK_DDS_DOMAIN=5\nexport HANDPICK_DDS_PEER=robot\n");
+  const ProcessResult run = RunToCompletion(p, {"--env-file", file});
+  EXPECT_EQ(run.exit_code, 2) << p.name << "\n" << run.err;
+  EXPECT_TRUE(Contains(run.err, file + ":3: 'export HANDPICK_DDS_PEER' is not a variable name"))
+      << p.name << " stderr:\n"
+      << run.err;
 }
 
 TEST_P(ProgramConventionsTest, UnknownOptionSuggestsTheNearestOne) {
@@ -203,6 +225,39 @@ TEST(ProgramConventionsStationTest, TheDurationBoundsTheWaitForARobotWithAHintMe
   EXPECT_TRUE(Contains(run.err, "no robot 'arm1' on domain 228 yet: is robot_server running"))
       << run.err;
   EXPECT_TRUE(Contains(run.err, "--duration ended waiting 6 s for the robot")) << run.err;
+}
+
+// A terminal run with the service's environment file: its variables are the flags' defaults,
+// the command line wins, the file wins over the inherited environment, and the log says
+// where each value came from. No robot is there: each run ends at once with exit 1.
+TEST(ProgramConventionsEnvFileTest, TheFileGivesTheDefaultsTheCommandLineWins) {
+  const Program& monitor = ProgramNamed("handpick-monitor");
+  const std::string file = WriteTempFile("handpick-operator.env", "HANDPICK_DDS_DOMAIN=227\n");
+  const std::vector<std::string> once = {"--once", "--timeout", "0.2"};
+  auto run_status = [&](std::vector<std::string> args) {
+    args.insert(args.end(), once.begin(), once.end());
+    const ProcessResult run = RunToCompletion(monitor, args);
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    return run.err;
+  };
+  std::string err = run_status({"--env-file", file, "status"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 227")) << err;
+  EXPECT_TRUE(Contains(err, "--domain 227 from HANDPICK_DDS_DOMAIN (" + file + ":1)")) << err;
+
+  err = run_status({"--env-file", file, "status", "--domain", "226"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 226")) << err;
+  EXPECT_TRUE(Contains(
+      err, "--domain 226 from the command line, over HANDPICK_DDS_DOMAIN=227 (" + file + ":1)"))
+      << err;
+
+  setenv("HANDPICK_DDS_DOMAIN", "225", 1);  // inherited by the runs below
+  err = run_status({"--env-file", file, "status"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 227")) << err;
+  EXPECT_TRUE(Contains(err, "(" + file + ":1, over the environment's 225)")) << err;
+  // A flag given to one subcommand is not overwritten by the variable read for the others.
+  err = run_status({"status", "--domain", "226"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 226")) << err;
+  unsetenv("HANDPICK_DDS_DOMAIN");
 }
 
 // The programs of kDdsPrograms.

@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
+#include "shared/app/env_file.h"
 #include "shared/config/config_loader.h"
 
 namespace {
@@ -32,6 +34,22 @@ std::string ReadFile(const fs::path& path) {
 std::string Capture(const std::string& text, const std::string& pattern) {
   std::smatch match;
   return std::regex_search(text, match, std::regex(pattern)) ? match[1].str() : std::string();
+}
+
+// Each /etc/default file reads as `--env-file` reads it (a terminal run takes the service's
+// settings) and sets the DDS profile, peer and domain the hardware guide names.
+TEST(SiteFilesTest, EveryDefaultFileReadsAsAnEnvFileWithTheDdsSettings) {
+  for (const char* name : {"handpick-robot", "handpick-operator", "handpick-camera"}) {
+    std::set<std::string> variables;
+    for (const auto& setting :
+         handpick::app::ReadEnvFile(SourceDir() / "deploy/packaging/default" / name)) {
+      variables.insert(setting.name);
+    }
+    for (const char* variable :
+         {"HANDPICK_DDS_PROFILE", "HANDPICK_DDS_PEER", "HANDPICK_DDS_DOMAIN"}) {
+      EXPECT_EQ(variables.count(variable), 1u) << name << " does not set " << variable;
+    }
+  }
 }
 
 TEST(SiteFilesTest, RobotSiteConfigLoadsAndKeepsTheSimulatedBus) {
