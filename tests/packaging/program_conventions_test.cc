@@ -1,9 +1,10 @@
 // The command-line conventions of issue 7, checked on every program handpick installs (the
 // HANDPICK_PROGRAMS list of handpick_program): --help and --version exit 0 on stdout with
-// nothing on stderr; --help lists --config, --print-config, --log-level, --version and documents
-// the exit codes; programs that talk DDS list --domain; --print-config prints the effective
-// configuration on stdout; a usage error exits 2 with its reason on stderr. Known gaps are listed
-// below with their owner; a listed gap that gets fixed fails the test too, so the list stays true.
+// nothing on stderr; --help lists --config, --env-file, --print-config, --log-level, --version and
+// documents the exit codes; programs that talk DDS list --domain; --print-config prints the
+// effective configuration on stdout; a usage error exits 2 with its reason on stderr. Known gaps
+// are listed below with their owner; a listed gap that gets fixed fails the test too, so the list
+// stays true.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -102,7 +103,8 @@ TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
   const ProcessResult help = RunToCompletion(p, {"--help"});
   ASSERT_EQ(help.exit_code, 0) << p.name << " --help\n" << help.err;
   EXPECT_EQ(help.err, "") << p.name << " --help writes to stderr";
-  for (const char* flag : {"--config", "--print-config", "--log-level", "--version"}) {
+  for (const char* flag :
+       {"--config", "--env-file", "--print-config", "--log-level", "--version"}) {
     EXPECT_TRUE(Contains(help.out, flag)) << p.name << " --help does not list " << flag;
   }
   // The codes of README "Exit codes (every program)"; 3 is handpick-kinematics' alone.
