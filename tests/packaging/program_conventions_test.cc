@@ -1,13 +1,17 @@
 // The command-line conventions of issue 7, checked on every program handpick installs (the
 // HANDPICK_PROGRAMS list of handpick_program): --help and --version exit 0 on stdout with
-// nothing on stderr; --help lists --config, --print-config, --log-level, --version and documents
-// the exit codes; programs that talk DDS list --domain; --print-config prints the effective
-// configuration on stdout; a usage error exits 2 with its reason on stderr. Known gaps are listed
-// below with their owner; a listed gap that gets fixed fails the test too, so the list stays true.
+// nothing on stderr; --help lists --config, --env-file, --print-config, --log-level, --version and
+// documents the exit codes; programs that talk DDS list --domain; --print-config prints the
+// effective configuration on stdout; a usage error exits 2 with its reason on stderr. Known gaps
+// are listed below with their owner; a listed gap that gets fixed fails the test too, so the list
+// stays true.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -48,18 +52,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kDdsPrograms
 enum class Convention { kExitCodesInHelp, kPrintConfigAlone };
 
 // Gaps found by this test, reported to their owners; remove an entry when it is fixed.
-const std::set<std::pair<std::string, Convention>> kKnownGaps = {
-    // shared/app/program.cc: AddCommonFlags could add the exit-code table as the help footer.
-    {"robot_server", Convention::kExitCodesInHelp},
-    {"operator_station", Convention::kExitCodesInHelp},
-    {"handpick-monitor", Convention::kExitCodesInHelp},
-    {"handpick-dxl", Convention::kExitCodesInHelp},
-    {"handpick-kinematics", Convention::kExitCodesInHelp},
-    {"handpick-virtual-bus", Convention::kExitCodesInHelp},
-    {"handpick-hand", Convention::kExitCodesInHelp},
-    {"handpick-hand-eval", Convention::kExitCodesInHelp},
-    {"handpick-camera", Convention::kExitCodesInHelp},
-};
+const std::set<std::pair<std::string, Convention>> kKnownGaps = {};
 
 // One usage error per program and a word its message must hold; programs not listed get a bad
 // --log-level. Each must exit 2 with the message on stderr, before doing any work.
@@ -73,6 +66,13 @@ const std::map<std::string, std::pair<std::vector<std::string>, std::string>> kU
     {"handpick-dxl", {{"read", "1"}, "ITEM"}},
     {"handpick-virtual-bus", {{"--baud", "fast"}, "--baud"}},
 };
+
+// Writes `text` to a file named `name` in the test's temporary folder; returns its path.
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
 
 const Program& ProgramNamed(const std::string& name) {
   const auto found = std::find_if(kPrograms.begin(), kPrograms.end(),
@@ -103,11 +103,17 @@ TEST_P(ProgramConventionsTest, HelpExitsZeroOnStdoutWithTheCommonFlags) {
   const ProcessResult help = RunToCompletion(p, {"--help"});
   ASSERT_EQ(help.exit_code, 0) << p.name << " --help\n" << help.err;
   EXPECT_EQ(help.err, "") << p.name << " --help writes to stderr";
-  for (const char* flag : {"--config", "--print-config", "--log-level", "--version"}) {
+  for (const char* flag :
+       {"--config", "--env-file", "--print-config", "--log-level", "--version"}) {
     EXPECT_TRUE(Contains(help.out, flag)) << p.name << " --help does not list " << flag;
   }
-  ExpectConvention(p, Convention::kExitCodesInHelp, Contains(help.out, "Exit codes"),
-                   "document its exit codes (\"Exit codes\") in --help");
+  // The codes of README "Exit codes (every program)"; 3 is handpick-kinematics' alone.
+  const bool exit_codes = Contains(help.out, "Exit codes:") &&
+                          Contains(help.out, "\n  1  the work failed at run time") &&
+                          Contains(help.out, "\n  2  bad command line or invalid configuration") &&
+                          Contains(help.out, "\n  3  ") == (p.name == "handpick-kinematics");
+  ExpectConvention(p, Convention::kExitCodesInHelp, exit_codes,
+                   "document its exit codes (\"Exit codes:\" 1, 2 and only its own 3) in --help");
 }
 
 TEST_P(ProgramConventionsTest, VersionPrintsNameAndProjectVersionOnStdout) {
@@ -136,6 +142,18 @@ TEST_P(ProgramConventionsTest, UsageErrorExitsTwoWithTheReasonOnStderr) {
   const ProcessResult run = RunToCompletion(p, args);
   EXPECT_EQ(run.exit_code, 2) << p.name << " " << args.front() << "\n" << run.err;
   EXPECT_TRUE(Contains(run.err, reason)) << p.name << " stderr:\n" << run.err;
+}
+
+// --env-file is read before anything else: a bad line is a usage error naming file and line.
+TEST_P(ProgramConventionsTest, ABadEnvFileLineExitsTwoNamingTheFileAndLine) {
+  const Program& p = GetParam();
+  const std::string file = WriteTempFile(
+      p.name + ".env", "# site settings\nHANDPICK_DDS_DOMAIN=5\nexport HANDPICK_DDS_PEER=robot\n");
+  const ProcessResult run = RunToCompletion(p, {"--env-file", file});
+  EXPECT_EQ(run.exit_code, 2) << p.name << "\n" << run.err;
+  EXPECT_TRUE(Contains(run.err, file + ":3: 'export HANDPICK_DDS_PEER' is not a variable name"))
+      << p.name << " stderr:\n"
+      << run.err;
 }
 
 TEST_P(ProgramConventionsTest, UnknownOptionSuggestsTheNearestOne) {
@@ -197,6 +215,51 @@ TEST(ProgramConventionsOrderTest, SubcommandOptionsWorkBeforeOrAfterTheSubcomman
                                                         << run.out << run.err;
     }
   }
+}
+
+// operator_station --auto-start --duration: the duration also ends the wait for a robot, a hint
+// says what to check every 5 s meanwhile, and --exit-when-done exits 1 as nothing was done.
+TEST(ProgramConventionsStationTest, TheDurationBoundsTheWaitForARobotWithAHintMeanwhile) {
+  const ProcessResult run = RunToCompletion(ProgramNamed("operator_station"),
+                                            {"--domain", "228", "--auto-start", "--exit-when-done",
+                                             "--duration", "6", "--console-port", "0"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_TRUE(Contains(run.err, "no robot 'arm1' on domain 228 yet: is robot_server running"))
+      << run.err;
+  EXPECT_TRUE(Contains(run.err, "--duration ended waiting 6 s for the robot")) << run.err;
+}
+
+// A terminal run with the service's environment file: its variables are the flags' defaults,
+// the command line wins, the file wins over the inherited environment, and the log says
+// where each value came from. No robot is there: each run ends at once with exit 1.
+TEST(ProgramConventionsEnvFileTest, TheFileGivesTheDefaultsTheCommandLineWins) {
+  const Program& monitor = ProgramNamed("handpick-monitor");
+  const std::string file = WriteTempFile("handpick-operator.env", "HANDPICK_DDS_DOMAIN=227\n");
+  const std::vector<std::string> once = {"--once", "--timeout", "0.2"};
+  auto run_status = [&](std::vector<std::string> args) {
+    args.insert(args.end(), once.begin(), once.end());
+    const ProcessResult run = RunToCompletion(monitor, args);
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    return run.err;
+  };
+  std::string err = run_status({"--env-file", file, "status"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 227")) << err;
+  EXPECT_TRUE(Contains(err, "--domain 227 from HANDPICK_DDS_DOMAIN (" + file + ":1)")) << err;
+
+  err = run_status({"--env-file", file, "status", "--domain", "226"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 226")) << err;
+  EXPECT_TRUE(Contains(
+      err, "--domain 226 from the command line, over HANDPICK_DDS_DOMAIN=227 (" + file + ":1)"))
+      << err;
+
+  setenv("HANDPICK_DDS_DOMAIN", "225", 1);  // inherited by the runs below
+  err = run_status({"--env-file", file, "status"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 227")) << err;
+  EXPECT_TRUE(Contains(err, "(" + file + ":1, over the environment's 225)")) << err;
+  // A flag given to one subcommand is not overwritten by the variable read for the others.
+  err = run_status({"status", "--domain", "226"});
+  EXPECT_TRUE(Contains(err, "no robot on domain 226")) << err;
+  unsetenv("HANDPICK_DDS_DOMAIN");
 }
 
 // The programs of kDdsPrograms.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "operator_station/sources/scripted_operator.h"
+#include "operator_station/station/operator_commands.h"
 #include "operator_station/station/self_check_line.h"
 #include "shared/dds/text_field.h"
 
@@ -162,6 +163,26 @@ TEST_F(StationCoreTest, GivesUpWhenTheRobotNeverAppears) {
   EXPECT_TRUE(sink_.written.empty());
 }
 
+TEST_F(StationCoreTest, TheDurationAlsoBoundsTheWaitForTheRobot) {
+  StationCoreOptions options = AutoStart();
+  options.duration_s = 3;
+  Make(std::move(options));
+  EXPECT_EQ(TickAt(kStartUs + 3 * kSecondUs - 1), SessionPhase::kWaitingForRobot);
+  EXPECT_EQ(TickAt(kStartUs + 3 * kSecondUs), SessionPhase::kGaveUp);
+  EXPECT_TRUE(core_->StartupCutByDuration());
+  EXPECT_EQ(core_->StartupWaitTimeoutS(), 3);
+  EXPECT_EQ(core_->WorkNotDone(), "robot 'arm1' was never seen");
+}
+
+TEST_F(StationCoreTest, ADurationLongerThanTheStepLeavesItsOwnLimit) {
+  StationCoreOptions options = AutoStart();
+  options.duration_s = 600;
+  Make(std::move(options));
+  EXPECT_EQ(TickAt(kStartUs + 30 * kSecondUs), SessionPhase::kGaveUp);
+  EXPECT_FALSE(core_->StartupCutByDuration());
+  EXPECT_EQ(core_->StartupWaitTimeoutS(), 30);
+}
+
 TEST_F(StationCoreTest, ScriptTimesCountFromTrackingOn) {
   StationCoreOptions options = AutoStart();
   options.script = ParseCommandScript("1:speed=0.5,1:gesture=1,3:e-stop");
@@ -244,6 +265,18 @@ handpick_JointState Applied(std::uint64_t target_seq, std::int64_t latency_us) {
   return state;
 }
 
+// --exit-when-done exits 1 unless the robot was seen and a fruit was picked.
+TEST_F(StationCoreTest, TheWorkIsDoneOnlyWithTheRobotSeenAndAFruitPicked) {
+  Make(Options());
+  EXPECT_EQ(core_->WorkNotDone(), "robot 'arm1' was never seen");
+  RobotAppears();
+  EXPECT_EQ(core_->WorkNotDone(), "no fruit was picked");
+  core_->OnHarvestEvent(Harvest(handpick_OUTCOME_ABORTED, kSecondUs));
+  EXPECT_EQ(core_->WorkNotDone(), "no fruit was picked");
+  core_->OnHarvestEvent(Harvest(handpick_OUTCOME_COMPLETED, kSecondUs));
+  EXPECT_EQ(core_->WorkNotDone(), "");
+}
+
 TEST_F(StationCoreTest, SummaryCountsThisSessionsPicksFaultsAndLatencies) {
   StationCoreOptions options = Options();
   options.fruits_to_pick = 3;
@@ -302,6 +335,17 @@ TEST_F(StationCoreTest, CommandsAndGesturesShareOneSequence) {
 
 // The hook the station calls instead of casting: it reaches the scripted operator through the
 // interface, and there it holds the script still.
+// README: `t` tracking on (or off again), `T` tracking off; the key help says the same.
+TEST(OperatorKeysTest, TTogglesTrackingAndCapitalTOnlyTurnsItOff) {
+  EXPECT_EQ(CommandByKey('t', false), handpick_CMD_TRACKING_ON);
+  EXPECT_EQ(CommandByKey('t', true), handpick_CMD_TRACKING_OFF);
+  EXPECT_EQ(CommandByKey('T', false), handpick_CMD_TRACKING_OFF);
+  EXPECT_EQ(CommandByKey('T', true), handpick_CMD_TRACKING_OFF);
+  const std::string help = KeyHelp();
+  EXPECT_NE(help.find("  t tracking on/off  T tracking off  "), std::string::npos) << help;
+  EXPECT_NE(help.find("  space/e e-stop  "), std::string::npos) << help;
+}
+
 TEST(HandSourceHooks, SetRobotBusyHoldsTheScriptedOperatorStill) {
   sources::ScriptedOperatorOptions options;
   options.realtime = false;
