@@ -64,6 +64,9 @@ class HandSourceInterface {
   // The robot is (no longer) picking. A live hand or a recording goes on regardless; a
   // closed-loop source (the scripted operator) waits. Call from the Next() thread.
   virtual void SetRobotBusy(bool /*busy*/) {}
+  // The arm is (no longer) still moving toward the hand's target. A closed-loop source taps
+  // only once it has arrived, as a person who watches the gripper does.
+  virtual void SetArmMoving(bool /*moving*/) {}
 
   // How many fruits the source means to pick in one pass, for the session summary; 0 when it
   // cannot know (a live hand, a recording).

@@ -87,15 +87,31 @@ SourceStatus ScriptedOperator::Next(hand::HandFrame* out, std::chrono::microseco
             sample.palm_mm + finger_offsets_mm_[1] - Eigen::Vector3d(0, sample.index_dip_mm, 0),
             sample.fruit_index,
             sample.tapping};
-  if (waiting_) {
+  if (waiting_ || HoldBeforeTap(sample, t_us)) {
     ++waited_frames_;
   } else {
     ++frame_index_;
+    if (tapping_before_ && !sample.tapping) last_tap_end_us_ = t_us;
+    tapping_before_ = sample.tapping;
   }
   ++frames_total_;
   ++health_.frames_delivered;
   health_.state = SourceState::kStreaming;
   return SourceStatus::kFrame;
+}
+
+bool ScriptedOperator::HoldBeforeTap(const ScriptedSample& sample, std::int64_t t_us) {
+  // Only the first tap of a double tap: the second follows it within the double-tap interval.
+  const bool first_tap = t_us - last_tap_end_us_ > kDoubleTapGapUs;
+  const bool tap_starts = sample.tapping && !tapping_before_ && first_tap;
+  const auto max_frames = static_cast<std::int64_t>(
+      std::llround(static_cast<double>(kMaxTapWaitUs) * 1e-6 * options_.frame_rate_hz));
+  if (tap_starts && arm_moving_ && tap_wait_frames_ < max_frames) {
+    ++tap_wait_frames_;
+    return true;
+  }
+  if (!tap_starts) tap_wait_frames_ = 0;
+  return false;
 }
 
 Eigen::Vector3d ScriptedOperator::SmoothPalm(const ScriptedSample& sample,

@@ -40,6 +40,13 @@ class ScriptedOperator final : public HandSourceInterface {
   // continues, script time stands still, timestamps go on): a closed-loop operator who waits
   // for the robot to finish a pick before reaching for the next fruit.
   void SetRobotBusy(bool busy) override { waiting_ = busy; }
+  // Before each double tap the operator holds still at the fruit until the arm has arrived
+  // (at most kMaxTapWaitUs, as a person would then tap anyway): a tap while the arm still
+  // approaches would ask for a pick where the arm is not yet.
+  void SetArmMoving(bool moving) override { arm_moving_ = moving; }
+  static constexpr std::int64_t kMaxTapWaitUs = 3'000'000;
+  // Longer than any gap between the two taps of one double tap.
+  static constexpr std::int64_t kDoubleTapGapUs = 1'000'000;
   bool waiting() const { return waiting_; }
   std::uint32_t FruitsToPick() const override {
     return static_cast<std::uint32_t>(plan_.fruits_mm().size());
@@ -61,6 +68,8 @@ class ScriptedOperator final : public HandSourceInterface {
   void FillHand(const ScriptedSample& sample, std::int64_t t_us, std::int64_t timestamp_us,
                 hand::HandState* hand);
   Eigen::Vector3d Noise();
+  // True while this frame, the first of a tap, is held for the arm (SetArmMoving).
+  bool HoldBeforeTap(const ScriptedSample& sample, std::int64_t t_us);
 
   ScriptedOperatorOptions options_;
   ScriptedPlan plan_;
@@ -72,6 +81,10 @@ class ScriptedOperator final : public HandSourceInterface {
   std::int64_t frame_index_ = 0;  // within the current pass
   std::int64_t waited_frames_ = 0;  // frames delivered while waiting, over all passes
   bool waiting_ = false;
+  bool arm_moving_ = false;
+  bool tapping_before_ = false;  // the script's last advanced frame was in a tap
+  std::int64_t last_tap_end_us_ = -kDoubleTapGapUs - 1;  // script time the last tap ended
+  std::int64_t tap_wait_frames_ = 0;                     // frames held before the current tap
   std::int64_t frames_total_ = 0;
   int cycle_ = 0;
   bool hand_was_present_ = false;

@@ -104,6 +104,8 @@ class StationCore {
   bool starting() const;
   // The robot is picking: a closed-loop hand source waits (HandSourceInterface::SetRobotBusy).
   bool robot_busy() const { return robot_busy_; }
+  // The robot's arm is still moving (HandSourceInterface::SetArmMoving).
+  bool arm_moving() const { return robot_status_.arm_moving; }
   // The start-up step waited for and how long it was given (its limit, or less when
   // duration_s ends the run first), for the message when it gave up.
   const char* StartupWaitWhat() const;

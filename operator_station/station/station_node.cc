@@ -92,6 +92,7 @@ void StationNode::HandLoop() {
       continue;
     }
     source_->SetRobotBusy(robot_busy_.load(std::memory_order_relaxed));
+    source_->SetArmMoving(arm_moving_.load(std::memory_order_relaxed));
     const sources::SourceStatus status = source_->Next(&frame, std::chrono::milliseconds(100));
     NoteSourceState(source_->State());
     if (status == sources::SourceStatus::kFrame) {
@@ -388,6 +389,7 @@ std::int64_t StationNode::Cycle() {
               .source_ended = source_ended_,
               .command_reader_matched = waiting_for_robot && CommandReaderMatched()});
   robot_busy_.store(core_.robot_busy(), std::memory_order_relaxed);
+  arm_moving_.store(core_.arm_moving(), std::memory_order_relaxed);
   return now;
 }
 

@@ -151,6 +151,7 @@ class StationNode final : private CommandSink {
   std::uint64_t target_seq_ = 0;
   std::int64_t last_source_time_us_ = 0;  // hand thread only
   std::atomic<bool> robot_busy_{false};   // core_.robot_busy(), for the hand thread
+  std::atomic<bool> arm_moving_{false};   // core_.arm_moving(), for the hand thread
   std::int64_t next_hand_sample_us_ = 0;
   std::int64_t next_robot_hint_us_ = 0;  // 0 until the first cycle: first hint one period on
 

@@ -308,6 +308,8 @@ CommandResult RobotController::RequestPick(std::int64_t now_us) {
     return Refuse(CommandKind::kPick, blocker, now_us);
   }
   pick_requested_until_us_ = now_us + kPickArrivalWaitUs;
+  const bool following = status_.tracking && status_.has_target;
+  requested_pick_goal_ = following ? tracking_goal_ : limiter_.position();
   return {true, {}};
 }
 
@@ -320,6 +322,16 @@ void RobotController::StartRequestedPick(std::int64_t now_us) {
     return;
   }
   pick_requested_until_us_ = 0;
+  // At rest, but not where it was going when the operator tapped: the hand moved on before the
+  // arm (approaching slowly after a jump, say) reached that fruit, and the pick would cut at
+  // one the operator never chose.
+  const double tolerance = DegToRad(config_.motion().arrival_tolerance_deg());
+  if (!limiter_.Arrived(requested_pick_goal_, tolerance)) {
+    Refuse(CommandKind::kPick,
+           "the hand moved on before the arm reached where it tapped; tap again at the fruit",
+           now_us);
+    return;
+  }
   StartPick(now_us);
 }
 

@@ -328,5 +328,48 @@ TEST(ScriptedOperatorTest, DrawnFruitsLieInsideTheRegion) {
   }
 }
 
+// The timestamp at which the script moves on from its first frame at or after script time
+// `t_us` (a held frame repeats that script time), with the arm reported moving while
+// `moving(timestamp_us)` holds.
+template <typename Moving>
+std::int64_t TimestampPast(ScriptedOperator& op, std::int64_t t_us, Moving moving) {
+  hand::HandFrame frame;
+  std::int64_t first_at = -1;
+  while (true) {
+    op.SetArmMoving(moving(frame.timestamp_us));
+    if (op.Next(&frame, kWait) != SourceStatus::kFrame) return -1;
+    const std::int64_t script_us = op.truth().script_time_us;
+    if (first_at >= 0 && script_us > first_at) return frame.timestamp_us;
+    if (first_at < 0 && script_us >= t_us) first_at = script_us;
+  }
+}
+
+// The first tap of a double tap waits while the arm still moves; the second follows the first
+// as scripted, so the double tap keeps its timing.
+TEST(ScriptedOperatorTest, TheFirstTapWaitsForTheArmAndTheSecondKeepsItsGap) {
+  ScriptedOperator op(Fast(3));
+  const std::vector<ScriptedEvent> taps = EventsOf(op, ScriptedEventKind::kTap);
+  ASSERT_GE(taps.size(), 2u);
+  const double period_us = 1e6 / Fast(3).frame_rate_hz;
+  const std::int64_t arrives_us = taps[0].start_us + 500'000;  // the arm, 0.5 s late
+  const auto moving = [&](std::int64_t now_us) { return now_us < arrives_us; };
+  const std::int64_t first = TimestampPast(op, taps[0].start_us, moving);
+  EXPECT_NEAR(static_cast<double>(first), static_cast<double>(arrives_us), 4 * period_us);
+  // The arm moves again (the palm follows the tap): the second tap is not held.
+  const std::int64_t second =
+      TimestampPast(op, taps[1].start_us, [](std::int64_t) { return true; });
+  EXPECT_NEAR(static_cast<double>(second - first),
+              static_cast<double>(taps[1].start_us - taps[0].start_us), 2 * period_us);
+}
+
+TEST(ScriptedOperatorTest, AnArmThatNeverSettlesDelaysTheTapByAtMostTheLimit) {
+  ScriptedOperator op(Fast(3));
+  const std::vector<ScriptedEvent> taps = EventsOf(op, ScriptedEventKind::kTap);
+  ASSERT_FALSE(taps.empty());
+  const std::int64_t first = TimestampPast(op, taps[0].start_us, [](std::int64_t) { return true; });
+  EXPECT_NEAR(static_cast<double>(first - taps[0].start_us),
+              static_cast<double>(ScriptedOperator::kMaxTapWaitUs), 2e6 / Fast(3).frame_rate_hz);
+}
+
 }  // namespace
 }  // namespace handpick::sources

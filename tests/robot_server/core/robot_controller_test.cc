@@ -338,6 +338,26 @@ TEST_F(RobotControllerTest, APickAskedForWhileMovingStartsAtTheHandsTarget) {
   EXPECT_LT((Gripper() - far_fruit).norm(), 1e-6) << "the pick started short of the fruit";
 }
 
+// The operator tapped at one fruit while the arm was still on its way, then moved on: the arm
+// comes to rest at the next fruit, which nobody tapped at, so the pick is refused there.
+TEST_F(RobotControllerTest, APickWhereTheHandMovedOnBeforeTheArmArrivedIsRefused) {
+  TrackingOn(fruit_);
+  const Eigen::Vector3d tapped(-0.15, 0.30, 0.20);
+  const Eigen::Vector3d next(0.05, 0.36, 0.05);
+  Run(0.1, &tapped);  // the arm is on its way
+  ASSERT_GT(last_.speed_rad_s.maxCoeff(), 0.01);
+  ASSERT_TRUE(controller_->OnHarvestGesture(now_).applied);
+  Events();
+  Run(0.05, &tapped);
+  while (now_ < 10'000'000 && controller_->status().mode != RobotMode::kPicking) {
+    Run(kTickS, &next);
+    if (HasEvent(Events(), FaultCode::kCommandRefused)) break;
+  }
+  EXPECT_NE(controller_->status().mode, RobotMode::kPicking)
+      << "a pick started at a fruit the operator did not tap at";
+  EXPECT_LT((Gripper() - next).norm(), 0.01) << "the arm follows the hand on";
+}
+
 TEST_F(RobotControllerTest, APickWhoseArmNeverSettlesIsRefused) {
   TrackingOn(fruit_);
   // The hand keeps sweeping, so the arm never comes to rest.
