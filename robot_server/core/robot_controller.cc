@@ -18,6 +18,9 @@ using kinematics::RadToDeg;
 constexpr double kMovingRadPerS = 1e-3;
 // A pick asked for while the arm still moves toward the hand waits this long for it to arrive.
 constexpr std::int64_t kPickArrivalWaitUs = 3'000'000;
+// A fruit is 5-8 cm across: a gripper come to rest within 3 cm of where it was going when the
+// pick was asked for is at that fruit, whatever the hand's drift meanwhile.
+constexpr double kSameFruitM = 0.03;
 
 JointVector PoseToJoints(const config::JointPoseDeg& pose) {
   return JointVector(DegToRad(pose.waist()), DegToRad(pose.shoulder()), DegToRad(pose.elbow()),
@@ -314,24 +317,31 @@ CommandResult RobotController::RequestPick(std::int64_t now_us) {
 }
 
 void RobotController::StartRequestedPick(std::int64_t now_us) {
+  const bool waiting = now_us <= pick_requested_until_us_;
   if (limiter_.velocity().cwiseAbs().maxCoeff() > kMovingRadPerS) {
-    if (now_us <= pick_requested_until_us_) return;
+    if (waiting) return;
     pick_requested_until_us_ = 0;
     Refuse(CommandKind::kPick, "the arm did not come to rest at the hand's target; tap again",
            now_us);
     return;
   }
-  pick_requested_until_us_ = 0;
-  // At rest, but not where it was going when the operator tapped: the hand moved on before the
-  // arm (approaching slowly after a jump, say) reached that fruit, and the pick would cut at
-  // one the operator never chose.
-  const double tolerance = DegToRad(config_.motion().arrival_tolerance_deg());
-  if (!limiter_.Arrived(requested_pick_goal_, tolerance)) {
+  // At rest, but not where it was going when the operator tapped: paused on the way while the
+  // hand still points there, it waits on; where the hand moved on before the arm (approaching
+  // slowly after a jump, say) reached that fruit, the pick would cut at one nobody chose.
+  const auto gripper_at = [this](const JointVector& joints) {
+    return ik_.model().ForwardPose(joints).position_m;
+  };
+  const Eigen::Vector3d asked = gripper_at(requested_pick_goal_);
+  if ((gripper_at(limiter_.position()) - asked).norm() > kSameFruitM) {
+    const bool hand_still_there = (gripper_at(tracking_goal_) - asked).norm() <= kSameFruitM;
+    if (waiting && hand_still_there) return;
+    pick_requested_until_us_ = 0;
     Refuse(CommandKind::kPick,
            "the hand moved on before the arm reached where it tapped; tap again at the fruit",
            now_us);
     return;
   }
+  pick_requested_until_us_ = 0;
   StartPick(now_us);
 }
 
