@@ -43,7 +43,7 @@ done
 source deploy/ccache-env.sh
 if [[ ! -f build/build.ninja ]]; then
   echo "run-demo: first run: installing packages and building the programs takes a few" \
-    "minutes (4 on 2 cores when last timed by deploy/ci/fresh-demo.sh, plus the download);" \
+    "minutes (7 on 2 cores, packages included, when last timed by deploy/ci/fresh-demo.sh);" \
     "later runs reuse the build and start in seconds" >&2
 else
   echo "run-demo: reusing the build in build/ (only what changed is rebuilt)" >&2

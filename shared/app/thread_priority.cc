@@ -17,7 +17,9 @@ namespace {
 std::string Remedy(int priority) {
   rlimit limit{};
   getrlimit(RLIMIT_RTPRIO, &limit);
-  return "this process may use real-time priorities up to " + std::to_string(limit.rlim_cur) +
+  const std::string allowed =
+      limit.rlim_cur == RLIM_INFINITY ? "any" : "up to " + std::to_string(limit.rlim_cur);
+  return "this process may use real-time priorities " + allowed +
          "; run it as the installed service (LimitRTPRIO=" + std::to_string(priority) +
          "), or give the user 'rtprio " + std::to_string(priority) +
          "' in /etc/security/limits.d/, or leave --realtime-priority at 0";
