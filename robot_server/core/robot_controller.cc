@@ -312,7 +312,8 @@ CommandResult RobotController::RequestPick(std::int64_t now_us) {
   }
   pick_requested_until_us_ = now_us + kPickArrivalWaitUs;
   const bool following = status_.tracking && status_.has_target;
-  requested_pick_goal_ = following ? tracking_goal_ : limiter_.position();
+  requested_pick_point_m_ =
+      ik_.model().ForwardPose(following ? tracking_goal_ : limiter_.position()).position_m;
   return {true, {}};
 }
 
@@ -331,7 +332,7 @@ void RobotController::StartRequestedPick(std::int64_t now_us) {
   const auto gripper_at = [this](const JointVector& joints) {
     return ik_.model().ForwardPose(joints).position_m;
   };
-  const Eigen::Vector3d asked = gripper_at(requested_pick_goal_);
+  const Eigen::Vector3d& asked = requested_pick_point_m_;
   if ((gripper_at(limiter_.position()) - asked).norm() > kSameFruitM) {
     const bool hand_still_there = (gripper_at(tracking_goal_) - asked).norm() <= kSameFruitM;
     if (waiting && hand_still_there) return;

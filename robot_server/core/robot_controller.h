@@ -192,7 +192,8 @@ class RobotController {
   LinkState previous_link_ = LinkState::kNever;
   std::uint32_t pick_number_ = 0;
   std::int64_t pick_requested_until_us_ = 0;  // a pick waits for the arm until then; 0 = none
-  JointVector requested_pick_goal_ = JointVector::Zero();  // where the arm was going when asked
+  // Where the gripper was going when the pick was asked for, m (forward kinematics done once).
+  Eigen::Vector3d requested_pick_point_m_ = Eigen::Vector3d::Zero();
   ControllerStatus status_;
   ControlOutput output_;
   std::array<char, 96> fault_text_{};  // scratch for fault messages, so they never allocate
