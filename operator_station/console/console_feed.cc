@@ -3,8 +3,12 @@
 namespace handpick::console {
 namespace {
 
-dds::ReaderOptions For(const std::string& robot_id, std::size_t per_take) {
-  return {.robot_id = robot_id, .max_samples_per_take = per_take};
+template <class T>
+dds::ReaderOptions For(const std::string& robot_id, std::size_t per_take, bool watcher) {
+  constexpr dds::Role kRole = dds::TopicTraits<T>::kRole;
+  return {.robot_id = robot_id,
+          .max_samples_per_take = per_take,
+          .qos = watcher ? dds::QosForWatcher(kRole) : dds::QosFor(kRole)};
 }
 
 // Takes every sample of `reader` and hands each to `apply`; returns how many.
@@ -22,16 +26,17 @@ std::size_t TakeAll(dds::Reader<T>& reader, Apply&& apply) {
 
 }  // namespace
 
-ConsoleFeed::ConsoleFeed(const dds::Participant& participant, const std::string& robot_id)
-    : hand_reader_(participant, For(robot_id, 4)),
-      target_reader_(participant, For(robot_id, 4)),
-      gesture_reader_(participant, For(robot_id, 16)),
-      command_reader_(participant, For(robot_id, 16)),
-      joint_reader_(participant, For(robot_id, 64)),
-      status_reader_(participant, For(robot_id, 16)),
-      harvest_reader_(participant, For(robot_id, 16)),
-      fault_reader_(participant, For(robot_id, 16)),
-      camera_reader_(participant, For(robot_id, 4)) {}
+ConsoleFeed::ConsoleFeed(const dds::Participant& participant, const std::string& robot_id,
+                         bool watcher)
+    : hand_reader_(participant, For<handpick_HandFrameSample>(robot_id, 4, watcher)),
+      target_reader_(participant, For<handpick_TargetPose>(robot_id, 4, watcher)),
+      gesture_reader_(participant, For<handpick_GestureEvent>(robot_id, 16, watcher)),
+      command_reader_(participant, For<handpick_OperatorCommand>(robot_id, 16, watcher)),
+      joint_reader_(participant, For<handpick_JointState>(robot_id, 64, watcher)),
+      status_reader_(participant, For<handpick_RobotStatus>(robot_id, 16, watcher)),
+      harvest_reader_(participant, For<handpick_HarvestEvent>(robot_id, 16, watcher)),
+      fault_reader_(participant, For<handpick_Fault>(robot_id, 16, watcher)),
+      camera_reader_(participant, For<handpick_CameraStatus>(robot_id, 4, watcher)) {}
 
 std::size_t ConsoleFeed::Poll(ConsoleState& state, std::int64_t now_us) {
   std::size_t count = 0;

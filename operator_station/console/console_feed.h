@@ -16,7 +16,8 @@ namespace handpick::console {
 
 class ConsoleFeed {
  public:
-  ConsoleFeed(const dds::Participant& participant, const std::string& robot_id);
+  // `watcher`: read the watchers' copy of targets and telemetry (ConsoleOptions::watcher).
+  ConsoleFeed(const dds::Participant& participant, const std::string& robot_id, bool watcher);
 
   // Applies everything that arrived since the last call to `state`; returns the samples taken.
   std::size_t Poll(ConsoleState& state, std::int64_t now_us);

@@ -46,6 +46,10 @@ struct ConsoleOptions {
   std::string bind_address = "127.0.0.1";    // "0.0.0.0" for phones and laptops on the LAN
   std::uint16_t port = kDefaultConsolePort;  // 0 = any free port
   bool read_only = false;  // dashboard: no controls, and command messages are refused
+  // A console in its own process (the dashboard) is a watcher: it reads the watchers' copy of
+  // targets and telemetry (dds::kWatcherPartition). The station's console shares the
+  // station's participant, which receives the robot's own copy anyway.
+  bool watcher = false;
   std::string robot_id = "arm1";
   double push_rate_hz = 20;  // snapshots per second to every page
   std::string title = "handpick console";

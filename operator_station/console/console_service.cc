@@ -36,7 +36,7 @@ ConsoleService::ConsoleService(const dds::Participant& participant, ConsoleOptio
       sink_(std::move(sink)),
       page_(ConsolePage(options_.read_only)),
       server_(ServerOptions(options_)),
-      feed_(participant, options_.robot_id) {
+      feed_(participant, options_.robot_id, options_.watcher) {
   try {
     video_ = std::make_unique<VideoRelay>(participant, options_.robot_id);
   } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 namespace handpick::monitor {
 
 dds::Qos MonitorReaderQos(dds::Role role, bool with_history) {
-  dds::Qos qos = dds::QosFor(role);
+  dds::Qos qos = dds::QosForWatcher(role);
   switch (role) {
     case dds::Role::kTarget:
     case dds::Role::kTelemetry:

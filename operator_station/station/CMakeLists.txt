@@ -8,6 +8,6 @@ handpick_library(handpick_station_core
 handpick_library(handpick_station
   SOURCES console_command_inbox.cc station_node.cc
   DEPS handpick_station_core handpick_hand_source_factory handpick_hand handpick_dds handpick_stats
-       handpick_app handpick_wire handpick_console
+       handpick_app handpick_thread_priority handpick_wire handpick_console
        handpick_logging nlohmann_json::nlohmann_json)
 handpick_program(operator_station SOURCES main.cc DEPS handpick_station handpick_thread_priority)

@@ -19,6 +19,7 @@
 #include "operator_station/station/self_check_line.h"
 #include "operator_station/station/station_wire.h"
 #include "shared/app/program.h"
+#include "shared/app/thread_priority.h"
 #include "shared/dds/session_history.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
@@ -50,11 +51,11 @@ StationCoreOptions CoreOptions(const StationOptions& options,
 StationNode::StationNode(StationOptions options)
     : options_(std::move(options)),
       participant_(dds::MakeParticipant(options_.dds)),
-      target_writer_(participant_),
+      target_writer_(participant_, app::ServeWatchersLast),
       gesture_writer_(participant_),
       command_writer_(participant_),
       estop_writer_(participant_),
-      hand_writer_(participant_),
+      hand_writer_(participant_, app::ServeWatchersLast),
       status_reader_(participant_,
                      {.robot_id = options_.config.robot_id(), .max_samples_per_take = 4}),
       joint_reader_(participant_,

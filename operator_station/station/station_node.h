@@ -28,6 +28,7 @@
 #include "shared/dds/participant.h"
 #include "shared/dds/reader.h"
 #include "shared/dds/wait_set.h"
+#include "shared/dds/watched_writer.h"
 #include "shared/dds/writer.h"
 #include "shared/hand/hand_pipeline.h"
 #include "shared/web/access_setup.h"
@@ -118,13 +119,13 @@ class StationNode final : private CommandSink {
 
   StationOptions options_;
   dds::Participant participant_;
-  dds::Writer<handpick_TargetPose> target_writer_;
+  dds::WatchedWriter<handpick_TargetPose> target_writer_;
   dds::Writer<handpick_GestureEvent> gesture_writer_;
   dds::Writer<handpick_OperatorCommand> command_writer_;
   // The emergency stop's own writer: reliable delivery is in order per writer, so on a lossy
   // link a stop sent here never waits behind the retransmission of an earlier command.
   dds::Writer<handpick_OperatorCommand> estop_writer_;
-  dds::Writer<handpick_HandFrameSample> hand_writer_;
+  dds::WatchedWriter<handpick_HandFrameSample> hand_writer_;
   dds::Reader<handpick_RobotStatus> status_reader_;
   dds::Reader<handpick_JointState> joint_reader_;
   dds::Reader<handpick_HarvestEvent> harvest_reader_;

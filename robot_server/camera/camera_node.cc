@@ -45,7 +45,7 @@ CameraNode::CameraNode(const dds::Participant& participant, CameraNodeOptions op
               static_cast<std::uint32_t>(options_.config.height()),
               std::int64_t{options_.config.stall_after_ms()} * 1000),
       status_writer_(participant),
-      frame_writer_(participant),
+      frame_writer_(participant, {.qos = dds::WatcherQos(dds::Role::kTelemetry)}),
       signal_link_(participant, options_.robot_id),
       frame_sample_(dds::MakeSample<handpick_CameraFrame>(options_.robot_id)) {
   frame_sample_.width = static_cast<std::uint32_t>(options_.config.width());

@@ -64,6 +64,7 @@ class CameraNode {
   std::shared_ptr<spdlog::logger> log_;
   CameraHealth health_;
   dds::Writer<handpick_CameraStatus> status_writer_;
+  // Only watchers (a recorder, Foxglove) read frames: written in the watchers' partition.
   dds::Writer<handpick_CameraFrame> frame_writer_;
   CameraSignalLink signal_link_;
   // The WebRTC branches of the running pipeline; null between pipelines (a restart drops them

@@ -11,6 +11,7 @@
 #include "robot_server/server/startup_position.h"
 #include "robot_server/server/wire_conversion.h"
 #include "shared/app/program.h"
+#include "shared/app/thread_priority.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
 #include "shared/dds/wire_version.h"
@@ -51,7 +52,7 @@ RobotNode::RobotNode(const RobotNodeOptions& options)
       targets_(participant_, {.robot_id = options.config.robot_id()}),
       commands_(participant_, {.robot_id = options.config.robot_id()}),
       gestures_(participant_, {.robot_id = options.config.robot_id()}),
-      joint_state_writer_(participant_),
+      joint_state_writer_(participant_, app::ServeWatchersLast),
       status_writer_(participant_),
       harvest_writer_(participant_),
       fault_writer_(participant_),
@@ -488,8 +489,8 @@ void RobotNode::PublishStatus(std::int64_t now_us) {
   Send(status_writer_, status_);
 }
 
-template <typename Sample>
-void RobotNode::Send(dds::Writer<Sample>& writer, const Sample& sample) {
+template <typename AnyWriter, typename Sample>
+void RobotNode::Send(AnyWriter& writer, const Sample& sample) {
   NoteWrite(writer.Write(sample));
   if (harvest_log_writer_) harvest_log_.Add(sample);
 }

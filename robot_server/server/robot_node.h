@@ -28,6 +28,7 @@
 #include "shared/dds/reader.h"
 #include "shared/dds/sequence_gate.h"
 #include "shared/dds/wait_set.h"
+#include "shared/dds/watched_writer.h"
 #include "shared/dds/writer.h"
 #include "shared/harvest_log/harvest_log_builder.h"
 #include "shared/harvest_log/harvest_log_writer.h"
@@ -89,8 +90,8 @@ class RobotNode {
   void PublishStatus(std::int64_t now_us);
   void PublishEvents();
   // Publishes a sample and logs it in the harvest log: the log is what the robot said.
-  template <typename Sample>
-  void Send(dds::Writer<Sample>& writer, const Sample& sample);
+  template <typename AnyWriter, typename Sample>
+  void Send(AnyWriter& writer, const Sample& sample);
   // Counts a failed DDS write and logs it at most once a second.
   void NoteWrite(const dds::Status& written);
 
@@ -99,7 +100,7 @@ class RobotNode {
   dds::Reader<handpick_TargetPose> targets_;
   dds::Reader<handpick_OperatorCommand> commands_;
   dds::Reader<handpick_GestureEvent> gestures_;
-  dds::Writer<handpick_JointState> joint_state_writer_;
+  dds::WatchedWriter<handpick_JointState> joint_state_writer_;
   dds::Writer<handpick_RobotStatus> status_writer_;
   dds::Writer<handpick_HarvestEvent> harvest_writer_;
   dds::Writer<handpick_Fault> fault_writer_;

@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstring>
@@ -60,6 +61,12 @@ void LeaveRealtimeClass() {
   if (pthread_getschedparam(pthread_self(), &policy, &param) != 0 || policy == SCHED_OTHER) return;
   param.sched_priority = 0;
   pthread_setschedparam(pthread_self(), SCHED_OTHER, &param);  // lowering is always allowed
+}
+
+void ServeWatchersLast() {
+  LeaveRealtimeClass();
+  // On Linux a nice value set with the thread's id applies to that thread alone.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kWatcherNice);
 }
 
 }  // namespace handpick::app

@@ -29,4 +29,12 @@ void EnterRealtimeClass(int priority, std::string_view component);
 // real-time priority. A no-op in a process that never entered it.
 void LeaveRealtimeClass();
 
+// The nice value of threads that copy streams for watchers (dds::WatchedWriter).
+inline constexpr int kWatcherNice = 10;
+
+// For the thread that sends the watchers' copies: the ordinary class at kWatcherNice, so the
+// copies go out when the control path and the services beside it have had the core (on the
+// 2-core bench that measured better than the ordinary nice 0 or one real-time step below).
+void ServeWatchersLast();
+
 }  // namespace handpick::app

@@ -99,6 +99,21 @@ Qos& Qos::ResourceLimits(std::int32_t max_samples, std::int32_t max_instances,
   return *this;
 }
 
+Qos& Qos::Partition(const char* name) {
+  dds_qset_partition1(qos_, name);
+  return *this;
+}
+
+Qos WatcherQos(Role role, const RoleTiming& timing) {
+  Qos q = QosFor(role, timing);
+  q.Partition(kWatcherPartition);
+  return q;
+}
+
+Qos QosForWatcher(Role role, const RoleTiming& timing) {
+  return WatchersReadACopy(role) ? WatcherQos(role, timing) : QosFor(role, timing);
+}
+
 Qos QosFor(Role role, const RoleTiming& timing) {
   switch (role) {
     case Role::kTarget:

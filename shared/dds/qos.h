@@ -66,6 +66,9 @@ class Qos {
   Qos& ResourceLimits(std::int32_t max_samples, std::int32_t max_instances,
                       std::int32_t max_samples_per_instance);
 
+  // The one partition this reader or writer is in (default: the unnamed partition "").
+  Qos& Partition(const char* name);
+
   const dds_qos_t* get() const { return qos_; }
 
  private:
@@ -74,6 +77,24 @@ class Qos {
 
 // The QoS of `role` with `timing`, used for both readers and writers.
 Qos QosFor(Role role, const RoleTiming& timing = {});
+
+// The partition of the watchers' copies. The peer reads the target and telemetry streams
+// (roles kTarget, kTelemetry) in the default partition; monitoring tools read a second copy,
+// written here after the peer's and off the control thread (watcher_relay.h), so the
+// number of watchers never delays the control path.
+inline constexpr const char* kWatcherPartition = "handpick.watchers";
+
+// Whether watchers of `role`'s topics read the watchers' copy rather than the original.
+constexpr bool WatchersReadACopy(Role role) {
+  return role == Role::kTarget || role == Role::kTelemetry;
+}
+
+// QosFor(role) in the watchers' partition: the writer of the watchers' copy.
+Qos WatcherQos(Role role, const RoleTiming& timing = {});
+
+// What a watcher reads `role`'s topics with: the watchers' copy of targets and telemetry,
+// the original of everything else.
+Qos QosForWatcher(Role role, const RoleTiming& timing = {});
 
 // Human-readable role name ("target", "command", ...), for logs.
 const char* RoleName(Role role);

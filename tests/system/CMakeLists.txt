@@ -41,5 +41,5 @@ add_dependencies(handpick_system_latency ${HANDPICK_SYSTEM_PROGRAMS} handpick_dd
 # --realtime-priority reaches Cyclone's receive threads and not the console's.
 handpick_test(realtime_priority_test LABEL integration COST 8 TIMEOUT 120
   SOURCES realtime_priority_test.cc
-  DEPS handpick_system_test_support)
+  DEPS handpick_system_test_support handpick_thread_priority)
 add_dependencies(realtime_priority_test robot_server operator_station)

@@ -1,8 +1,10 @@
 // --realtime-priority across the real programs: the class reaches Cyclone's receive threads
 // (they are on the path from the socket to the servo goal, and Cyclone starts them when the
-// participant is created), and the station's console threads leave it.
+// participant is created), the station's console threads leave it, and the threads copying
+// streams for watchers run last.
 #include <gtest/gtest.h>
 #include <sched.h>
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "shared/app/thread_priority.h"
 #include "tests/support/dds_test_env.h"
 #include "tests/support/system_launch.h"
 
@@ -25,6 +28,7 @@ struct ThreadClass {
   std::string name;
   int policy = -1;
   int priority = -1;
+  int nice = 0;
 };
 
 // Every thread of `pid`: its name (comm) and scheduling class.
@@ -39,6 +43,7 @@ std::vector<ThreadClass> ThreadsOf(pid_t pid) {
     t.policy = sched_getscheduler(tid);
     sched_param param{};
     if (sched_getparam(tid, &param) == 0) t.priority = param.sched_priority;
+    t.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
     threads.push_back(t);
   }
   return threads;
@@ -64,6 +69,19 @@ std::string Describe(const std::vector<ThreadClass>& threads) {
     text +=
         t.name + (t.policy == SCHED_FIFO ? " FIFO " + std::to_string(t.priority) : " OTHER") + "; ";
   return text;
+}
+
+// The threads sending the watchers' copies (dds::WatchedWriter): `expected` of them, each in
+// the ordinary class at app::kWatcherNice.
+void ExpectWatcherCopiesServedLast(const std::vector<ThreadClass>& threads, int expected) {
+  int found = 0;
+  for (const auto& t : threads) {
+    if (t.name != "watcher-copy") continue;
+    ++found;
+    EXPECT_EQ(t.policy, SCHED_OTHER) << Describe(threads);
+    EXPECT_EQ(t.nice, app::kWatcherNice) << t.name;
+  }
+  EXPECT_EQ(found, expected) << Describe(threads);
 }
 
 bool MayEnterRealtime() {
@@ -98,6 +116,7 @@ TEST_F(RealtimePriorityTest, TheRobotsDdsReceiveThreadsRunInTheRealtimeClass) {
     EXPECT_EQ(t.priority, kPriority) << Describe(threads);
   }
   EXPECT_GT(receive, 0);
+  ExpectWatcherCopiesServedLast(threads, 1);  // joint states
   // The harvest log's writer left the class: SQLite's commits are not on the control path.
   EXPECT_TRUE(std::any_of(threads.begin(), threads.end(), [](const ThreadClass& t) {
     return t.policy == SCHED_OTHER;
@@ -121,6 +140,7 @@ TEST_F(RealtimePriorityTest, TheStationsConsoleThreadsLeaveTheClassAndItsReceive
   }
   // The console's web server and its push thread.
   EXPECT_GE(ordinary, 2) << Describe(threads);
+  ExpectWatcherCopiesServedLast(threads, 2);  // targets and hand frames
   Stop(*station, 15s);
   Stop(*robot, 15s);
 }

@@ -35,6 +35,7 @@ int RunDashboard(const dds::Participant& participant, const DashboardOptions& op
   console.bind_address = options.bind_address;
   console.port = options.port;
   console.read_only = true;
+  console.watcher = true;
   console.robot_id = options.robot_id;
   console.title = "handpick dashboard";
   console.geometry = console::GeometryFrom(config);

@@ -1,5 +1,7 @@
 #include "operator_station/monitor/recording/telemetry_publisher.h"
 
+#include <optional>
+
 #include "shared/dds/writer.h"
 #include "shared/telemetry/foxglove_convert.h"
 #include "shared/wire/proto_mirror.h"
@@ -34,21 +36,29 @@ struct FromVideo {
 template <class T, class Message = wire::ProtoMirrorOf<T>, class Conversion = FromMirror>
 class TypedWriter final : public TelemetryPublisher::TopicWriter {
  public:
-  explicit TypedWriter(const dds::Participant& participant) : writer_(participant) {}
+  explicit TypedWriter(const dds::Participant& participant) : writer_(participant) {
+    if (dds::WatchersReadACopy(kRole)) {
+      watchers_.emplace(participant, dds::WriterOptions{.qos = dds::WatcherQos(kRole)});
+    }
+  }
 
   PublishResult Publish(std::string_view data, dds::Status& error) override {
     if (!message_.ParseFromArray(data.data(), static_cast<int>(data.size()))) {
       return PublishResult::kUndecodable;
     }
     convert_(message_, &sample_);
-    const dds::Status status = writer_.Write(sample_);
+    dds::Status status = writer_.Write(sample_);
+    if (status.ok() && watchers_) status = watchers_->Write(sample_);
     if (status.ok()) return PublishResult::kPublished;
     error = status;
     return PublishResult::kWriteFailed;
   }
 
  private:
-  dds::Writer<T> writer_;
+  static constexpr dds::Role kRole = dds::TopicTraits<T>::kRole;
+
+  dds::Writer<T> writer_;                   // what a robot or station on the domain reads
+  std::optional<dds::Writer<T>> watchers_;  // what monitors read: the watchers' partition
   Message message_;
   Conversion convert_;
   T sample_{};

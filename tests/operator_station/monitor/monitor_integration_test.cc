@@ -11,6 +11,7 @@
 
 #include "shared/dds/reader.h"
 #include "shared/dds/wall_clock.h"
+#include "shared/dds/watched_writer.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
 #include "tests/operator_station/monitor/monitor_test_values.h"
@@ -242,12 +243,12 @@ TEST_F(MonitorIntegrationTest, MonitorsNeverWriteOperatorTopicsAndStopOnSigint) 
   dds::Reader<handpick_GestureEvent> gestures(participant);
   dds::Reader<handpick_OperatorCommand> commands(participant);
   dds::Writer<handpick_RobotStatus> status_writer(participant);
-  dds::Writer<handpick_JointState> joint_writer(participant);
+  dds::WatchedWriter<handpick_JointState> joint_writer(participant);
   ChildProcess status_monitor(MonitorProgram(), MonitorArgs({"status"}, domain_));
   ChildProcess stats_monitor(MonitorProgram(),
                              MonitorArgs({"stats", "--seconds", "120", "--json"}, domain_));
   ASSERT_TRUE(status_writer.WaitForMatched(1, 30s).ok()) << "status monitor never matched";
-  ASSERT_TRUE(joint_writer.WaitForMatched(1, 30s).ok()) << "stats monitor never matched";
+  ASSERT_TRUE(joint_writer.watchers().WaitForMatched(1, 30s).ok()) << "stats monitor never matched";
   auto status = dds::MakeSample<handpick_RobotStatus>("arm9");
   status.time_us = dds::WallClockMicros();
   ASSERT_TRUE(status_writer.Write(status).ok());

@@ -15,6 +15,7 @@
 #include "shared/dds/dds_flags.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
+#include "shared/dds/watched_writer.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
 #include "tests/operator_station/monitor/monitor_test_values.h"
@@ -69,8 +70,8 @@ handpick_JointState JointStateOf(const std::string& robot_id, std::uint64_t cycl
   return s;
 }
 
-template <class T>
-void Write(const dds::Writer<T>& writer, const T& sample) {
+template <class AnyWriter, class T>
+void Write(AnyWriter& writer, const T& sample) {
   if (const dds::Status status = writer.Write(sample); !status) {
     std::cerr << "monitor_test_publisher: " << status.ToString() << "\n";
   }
@@ -82,8 +83,9 @@ struct Writers {
   dds::Writer<handpick_RobotStatus> status;
   dds::Writer<handpick_Fault> faults;
   dds::Writer<handpick_HarvestEvent> harvests;
-  dds::Writer<handpick_JointState> joints;
-  dds::Writer<handpick_TargetPose> targets;
+  // Watched as the robot's and the station's are: monitors read the watchers' copy.
+  dds::WatchedWriter<handpick_JointState> joints;
+  dds::WatchedWriter<handpick_TargetPose> targets;
 };
 
 handpick_Fault FaultOf(const std::string& robot_id, handpick_FaultCode code, std::uint64_t seq) {
@@ -99,7 +101,7 @@ handpick_Fault FaultOf(const std::string& robot_id, handpick_FaultCode code, std
 }
 
 // Pick n: started, then completed (kPickDurationUs) or, every third pick, aborted.
-void PublishPick(const Writers& w, const std::string& robot_id, std::uint32_t pick_number) {
+void PublishPick(Writers& w, const std::string& robot_id, std::uint32_t pick_number) {
   auto event = dds::MakeSample<handpick_HarvestEvent>(robot_id);
   event.pick_number = pick_number;
   event.phase = handpick_PHASE_IDLE;
@@ -120,7 +122,7 @@ bool StdinClosed() {
   return read(STDIN_FILENO, &byte, 1) <= 0;
 }
 
-void RunCycle(const Writers& w, const std::string& robot_id, std::uint64_t cycle,
+void RunCycle(Writers& w, const std::string& robot_id, std::uint64_t cycle,
               std::int64_t& first_write_us) {
   const std::int64_t now_us = dds::WallClockMicros();
   Write(w.joints, JointStateOf(robot_id, cycle, now_us, first_write_us));
@@ -141,7 +143,7 @@ void RunCycle(const Writers& w, const std::string& robot_id, std::uint64_t cycle
 
 int Publish(const dds::DdsFlags& flags, double seconds) {
   const dds::Participant participant = dds::MakeParticipant(flags);
-  const Writers w(participant);
+  Writers w(participant);
   Write(w.status, PublishedStatus(flags.robot_id));
   Write(w.faults, FaultOf(kHistoryRobotId, handpick_FAULT_SERVO_OVERLOAD, 1));  // history only
   std::cout << "ready" << std::endl;

@@ -15,6 +15,7 @@
 #include "shared/dds/participant.h"
 #include "shared/dds/text_field.h"
 #include "shared/dds/wall_clock.h"
+#include "shared/dds/watched_writer.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
 #include "tests/support/dds_test_env.h"
@@ -75,7 +76,7 @@ struct FakeRobot {
   }
 
   // Each kind of impossible value in each type, one sample each.
-  void SendHostileSamples() const {
+  void SendHostileSamples() {
     const auto joints_with = [&](auto spoil) {
       auto s = Joints();
       spoil(s);
@@ -139,7 +140,7 @@ struct FakeRobot {
 
   dds::Participant participant;
   dds::Writer<handpick_RobotStatus> status;
-  dds::Writer<handpick_JointState> joints;
+  dds::WatchedWriter<handpick_JointState> joints;  // as the robot's: monitors read a copy
   dds::Writer<handpick_HarvestEvent> harvest;
   dds::Writer<handpick_Fault> faults;
   dds::Writer<handpick_CameraStatus> camera;
@@ -238,9 +239,11 @@ TEST(HostileRobotSamplesTest, StationConsoleAndDashboardStayUpAndShowWhatWasDrop
   auto status_monitor = monitor({"status"});
   auto stats_monitor = monitor({"stats", "--seconds", "15", "--json"});
   auto log_monitor = monitor({"log", "--db", db.string()});
-  // Joint states: station, console, dashboard, stats, log; statuses: the same but stats, plus
-  // status.
-  ASSERT_TRUE(robot.joints.WaitForMatched(5, 30s).ok() && robot.status.WaitForMatched(5, 30s).ok())
+  // Joint states: station and console (the robot's copy), dashboard, stats and log (the
+  // watchers'); statuses: the same but stats, plus status.
+  ASSERT_TRUE(robot.joints.peer().WaitForMatched(2, 30s).ok() &&
+              robot.joints.watchers().WaitForMatched(3, 30s).ok() &&
+              robot.status.WaitForMatched(5, 30s).ok())
       << "station, console, dashboard or a monitor missing";
 
   web::testing::WsTestClient console(static_cast<std::uint16_t>(console_port),

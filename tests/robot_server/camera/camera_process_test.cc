@@ -35,7 +35,8 @@ class CameraProcessTest : public ::testing::Test {
     participant_ =
         std::make_unique<dds::Participant>(dds::MakeParticipant(testing::LoopbackFlags(domain_)));
     statuses_ = std::make_unique<dds::Reader<handpick_CameraStatus>>(*participant_);
-    frames_ = std::make_unique<dds::Reader<handpick_CameraFrame>>(*participant_);
+    frames_ = std::make_unique<dds::Reader<handpick_CameraFrame>>(
+        *participant_, dds::ReaderOptions{.qos = dds::WatcherQos(dds::Role::kTelemetry)});
   }
 
   std::unique_ptr<ChildProcess> StartCamera(std::vector<std::string> args) {

@@ -5,9 +5,12 @@
 
 #include <atomic>
 #include <memory>
+#include <numeric>
+#include <thread>
 
 #include "shared/dds/reader.h"
 #include "shared/dds/wait_set.h"
+#include "shared/dds/watched_writer.h"
 #include "shared/dds/wire_version.h"
 #include "shared/dds/writer.h"
 #include "tests/support/dds_test_env.h"
@@ -153,6 +156,70 @@ TEST_F(DdsLayerTest, DeadlineMissIsReportedThroughTheListener) {
     std::this_thread::sleep_for(10ms);
   }
   EXPECT_GE(missed.load(), 2u);
+}
+
+// A reader deep enough to keep a burst of joint states: the peer's or the watchers'.
+ReaderOptions JointStates(bool watcher) {
+  Qos qos = watcher ? QosForWatcher(Role::kTelemetry) : QosFor(Role::kTelemetry);
+  qos.KeepLast(256);
+  return {.max_samples_per_take = 256, .qos = qos};
+}
+
+std::vector<std::uint64_t> Seqs(const std::vector<handpick_JointState>& samples) {
+  std::vector<std::uint64_t> seqs;
+  for (const auto& s : samples) seqs.push_back(s.seq);
+  return seqs;
+}
+
+std::vector<std::uint64_t> OneTo(std::uint64_t n) {
+  std::vector<std::uint64_t> seqs(n);
+  std::iota(seqs.begin(), seqs.end(), 1);
+  return seqs;
+}
+
+TEST_F(DdsLayerTest, AWatchedStreamGivesThePeerAndTheWatchersOneCopyEach) {
+  Reader<handpick_JointState> peer(participant_, JointStates(false));
+  Reader<handpick_JointState> watcher(participant_, JointStates(true));
+  WatchedWriter<handpick_JointState> writer(participant_);
+  ASSERT_TRUE(writer.peer().WaitForMatched(1, 10s));
+  auto sample = MakeSample<handpick_JointState>("arm1");
+  for (std::uint64_t seq = 1; seq <= 20; ++seq) {
+    sample.seq = seq;
+    ASSERT_TRUE(writer.Write(sample));
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_EQ(Seqs(TakeUntil(peer, 20, 10s)), OneTo(20));
+  EXPECT_EQ(Seqs(TakeUntil(watcher, 20, 10s)), OneTo(20)) << "in order, each once";
+  EXPECT_TRUE(TakeUntil(peer, 1, 200ms).empty()) << "the watchers' copy reached the peer";
+  EXPECT_EQ(writer.watcher_copies_dropped(), 0u);
+  EXPECT_EQ(writer.watcher_copies_failed(), 0u);
+}
+
+// Holds the relay thread until released: a relay that has fallen behind.
+std::atomic<bool> relay_released{false};
+void HoldTheRelay() {
+  while (!relay_released.load()) std::this_thread::sleep_for(1ms);
+}
+
+TEST_F(DdsLayerTest, AWatcherRelayBehindDropsTheWatchersCopyNeverThePeers) {
+  using Watched = WatchedWriter<handpick_JointState>;
+  Reader<handpick_JointState> peer(participant_, JointStates(false));
+  Reader<handpick_JointState> watcher(participant_, JointStates(true));
+  relay_released = false;
+  Watched writer(participant_, HoldTheRelay);
+  ASSERT_TRUE(writer.peer().WaitForMatched(1, 10s));
+  constexpr std::uint64_t kWritten = Watched::kQueueDepth + 10;
+  auto sample = MakeSample<handpick_JointState>("arm1");
+  for (std::uint64_t seq = 1; seq <= kWritten; ++seq) {
+    sample.seq = seq;
+    ASSERT_TRUE(writer.Write(sample)) << "the peer's copy must not wait for the watchers";
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_EQ(writer.watcher_copies_dropped(), 10u);
+  EXPECT_EQ(Seqs(TakeUntil(peer, kWritten, 10s)), OneTo(kWritten));
+  relay_released = true;
+  EXPECT_EQ(Seqs(TakeUntil(watcher, Watched::kQueueDepth, 10s)), OneTo(Watched::kQueueDepth))
+      << "the queued copies, oldest first; the newest were dropped";
 }
 
 TEST(ParticipantTest, ParticipantsShareOneConfiguredDomain) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "shared/dds/topic_traits.h"
 
 namespace handpick::dds {
@@ -131,6 +134,32 @@ TEST(QosTest, EveryTopicHasTheRoleTheDesignGivesIt) {
   EXPECT_EQ(TopicTraits<handpick_JointState>::kRole, Role::kTelemetry);
   EXPECT_EQ(TopicTraits<handpick_HandFrameSample>::kRole, Role::kTelemetry);
   EXPECT_STREQ(RoleName(Role::kCommand), "command");
+}
+
+// The partitions a QoS names; empty for the default partition.
+std::vector<std::string> Partitions(const Qos& qos) {
+  uint32_t n = 0;
+  char** names = nullptr;
+  std::vector<std::string> out;
+  if (!dds_qget_partition(qos.get(), &n, &names)) return out;
+  for (uint32_t i = 0; i < n; ++i) {
+    out.emplace_back(names[i]);
+    dds_free(names[i]);
+  }
+  dds_free(names);
+  return out;
+}
+
+TEST(QosTest, WatchersReadTargetsAndTelemetryFromTheirOwnPartitionOnly) {
+  const std::vector<std::string> watchers{kWatcherPartition};
+  EXPECT_EQ(Partitions(WatcherQos(Role::kTarget)), watchers);
+  for (Role role : {Role::kTarget, Role::kTelemetry}) {
+    EXPECT_TRUE(Partitions(QosFor(role)).empty()) << RoleName(role) << ": the peer's copy";
+    EXPECT_EQ(Partitions(QosForWatcher(role)), watchers) << RoleName(role);
+  }
+  for (Role role : {Role::kCommand, Role::kStatus, Role::kEvent}) {
+    EXPECT_TRUE(Partitions(QosForWatcher(role)).empty()) << RoleName(role) << ": the original";
+  }
 }
 
 }  // namespace
