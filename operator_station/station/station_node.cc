@@ -557,6 +557,8 @@ int StationNode::Run(const std::atomic<bool>& stop) {
   if (options_.interactive) std::fprintf(stderr, "\n");
   ShowStatus(true);
   LogConsoleCounters();
+  target_writer_.LogWatcherLosses("station");
+  hand_writer_.LogWatcherLosses("station");
   return SessionExitCode();
 }
 

@@ -244,6 +244,7 @@ int RobotNode::Run(const std::atomic<bool>& stop) {
   systemd_.Stopping();
   logging::Get("robot")->info("stopping: {} picks, {} bus failures, {} loop overruns",
                               controller_.status().fruits_picked, bus_failures_, overruns_);
+  joint_state_writer_.LogWatcherLosses("robot");
   return app::kExitOk;
 }
 

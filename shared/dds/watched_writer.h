@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "shared/dds/writer.h"
+#include "shared/logging/logging.h"
 
 namespace handpick::dds {
 
@@ -60,6 +61,17 @@ class WatchedWriter {
   std::uint64_t watcher_copies_dropped() const { return dropped_.load(std::memory_order_relaxed); }
   // Watchers' copies Cyclone refused to write.
   std::uint64_t watcher_copies_failed() const { return failed_.load(std::memory_order_relaxed); }
+
+  // At the end of a run: warns on `component`'s logger when watchers missed copies.
+  void LogWatcherLosses(const char* component) const {
+    const std::uint64_t dropped = watcher_copies_dropped();
+    const std::uint64_t failed = watcher_copies_failed();
+    if (dropped == 0 && failed == 0) return;
+    logging::Get(component)->warn(
+        "{}: watchers missed {} copies (relay thread behind) and {} more (write failed); the "
+        "peer's copies were not affected",
+        TopicTraits<T>::kName, dropped, failed);
+  }
 
   const Writer<T>& peer() const { return peer_; }
   const Writer<T>& watchers() const { return watchers_; }
