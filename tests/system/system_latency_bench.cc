@@ -6,7 +6,8 @@
 //   handpick_system_latency [--seconds 30] [--rate 120] [--floor-seconds 10]
 //                           [--hardware sim|virtual-bus] [--json]
 // With --compare-harvest-log: the pipeline alone, robot_server without its harvest log and with
-// it, alternately twice (off, on, off, on), and the ratio of the latencies (on / off).
+// it, in --rounds (3) pairs (off, on, off, on, ...), and the median of the pairs' latency
+// ratios (on / off).
 // With --compare-camera: the same with handpick-camera (test source) and a recorder of its
 // frames running next to the pipeline, and without; --no-recorder leaves the recorder out,
 // --camera-viewer adds the live WebRTC stream to the dashboard's page in headless Chromium
@@ -15,10 +16,13 @@
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "shared/app/thread_priority.h"
 #include "tests/robot_server/camera/camera_rig.h"
@@ -43,6 +47,7 @@ struct BenchOptions {
   bool compare_camera = false;
   bool camera_viewer = false;
   bool camera_recorder = true;
+  int rounds = 3;                                         // off/on pairs of a comparison
   int realtime_priority = app::kServiceRealtimePriority;  // of robot_server and the station
 };
 
@@ -164,40 +169,58 @@ void Report(const BenchOptions& o, const json& summary, const Latency& pipe, con
       kTargetP50Ms, kTargetP99Ms, kTargetAddedP50Ms, met ? "met" : "NOT met", kSeedMeanMs);
 }
 
-// The pipeline four times with a condition off, on, off, on, so drift of a noisy machine falls
-// on both, and the ratio of the latencies (on / off). `run(domain, on)` returns the station's
-// summary of one run.
+// The median of `values` (not empty).
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+// The pipeline in o.rounds pairs of runs, the condition off then on, so drift of a noisy
+// machine falls on both, and the ratio of the latencies (on / off) per pair. The figure is the
+// median of the pairs' ratios: one stalled run (a p99 of several ms, seen once in about ten
+// runs here) moves it by one rank instead of making a mean meaningless. `run(domain, on)`
+// returns the station's summary of one run.
 int CompareAlternately(const BenchOptions& o, const char* condition,
                        const std::function<json(std::uint32_t, bool)>& run) {
   json runs = json::array();
-  double p50[2] = {0, 0}, p99[2] = {0, 0};
-  for (int round = 0; round < 4; ++round) {
+  std::vector<double> p50_ratios, p99_ratios;
+  Latency off;
+  for (int round = 0; round < 2 * o.rounds; ++round) {
     const bool on = round % 2 == 1;
     const json summary = run(handpick::testing::TestDomain(round), on);
     const Latency l = PipelineLatency(summary);
     if (l.samples == 0) throw std::runtime_error("a run measured no latency");
-    p50[on] += l.p50_ms / 2;
-    p99[on] += l.p99_ms / 2;
     runs.push_back(
         {{condition, on}, {"latency", ToJson(l)}, {"fruits_picked", summary.at("fruits_picked")}});
     if (!o.json) {
-      std::printf("%s %-3s  p50 %.3f ms  p99 %.3f ms  (%zu samples, %d picked)\n", condition,
+      const std::string pair =
+          on ? fmt::format("  pair {}: p99 x{:.2f}", round / 2 + 1, l.p99_ms / off.p99_ms) : "";
+      std::printf("%s %-3s  p50 %.3f ms  p99 %.3f ms  (%zu samples, %d picked)%s\n", condition,
                   on ? "on" : "off", l.p50_ms, l.p99_ms, l.samples,
-                  summary.at("fruits_picked").get<int>());
+                  summary.at("fruits_picked").get<int>(), pair.c_str());
     }
+    if (!on) {
+      off = l;
+      continue;
+    }
+    p50_ratios.push_back(l.p50_ms / off.p50_ms);
+    p99_ratios.push_back(l.p99_ms / off.p99_ms);
   }
+  const double p50 = Median(p50_ratios), p99 = Median(p99_ratios);
   if (o.json) {
     std::printf("%s\n", json({{"runs", runs},
                               {"realtime_priority", o.realtime_priority},
-                              {"p50_ratio_on_off", p50[1] / p50[0]},
-                              {"p99_ratio_on_off", p99[1] / p99[0]}})
+                              {"pair_p99_ratios_on_off", p99_ratios},
+                              {"p50_ratio_on_off", p50},
+                              {"p99_ratio_on_off", p99}})
                             .dump()
                             .c_str());
   } else {
     std::printf(
-        "on / off: p50 x%.2f, p99 x%.2f (means of two runs each; robot_server and the station at "
+        "on / off: p50 x%.2f, p99 x%.2f (medians of %d pairs; robot_server and the station at "
         "--realtime-priority %d)\n",
-        p50[1] / p50[0], p99[1] / p99[0], o.realtime_priority);
+        p50, p99, o.rounds, o.realtime_priority);
   }
   return 0;
 }
@@ -275,12 +298,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--json", o.json, "Print the report as one JSON line");
   app.add_flag("--compare-harvest-log", o.compare_harvest_log,
-               "Latency with robot_server's harvest log off and on (twice each) instead");
+               "Latency with robot_server's harvest log off and on (--rounds pairs) instead");
   app.add_flag("--compare-camera", o.compare_camera,
                "Latency without and with handpick-camera (test source) and a recorder of its "
-               "frames running alongside (twice each) instead");
+               "frames running alongside (--rounds pairs) instead");
   app.add_flag("!--no-recorder", o.camera_recorder,
                "With --compare-camera: the camera without the recorder of its frames");
+  app.add_option("--rounds", o.rounds,
+                 "With --compare-*: off/on pairs of runs; the ratio is the pairs' median")
+      ->check(CLI::Range(1, 10))
+      ->capture_default_str();
   app.add_flag("--camera-viewer", o.camera_viewer,
                "With --compare-camera: also the live stream to the dashboard's page in headless "
                "Chromium while the camera is on");
