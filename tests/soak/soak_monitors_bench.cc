@@ -16,6 +16,7 @@
 #include "shared/app/thread_priority.h"
 #include "tests/soak/soak_report.h"
 #include "tests/support/dds_test_env.h"
+#include "tests/support/realtime_class.h"
 
 namespace {
 
@@ -47,11 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--dds-profile", profile,
                  "DDS profile of every program, a file of deploy/dds without .xml "
                  "(wifi-unicast: the Wi-Fi profile on this machine)");
-  app.add_option("--realtime-priority", o.realtime_priority,
-                 "robot_server's and operator_station's --realtime-priority, as the installed "
-                 "services run them; 0 = the ordinary class")
-      ->check(CLI::Range(0, 99))
-      ->capture_default_str();
+  testing::AddProgramsRealtimePriorityFlag(app, o.realtime_priority);
   app.add_flag("--json", json, "Print one JSON object instead of the table");
   CLI11_PARSE(app, argc, argv);
   signal(SIGPIPE, SIG_IGN);

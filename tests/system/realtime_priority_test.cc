@@ -14,6 +14,7 @@
 
 #include "shared/app/thread_priority.h"
 #include "tests/support/dds_test_env.h"
+#include "tests/support/realtime_class.h"
 #include "tests/support/system_launch.h"
 
 namespace handpick::system_testing {
@@ -84,21 +85,10 @@ void ExpectWatcherCopiesServedLast(const std::vector<ThreadClass>& threads, int 
   EXPECT_EQ(found, expected) << Describe(threads);
 }
 
-bool MayEnterRealtime() {
-  sched_param param{};
-  param.sched_priority = kPriority;
-  std::thread probe;
-  bool allowed = false;
-  probe = std::thread(
-      [&] { allowed = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0; });
-  probe.join();
-  return allowed;
-}
-
 class RealtimePriorityTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!MayEnterRealtime())
+    if (!handpick::testing::MayEnterRealtime(kPriority))
       GTEST_SKIP() << "this machine does not let the test's programs use SCHED_FIFO " << kPriority
                    << " (needs root, CAP_SYS_NICE or RLIMIT_RTPRIO)";
   }

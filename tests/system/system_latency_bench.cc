@@ -28,6 +28,7 @@
 #include "tests/robot_server/camera/camera_rig.h"
 #include "tests/support/built_program.h"
 #include "tests/support/dds_test_env.h"
+#include "tests/support/realtime_class.h"
 #include "tests/support/system_launch.h"
 
 namespace {
@@ -291,11 +292,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 3600.0));
   app.add_option("--hardware", o.hardware, "Servo bus of robot_server")
       ->check(CLI::IsMember({"sim", "virtual-bus"}));
-  app.add_option("--realtime-priority", o.realtime_priority,
-                 "robot_server's and operator_station's --realtime-priority, as the installed "
-                 "services run them; 0 = the ordinary class")
-      ->check(CLI::Range(0, 99))
-      ->capture_default_str();
+  handpick::testing::AddProgramsRealtimePriorityFlag(app, o.realtime_priority);
   app.add_flag("--json", o.json, "Print the report as one JSON line");
   app.add_flag("--compare-harvest-log", o.compare_harvest_log,
                "Latency with robot_server's harvest log off and on (--rounds pairs) instead");

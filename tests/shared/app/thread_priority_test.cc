@@ -15,6 +15,8 @@
 #include <functional>
 #include <thread>
 
+#include "tests/support/realtime_class.h"
+
 namespace handpick::app {
 namespace {
 
@@ -49,15 +51,6 @@ int Expect(bool held, const char* what) {
   return held ? 0 : 1;
 }
 
-// True when this process may enter SCHED_FIFO at kPriority (root, CAP_SYS_NICE or rtprio).
-bool MayEnterRealtime() {
-  return InChild([] {
-           sched_param param{};
-           param.sched_priority = kPriority;
-           return pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0 ? 0 : 1;
-         }) == 0;
-}
-
 TEST(ThreadPriorityTest, ZeroLeavesTheOrdinaryClass) {
   EXPECT_EQ(InChild([] {
               EnterRealtimeClass(0, "test");
@@ -67,7 +60,7 @@ TEST(ThreadPriorityTest, ZeroLeavesTheOrdinaryClass) {
 }
 
 TEST(ThreadPriorityTest, ThreadsStartedAfterwardsInheritTheClassAndPeopleServingOnesLeaveIt) {
-  if (!MayEnterRealtime())
+  if (!handpick::testing::MayEnterRealtime(kPriority))
     GTEST_SKIP() << "this process may not use SCHED_FIFO " << kPriority
                  << " (needs root, CAP_SYS_NICE or RLIMIT_RTPRIO)";
   EXPECT_EQ(InChild([] {
@@ -100,6 +93,28 @@ TEST(ThreadPriorityTest, WithoutTheRightTheProgramRunsOnInTheOrdinaryClass) {
               EnterRealtimeClass(kPriority, "test");
               return Expect(ThisThread().policy == SCHED_OTHER,
                             "refused: the thread stays SCHED_OTHER and the call returns");
+            }),
+            0);
+}
+
+TEST(ThreadPriorityTest, TheWatchersRelayRunsLastAndAloneAtItsNiceValue) {
+  EXPECT_EQ(InChild([] {
+              EnterRealtimeClass(handpick::testing::MayEnterRealtime(kPriority) ? kPriority : 0,
+                                 "test");
+              const Scheduling main = ThisThread();
+              Scheduling relay;
+              int relay_nice = 0;
+              std::thread([&] {
+                ServeWatchersLast();
+                relay = ThisThread();
+                relay_nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+              }).join();
+              int failures = Expect(relay.policy == SCHED_OTHER, "the relay: SCHED_OTHER");
+              failures += Expect(relay_nice == kWatcherNice, "the relay: nice kWatcherNice");
+              failures += Expect(getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())) == 0,
+                                 "the calling thread keeps nice 0");
+              failures += Expect(ThisThread().policy == main.policy, "and its class");
+              return failures;
             }),
             0);
 }
