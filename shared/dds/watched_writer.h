@@ -1,6 +1,7 @@
 // A writer of a target or telemetry stream that monitoring tools also watch. The peer's copy
-// (the robot's targets, the station's joint states) is written at once in the default
-// partition; the watchers' copy goes into kWatcherPartition from a thread of its own.
+// (the station's targets for the robot, the robot's joint states for the station) is written
+// at once in the default partition; the watchers' copy goes into kWatcherPartition from a thread of
+// its own.
 //
 // Why: with unicast (Wi-Fi) every matched reader costs the writing thread one send. With 20
 // monitors reading the peer's stream, a joint state took the robot's control thread 20 sends,
@@ -9,10 +10,11 @@
 // and goes on; the relay thread, in the ordinary scheduling class, sends it to however many
 // watchers there are.
 //
-// Write() never blocks, allocates or throws. When the relay thread falls a whole queue behind
-// (kQueueDepth samples) the watchers' copy of the newest sample is dropped and counted; the
-// peer's copy never is. A watcher over a slow link never stalls the control thread either: if
-// a send blocks, it blocks the relay thread.
+// Queueing the watchers' copy never blocks, allocates or throws. Call Write() from one thread
+// (the queue has a single producer: the station's hand thread, the robot's control loop).
+// When the relay thread falls a whole queue behind (kQueueDepth samples) the watchers' copy of
+// the newest sample is dropped and counted; the peer's copy never is. A watcher over a slow
+// link never stalls the control thread either: if a send blocks, it blocks the relay thread.
 #pragma once
 
 #include <pthread.h>
