@@ -1,7 +1,7 @@
 // A writer of a target or telemetry stream that monitoring tools also watch. The peer's copy
 // (the station's targets for the robot, the robot's joint states for the station) is written
-// at once in the default partition; the watchers' copy goes into kWatcherPartition from a thread of
-// its own.
+// at once in the default partition; the watchers' copy goes into kWatcherPartition from a
+// thread of its own.
 //
 // Why: with unicast (Wi-Fi) every matched reader costs the writing thread one send. With 20
 // monitors reading the peer's stream, a joint state took the robot's control thread 20 sends,
