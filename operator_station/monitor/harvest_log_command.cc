@@ -9,6 +9,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -143,8 +145,7 @@ void Print(const std::vector<Row>& rows, bool json, std::ostream& out) {
   for (const Row& row : rows) out << ToJson(row).dump() << '\n';
 }
 
-// Feeds one robot's builder per robot id; samples of one poll go in time order, since the four
-// readers are drained one after the other.
+// Feeds one robot's builder per robot id, in time order across the four readers (see Apply).
 class LogFeed {
  public:
   LogFeed(const dds::Participant& participant, const std::string& robot_id,
@@ -166,25 +167,55 @@ class LogFeed {
   bool Poll(std::chrono::nanoseconds timeout) {
     const auto woke = waitset_.Wait(timeout);
     if (!woke.ok()) return Fail(woke.status());
-    batch_.clear();
     const bool ok = Take(statuses_) && Take(joints_) && Take(harvests_) && Take(faults_);
     believed_.Report();
     if (!ok) return false;
-    std::stable_sort(batch_.begin(), batch_.end(),
-                     [](const Sample& a, const Sample& b) { return TimeOf(a) < TimeOf(b); });
-    for (const Sample& sample : batch_) {
-      std::visit([this](const auto& s) { BuilderOf(s.robot_id).Add(s); }, sample);
-    }
+    std::stable_sort(pending_.begin(), pending_.end(), [](const Pending& a, const Pending& b) {
+      return TimeOf(a.sample) < TimeOf(b.sample);
+    });
+    Apply(Clock::now() - kReorderHold);
     return true;
   }
 
   void Finish() {
+    Apply(Clock::time_point::max());
     for (auto& [robot, builder] : builders_) builder->FlushSession();
   }
 
  private:
   using Sample = std::variant<handpick_RobotStatus, handpick_JointState, handpick_HarvestEvent,
                               handpick_Fault>;
+  using Clock = std::chrono::steady_clock;
+  struct Pending {
+    Sample sample;
+    Clock::time_point received;
+  };
+  // Topics from different writers arrive in no common order, and the joint states come as the
+  // watchers' copy from a relay thread (dds::WatchedWriter) while events come directly. A pick's
+  // target is the joint goals in effect when it started, so a sample waits until a joint state
+  // at least as new has arrived, or at most this long (a robot that stopped publishing them).
+  static constexpr Clock::duration kReorderHold = std::chrono::seconds(1);
+
+  // Hands the builders, in time order, every pending sample no newer than its robot's newest
+  // joint state, and those received before `released_before` whatever their time.
+  void Apply(Clock::time_point released_before) {
+    std::vector<Pending> kept;
+    for (Pending& p : pending_) {
+      const std::string robot = RobotOf(p.sample);
+      const auto newest = newest_joint_state_us_.find(robot);
+      const bool covered =
+          newest != newest_joint_state_us_.end() && TimeOf(p.sample) <= newest->second;
+      if (!covered && p.received >= released_before) {
+        kept.push_back(std::move(p));
+        continue;
+      }
+      std::visit([this](const auto& s) { BuilderOf(s.robot_id).Add(s); }, p.sample);
+    }
+    pending_ = std::move(kept);
+  }
+  static std::string RobotOf(const Sample& sample) {
+    return std::visit([](const auto& s) { return std::string(s.robot_id); }, sample);
+  }
 
   template <class T>
   static dds::ReaderOptions Options(const std::string& robot_id) {
@@ -197,8 +228,13 @@ class LogFeed {
   }
   template <class T>
   bool Take(dds::Reader<T>& reader) {
-    const dds::Status status =
-        believed_.TakeBelieved(reader, [this](const T& sample) { batch_.emplace_back(sample); });
+    const dds::Status status = believed_.TakeBelieved(reader, [this](const T& sample) {
+      if constexpr (std::is_same_v<T, handpick_JointState>) {
+        auto [newest, added] = newest_joint_state_us_.try_emplace(sample.robot_id, INT64_MIN);
+        newest->second = std::max(newest->second, static_cast<std::int64_t>(sample.time_us));
+      }
+      pending_.push_back({sample, Clock::now()});
+    });
     return status.ok() || Fail(status);
   }
   HarvestLogBuilder& BuilderOf(const char* robot_id) {
@@ -219,7 +255,8 @@ class LogFeed {
   dds::Reader<handpick_HarvestEvent> harvests_;
   dds::Reader<handpick_Fault> faults_;
   dds::WaitSet waitset_;
-  std::vector<Sample> batch_;
+  std::vector<Pending> pending_;  // taken, in time order, not yet given to a builder
+  std::map<std::string, std::int64_t> newest_joint_state_us_;  // per robot, its clock
   std::map<std::string, std::unique_ptr<HarvestLogBuilder>> builders_;
 };
 

@@ -519,6 +519,24 @@ TEST_F(NetworkFaultTest, AFourGLinkKeepsTrackingAndDeliversEveryCommandOnce) {
                   &report);
 }
 
+// Monitors on the other host read the watchers' copy of each stream (dds::WatchedWriter): the
+// robot's joint states beside the station, the station's targets and hand frames beside the
+// robot.
+TEST_F(NetworkFaultTest, WatchersAcrossTheLinkReceiveTheirCopyOfEveryStream) {
+  ASSERT_NO_FATAL_FAILURE(StartRobotHost(7, "net-watchers", system_testing::kQuickRobotConfig));
+  const auto joints_far = Monitor("joint_state", /*on_operator_host=*/true);
+  const auto targets_far = Monitor("target_pose");
+  const auto hands_far = Monitor("hand_frame");
+  StartStationHost({"--auto-start", "--duration", "60"});
+  const auto from_this_robot = [&](const json& s) { return s["robot_id"] == robot_id_; };
+  EXPECT_TRUE(joints_far->WaitFor(from_this_robot, 30s))
+      << "no joint state reached the monitor beside the station";
+  EXPECT_TRUE(targets_far->WaitFor(from_this_robot, 30s))
+      << "no target reached the monitor beside the robot";
+  EXPECT_TRUE(hands_far->WaitFor(from_this_robot, 30s))
+      << "no hand frame reached the monitor beside the robot";
+}
+
 TEST_F(NetworkFaultTest, AFiveSecondCutMidTrackingHoldsGoesSafeAndWaitsForReArm) {
   ASSERT_NO_FATAL_FAILURE(StartRobotHost(1, "net-cut", system_testing::kQuickRobotConfig));
   // The script's clock starts once tracking is on: the cut is at ~3 s, the link back at ~8 s,

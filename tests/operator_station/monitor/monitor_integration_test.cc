@@ -3,7 +3,9 @@
 // Timing asserts are safety bounds only (generous for a loaded 2-core machine).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -275,6 +277,59 @@ TEST_F(MonitorIntegrationTest, MonitorsNeverWriteOperatorTopicsAndStopOnSigint) 
   const auto report = stats_monitor.ReadLine(5s);
   ASSERT_TRUE(report.has_value());
   EXPECT_GT(json::parse(*report)["robots"]["arm9"]["joint_states"].get<int>(), 0) << *report;
+}
+
+// The monitor's harvest log takes a pick's joint goals from the joint state in effect when the
+// pick started, even when that joint state arrives after the start event: the watchers' copy
+// of joint states comes from a relay thread, the events directly, in no common order.
+TEST_F(MonitorIntegrationTest, TheHarvestLogWaitsForTheJointStateOfAPicksStart) {
+  UseDomain(8);
+  const dds::Participant participant =
+      dds::MakeParticipant(handpick::testing::LoopbackFlags(domain_));
+  dds::WatchedWriter<handpick_JointState> joints(participant);
+  dds::Writer<handpick_HarvestEvent> events(participant);
+  const auto db = std::filesystem::temp_directory_path() /
+                  ("handpick-late-joints-" + std::to_string(getpid()) + ".sqlite");
+  std::filesystem::remove(db);
+  ChildProcess keeper(MonitorProgram(),
+                      MonitorArgs({"log", "--db", db.string(), "--robot-id", "arm-late"}, domain_));
+  ASSERT_TRUE(joints.watchers().WaitForMatched(1, 30s).ok()) << keeper.output();
+  ASSERT_TRUE(events.WaitForMatched(1, 30s).ok()) << keeper.output();
+  const auto joint_state = [&](std::int64_t time_us, double goal) {
+    auto s = dds::MakeSample<handpick_JointState>("arm-late");
+    s.time_us = time_us;
+    for (auto& joint : s.joints) joint.goal_rad = goal;
+    ASSERT_TRUE(joints.Write(s).ok());
+  };
+  const auto event = [&](std::int64_t time_us, handpick_HarvestOutcome outcome) {
+    auto e = dds::MakeSample<handpick_HarvestEvent>("arm-late");
+    e.session_id = 77;
+    e.pick_number = 1;
+    e.phase = outcome == handpick_OUTCOME_STARTED ? handpick_PHASE_GRIP : handpick_PHASE_IDLE;
+    e.outcome = outcome;
+    e.duration_us = outcome == handpick_OUTCOME_STARTED ? 0 : 100'000;
+    e.time_us = time_us;
+    ASSERT_TRUE(events.Write(e).ok());
+  };
+  const std::int64_t start_us = dds::WallClockMicros();
+  joint_state(start_us - 50'000, 0.1);  // before the arm reached the fruit
+  event(start_us, handpick_OUTCOME_STARTED);
+  std::this_thread::sleep_for(500ms);   // the monitor has polled the start meanwhile
+  joint_state(start_us - 5'000, 0.4);   // late: the goals in effect at the start
+  joint_state(start_us + 10'000, 0.7);  // the pick moving the arm on
+  event(start_us + 100'000, handpick_OUTCOME_COMPLETED);
+  joint_state(start_us + 110'000, 0.7);
+  std::this_thread::sleep_for(1s);
+  keeper.Signal(SIGINT);
+  ASSERT_EQ(keeper.WaitForExit(30s), 0) << keeper.output();
+  const auto goals =
+      RunProcess("/usr/bin/sqlite3",
+                 {"-readonly", db.string(), "SELECT joint_goals_rad FROM picks"}, kRunTimeout);
+  ASSERT_EQ(goals.exit_code, 0) << goals.err;
+  const json read = json::parse(goals.out);
+  ASSERT_EQ(read.size(), 4u) << goals.out;
+  for (const auto& goal : read) EXPECT_DOUBLE_EQ(goal.get<double>(), 0.4) << goals.out;
+  std::filesystem::remove(db);
 }
 
 }  // namespace
