@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -201,8 +202,7 @@ class LogFeed {
   void Apply(Clock::time_point released_before) {
     std::vector<Pending> kept;
     for (Pending& p : pending_) {
-      const std::string robot = RobotOf(p.sample);
-      const auto newest = newest_joint_state_us_.find(robot);
+      const auto newest = newest_joint_state_us_.find(RobotOf(p.sample));
       const bool covered =
           newest != newest_joint_state_us_.end() && TimeOf(p.sample) <= newest->second;
       if (!covered && p.received >= released_before) {
@@ -213,8 +213,8 @@ class LogFeed {
     }
     pending_ = std::move(kept);
   }
-  static std::string RobotOf(const Sample& sample) {
-    return std::visit([](const auto& s) { return std::string(s.robot_id); }, sample);
+  static std::string_view RobotOf(const Sample& sample) {
+    return std::visit([](const auto& s) { return std::string_view(s.robot_id); }, sample);
   }
 
   template <class T>
@@ -230,7 +230,7 @@ class LogFeed {
   bool Take(dds::Reader<T>& reader) {
     const dds::Status status = believed_.TakeBelieved(reader, [this](const T& sample) {
       if constexpr (std::is_same_v<T, handpick_JointState>) {
-        auto [newest, added] = newest_joint_state_us_.try_emplace(sample.robot_id, INT64_MIN);
+        const auto newest = newest_joint_state_us_.try_emplace(sample.robot_id, INT64_MIN).first;
         newest->second = std::max(newest->second, static_cast<std::int64_t>(sample.time_us));
       }
       pending_.push_back({sample, Clock::now()});
@@ -256,7 +256,8 @@ class LogFeed {
   dds::Reader<handpick_Fault> faults_;
   dds::WaitSet waitset_;
   std::vector<Pending> pending_;  // taken, in time order, not yet given to a builder
-  std::map<std::string, std::int64_t> newest_joint_state_us_;  // per robot, its clock
+  // Per robot, on its clock; found by the samples' robot_id without a copy.
+  std::map<std::string, std::int64_t, std::less<>> newest_joint_state_us_;
   std::map<std::string, std::unique_ptr<HarvestLogBuilder>> builders_;
 };
 
