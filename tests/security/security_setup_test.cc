@@ -224,5 +224,16 @@ TEST(SecurityRefusalLogTest, CycloneRefusalsAreExplainedAndOtherMessagesAreNot) 
   EXPECT_EQ(dds::ExplainSecurityRefusal("Remote secure participant 1:2:3:1c1 not allowed\n"), "");
 }
 
+TEST(WireScanTest, ANameIsInsideItsElementWhenEitherTagSurvivesAFragmentCut) {
+  const std::string name = "handpick_operator_command";
+  EXPECT_EQ(CountOutsideElement("<topic>" + name + "</topic>", name, "topic"), 0u);
+  // A fragment's headers between one tag and the name: still the element's text.
+  EXPECT_EQ(CountOutsideElement("<topic>" + name + "\x15\x05frag</topic>", name, "topic"), 0u);
+  EXPECT_EQ(CountOutsideElement("<top\x15\x05frag" + name + "</topic>", name, "topic"), 0u);
+  // The name as discovery would carry it (a CDR string), and a name in another element.
+  EXPECT_EQ(CountOutsideElement(std::string("\x1a\0\0\0", 4) + name + '\0', name, "topic"), 1u);
+  EXPECT_EQ(CountOutsideElement("<partition>" + name + "</partition>", name, "topic"), 1u);
+}
+
 }  // namespace
 }  // namespace handpick::security_testing

@@ -113,8 +113,9 @@ TEST_F(SecuritySystemTest, AnAuthorizedOperatorDrivesTheRobotAndNothingReadableI
   EXPECT_EQ(CountOccurrences(session.wire, kStationMarker), 0u) << "station id readable";
   // The topic name only inside the permissions documents of the handshakes, never in the
   // (encrypted) discovery of readers and writers.
-  const std::string granted = std::string("<topic>") + kTopicMarker + "</topic>";
-  EXPECT_EQ(CountOccurrences(session.wire, kTopicMarker), CountOccurrences(session.wire, granted))
+  EXPECT_GT(CountOccurrences(session.wire, kTopicMarker), 0u)
+      << "no permissions document in the capture: did the handshakes run?";
+  EXPECT_EQ(CountOutsideElement(session.wire, kTopicMarker, "topic"), 0u)
       << "topic name readable outside the permissions documents";
   std::printf("secure session: %zu bytes captured\n", session.wire.size());
 }

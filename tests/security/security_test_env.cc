@@ -141,6 +141,21 @@ std::size_t CountOccurrences(const std::string& haystack, const std::string& nee
   return count;
 }
 
+std::size_t CountOutsideElement(const std::string& haystack, const std::string& needle,
+                                const std::string& element) {
+  const std::string open = "<" + element + ">";
+  const std::string close = "</" + element + ">";
+  std::size_t outside = 0;
+  for (auto at = haystack.find(needle); at != std::string::npos;
+       at = haystack.find(needle, at + 1)) {
+    const bool opened =
+        at >= open.size() && haystack.compare(at - open.size(), open.size(), open) == 0;
+    const bool closed = haystack.compare(at + needle.size(), close.size(), close) == 0;
+    if (!opened && !closed) ++outside;
+  }
+  return outside;
+}
+
 std::string IntruderProgram() {
   return handpick::testing::BuiltProgram(HANDPICK_SECURITY_INTRUDER_PROGRAM);
 }

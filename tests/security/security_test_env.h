@@ -56,6 +56,12 @@ class LoopbackCapture {
 
 // Occurrences of `needle` in `haystack`.
 std::size_t CountOccurrences(const std::string& haystack, const std::string& needle);
+// Occurrences of `needle` in `haystack` that are not the text of an XML element `element`
+// (`<element>needle</element>`). An occurrence counts as the element's text when either tag is
+// intact beside it: a large sample is sent in fragments of about 1.4 KB, and a fragment's
+// headers may cut one of the two tags, never both.
+std::size_t CountOutsideElement(const std::string& haystack, const std::string& needle,
+                                const std::string& element);
 
 // Path of the security_intruder test program.
 std::string IntruderProgram();
