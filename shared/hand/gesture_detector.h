@@ -30,15 +30,15 @@ enum class HarvestGestureKind : std::uint8_t { kDoubleTap, kPinch };
 
 struct GestureParams {
   HarvestGestureKind harvest = HarvestGestureKind::kDoubleTap;
-  double press_depth_mm = 9.5;        // below the line from the dip's start to now
-  double tap_return_fraction = 0.25;  // of the depth, both down and back up
+  double press_depth_mm = 9;             // below the line from the dip's start to now
+  double tap_return_fraction = 0.2;      // of the depth, both down and back up
   double partner_return_fraction = 0.1;  // the other tap of a double tap, next to a full one
   double min_tap_duration_ms = 0;     // the line's span
   double max_tap_duration_ms = 350;
   double min_tap_width_ms = 20;      // at half depth
   double max_tap_width_ms = 120;     // also the longest return from the deepest point
   double max_tap_speed_mm_s = 1350;  // a faster step inside the dip is a tracking jump
-  double min_double_tap_interval_ms = 150;
+  double min_double_tap_interval_ms = 100;
   double max_double_tap_interval_ms = 500;
   double refractory_ms = 1000;  // after a double tap or harvest trigger
   double pinch_on_strength = 0.85;

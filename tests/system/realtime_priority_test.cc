@@ -125,7 +125,9 @@ TEST_F(RealtimePriorityTest, TheStationsConsoleThreadsLeaveTheClassAndItsReceive
   threads = ThreadsOf(station->pid());
   int ordinary = 0;
   for (const auto& t : threads) {
-    if (IsReceiveThread(t)) EXPECT_EQ(t.policy, SCHED_FIFO) << Describe(threads);
+    if (IsReceiveThread(t)) {
+      EXPECT_EQ(t.policy, SCHED_FIFO) << Describe(threads);
+    }
     if (t.policy == SCHED_OTHER) ++ordinary;
   }
   // The console's web server and its push thread.

@@ -97,10 +97,8 @@ TEST_F(HandEvalTargetsTest, NoDoubleTapOnAnyRealNoTapRecording) {
 // Deterministic seeds, so the figures are the evaluation's exactly.
 TEST_F(HandEvalTargetsTest, InjectedDoubleTapsOnRealHandsAreFound) {
   constexpr double kGoalPercent = 97;
-  const std::map<std::string, double> below_goal_recordings = {
-      {"brian", 94.4}, {"test-paddle-rightwards", 92.6}, {"waiting-short", 95.2}};
-  const std::map<std::string, double> below_goal_cells = {{"15 mm, 170 ms", 96.7},
-                                                          {"15 mm, 220 ms", 93.3}};
+  const std::map<std::string, double> below_goal_recordings = {{"waiting-short", 95.2}};
+  const std::map<std::string, double> below_goal_cells = {{"15 mm, 220 ms", 94.4}};
   const EvaluationSettings settings;
   const TapEvaluation e =
       EvaluateInjectedTaps(*base_, *recordings_,

@@ -53,14 +53,15 @@ class GestureDetectorTest : public ::testing::Test {
         [](double) { return Vec(0, 200, 0); });
     Still(rest_ms);
   }
-  // A tap on a finger that curls away as it comes back up (from `from_mm`): up 2 mm in 60 ms,
-  // then down 24 mm in 100 ms: 10 mm below the line from its start to its end, but back up by
-  // only 20 % of that on the way in (a full tap needs 25 %), then `rest_ms` at the new level.
+  // A tap on a finger that curls away as it comes back up (from `from_mm`): up 1.5 mm in
+  // 60 ms, then down 23.5 mm in 100 ms: 9.75 mm below the line from its start to its end, but
+  // back up by only 15 % of that on the way in (a full tap needs 20 %, a partner 10 %), then
+  // `rest_ms` at the new level, 22 mm down.
   void FlattenedTap(double from_mm, double rest_ms) {
     const auto level = [from_mm](double t) {
-      if (t < 60) return from_mm + 2 * std::sin(std::numbers::pi / 2 * t / 60);
+      if (t < 60) return from_mm + 1.5 * std::sin(std::numbers::pi / 2 * t / 60);
       const double s = std::min((t - 60) / 100, 1.0);
-      return from_mm + 2 - 24 * (1 - std::cos(std::numbers::pi * s)) / 2;
+      return from_mm + 1.5 - 23.5 * (1 - std::cos(std::numbers::pi * s)) / 2;
     };
     Run(160 + rest_ms, level, [](double) { return Vec(0, 200, 0); });
   }
