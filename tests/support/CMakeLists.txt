@@ -3,8 +3,9 @@ add_library(handpick_test_allocation_counter STATIC allocation_counter.cc)
 target_include_directories(handpick_test_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick_test_allocation_counter PRIVATE ${HANDPICK_WARNINGS})
 
-# Runs a command-line program to completion with stdout and stderr captured apart.
-add_library(handpick_test_process_run STATIC process_run.cc)
+# Starts programs (spawn.h) and runs a command-line program to completion with stdout and
+# stderr captured apart.
+add_library(handpick_test_process_run STATIC spawn.cc process_run.cc)
 target_include_directories(handpick_test_process_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick_test_process_run PRIVATE ${HANDPICK_WARNINGS})
 
@@ -26,7 +27,7 @@ target_link_libraries(handpick_test_main PUBLIC handpick_test_results GTest::gte
 # child processes whose output the test reads.
 handpick_library(handpick_dds_test_support
   SOURCES child_process.cc dds_test_env.cc
-  DEPS handpick_dds)
+  DEPS handpick_dds handpick_test_process_run)
 handpick_built_program_paths(handpick_dds_test_support PRIVATE
   HANDPICK_DDS_TEST_PEER handpick_dds_test_peer)
 
@@ -50,3 +51,4 @@ handpick_built_program_paths(handpick_process_test_support PRIVATE
 add_library(handpick_test_interactive_process STATIC interactive_process.cc)
 target_include_directories(handpick_test_interactive_process PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(handpick_test_interactive_process PRIVATE ${HANDPICK_WARNINGS})
+target_link_libraries(handpick_test_interactive_process PUBLIC handpick_test_process_run)

@@ -1,59 +1,31 @@
 #include "tests/support/child_process.h"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
 #include <thread>
 
-extern char** environ;
+#include "tests/support/spawn.h"
 
 namespace handpick::testing {
-namespace {
-
-void Pipe(int fds[2]) {
-  if (pipe2(fds, O_CLOEXEC) != 0) {
-    throw std::runtime_error(std::string("pipe2 failed: ") + std::strerror(errno));
-  }
-}
-
-int ExitCodeOf(int wait_status) {
-  if (WIFEXITED(wait_status)) return WEXITSTATUS(wait_status);
-  if (WIFSIGNALED(wait_status)) return 128 + WTERMSIG(wait_status);
-  return -1;
-}
-
-}  // namespace
 
 ChildProcess::ChildProcess(const std::string& program, const std::vector<std::string>& args) {
   int in[2];
   int out[2];
-  Pipe(in);
-  Pipe(out);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], STDIN_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-  std::vector<std::string> argv_storage{program};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  MakePipe(in);
+  MakePipe(out);
+  try {
+    pid_ = SpawnProgram(program, args, {.stdin_fd = in[0], .stdout_fd = out[1]});
+  } catch (...) {
+    for (const int fd : {in[0], in[1], out[0], out[1]}) close(fd);
+    throw;
+  }
   close(in[0]);
   close(out[1]);
   stdin_fd_ = in[1];
   stdout_fd_ = out[0];
-  if (rc != 0) {
-    throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
-  }
 }
 
 ChildProcess::~ChildProcess() {

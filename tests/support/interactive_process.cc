@@ -1,17 +1,13 @@
 #include "tests/support/interactive_process.h"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
-#include <stdexcept>
 
-extern char** environ;
+#include "tests/support/spawn.h"
 
 namespace handpick::testing {
 namespace {
@@ -28,21 +24,16 @@ void ClosePipeEnd(int* fd) {
 InteractiveProcess::InteractiveProcess(const std::string& program,
                                        const std::vector<std::string>& args) {
   int in[2], out[2], err[2];
-  if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
-    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  MakePipe(in);
+  MakePipe(out);
+  MakePipe(err);
+  try {
+    pid_ =
+        SpawnProgram(program, args, {.stdin_fd = in[0], .stdout_fd = out[1], .stderr_fd = err[1]});
+  } catch (...) {
+    for (const int fd : {in[0], in[1], out[0], out[1], err[0], err[1]}) ::close(fd);
+    throw;
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], STDIN_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
-  std::vector<std::string> storage{program};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
   ::close(in[0]);
   ::close(out[1]);
   ::close(err[1]);
@@ -50,7 +41,6 @@ InteractiveProcess::InteractiveProcess(const std::string& program,
   out_fd_ = out[0];
   err_fd_ = err[0];
   ::signal(SIGPIPE, SIG_IGN);  // a program that quit early must not kill the test on Send
-  if (rc != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
 }
 
 InteractiveProcess::~InteractiveProcess() {
@@ -120,7 +110,7 @@ ProcessResult InteractiveProcess::Finish(std::chrono::milliseconds timeout) {
   int status = 0;
   ::waitpid(pid_, &status, 0);
   pid_ = -1;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.exit_code = ExitCodeOf(status);
   result.out = out_;
   result.err = err_;
   return result;

@@ -1,41 +1,18 @@
 #include "tests/support/process_run.h"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
-#include <stdexcept>
 
-extern char** environ;
+#include "tests/support/spawn.h"
 
 namespace handpick::testing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-pid_t Spawn(const std::string& program, const std::vector<std::string>& args, int out_fd,
-            int err_fd) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, out_fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
-  std::vector<std::string> storage{program};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(rc));
-  return pid;
-}
 
 // Reads both pipes until both close or `deadline`; false on timeout.
 bool Drain(int out_fd, int err_fd, ProcessResult& result, Clock::time_point deadline) {
@@ -66,9 +43,7 @@ int WaitExit(pid_t pid) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return -1;
+  return ExitCodeOf(status);
 }
 
 }  // namespace
@@ -77,10 +52,9 @@ ProcessResult RunProcess(const std::string& program, const std::vector<std::stri
                          std::chrono::milliseconds timeout) {
   int out[2];
   int err[2];
-  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) {
-    throw std::runtime_error(std::string("pipe2 failed: ") + std::strerror(errno));
-  }
-  const pid_t pid = Spawn(program, args, out[1], err[1]);
+  MakePipe(out);
+  MakePipe(err);
+  const pid_t pid = SpawnProgram(program, args, {.stdout_fd = out[1], .stderr_fd = err[1]});
   close(out[1]);
   close(err[1]);
   ProcessResult result;
