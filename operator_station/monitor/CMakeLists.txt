@@ -42,6 +42,7 @@ handpick_library(handpick_harvest_report
   SOURCES
     report/harvest_figures_export.cc
     report/harvest_report_page.cc
+    report/local_time.cc
     report/svg_plot.cc
   DEPS handpick_harvest_figures handpick_harvest_log handpick_stats handpick_web
        nlohmann_json::nlohmann_json fmt::fmt)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -17,6 +16,7 @@
 
 #include "operator_station/monitor/believed_samples.h"
 #include "operator_station/monitor/monitor_qos.h"
+#include "operator_station/monitor/report/local_time.h"
 #include "shared/app/program.h"
 #include "shared/config/config_loader.h"
 #include "shared/dds/reader.h"
@@ -37,14 +37,7 @@ using harvest_log::SessionRow;
 using harvest_log::View;
 using namespace std::chrono_literals;
 
-std::string LocalTime(std::int64_t us) {
-  const std::time_t seconds = static_cast<std::time_t>(us / 1'000'000);
-  std::tm local{};
-  localtime_r(&seconds, &local);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &local);
-  return text;
-}
+std::string LocalTime(std::int64_t us) { return report::LocalTimeText(us, "%Y-%m-%d %H:%M:%S"); }
 
 nlohmann::json ToJson(const PickRow& p) {
   nlohmann::json phases = nlohmann::json::object();

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 
+#include "operator_station/monitor/report/local_time.h"
 #include "operator_station/monitor/report/svg_plot.h"
 
 namespace handpick::report {
@@ -35,14 +35,8 @@ td.n{text-align:right}.bar{background:#D55E00;height:10px;display:inline-block}
 .none{color:#888;font-style:italic}
 )css";
 
-std::string LocalTime(std::int64_t us, const char* format = "%Y-%m-%d %H:%M") {
-  const auto seconds = static_cast<std::time_t>(us / 1'000'000);
-  std::tm local{};
-  localtime_r(&seconds, &local);
-  char text[40];
-  std::strftime(text, sizeof text, format, &local);
-  return text;
-}
+// A report's instants to the minute.
+std::string LocalTime(std::int64_t us) { return LocalTimeText(us, "%Y-%m-%d %H:%M"); }
 
 std::string Tile(const char* id, const std::string& value, const char* what) {
   return fmt::format(R"(<div class="tile"><b id="{}">{}</b><span>{}</span></div>)", id,
@@ -76,7 +70,7 @@ std::string PerHour(const harvest_log::HarvestFigures& f) {
   for (const harvest_log::HourCount& h : f.per_hour) {
     const double x0 = static_cast<double>(h.hour_start_us) + kPageHourUs * 0.1;
     const double x1 = static_cast<double>(h.hour_start_us) + kPageHourUs * 0.9;
-    const std::string hour = LocalTime(h.hour_start_us, "%H:%M");
+    const std::string hour = LocalTimeText(h.hour_start_us, "%H:%M");
     plot.Rect(x0, x1, 0, h.completed, kGood, fmt::format("{}: {} picked", hour, h.completed));
     plot.Rect(x0, x1, h.completed, h.completed + h.failed, kBad,
               fmt::format("{}: {} failed", hour, h.failed));

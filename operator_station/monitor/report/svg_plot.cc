@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 
+#include "operator_station/monitor/report/local_time.h"
 #include "shared/stats/sample_stats.h"
 #include "shared/web/markup_escape.h"
 
@@ -27,14 +27,7 @@ double ClockStep(double span_us) {
   return 1440 * kMinuteUs;
 }
 
-std::string ClockLabel(double us) {
-  const auto seconds = static_cast<std::time_t>(us / 1e6);
-  std::tm local{};
-  localtime_r(&seconds, &local);
-  char text[16];
-  std::strftime(text, sizeof text, "%H:%M", &local);
-  return text;
-}
+std::string ClockLabel(double us) { return LocalTimeText(static_cast<std::int64_t>(us), "%H:%M"); }
 
 std::string NumberLabel(double value) {
   if (std::abs(value) < 1e-12) return "0";
