@@ -92,8 +92,9 @@ void StationNode::HandLoop() {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       continue;
     }
-    source_->SetRobotBusy(robot_busy_.load(std::memory_order_relaxed));
-    source_->SetArmMoving(arm_moving_.load(std::memory_order_relaxed));
+    const RobotActivity robot = robot_activity_.load(std::memory_order_relaxed);
+    source_->SetRobotBusy(robot.busy);
+    source_->SetArmMoving(robot.arm_moving);
     const sources::SourceStatus status = source_->Next(&frame, std::chrono::milliseconds(100));
     NoteSourceState(source_->State());
     if (status == sources::SourceStatus::kFrame) {
@@ -389,8 +390,8 @@ std::int64_t StationNode::Cycle() {
   core_.Tick({.now_us = now,
               .source_ended = source_ended_,
               .command_reader_matched = waiting_for_robot && CommandReaderMatched()});
-  robot_busy_.store(core_.robot_busy(), std::memory_order_relaxed);
-  arm_moving_.store(core_.arm_moving(), std::memory_order_relaxed);
+  robot_activity_.store({.busy = core_.robot_busy(), .arm_moving = core_.arm_moving()},
+                        std::memory_order_relaxed);
   return now;
 }
 

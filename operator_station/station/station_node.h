@@ -151,8 +151,14 @@ class StationNode final : private CommandSink {
   std::atomic<std::uint64_t> write_failures_{0};
   std::uint64_t target_seq_ = 0;
   std::int64_t last_source_time_us_ = 0;  // hand thread only
-  std::atomic<bool> robot_busy_{false};   // core_.robot_busy(), for the hand thread
-  std::atomic<bool> arm_moving_{false};   // core_.arm_moving(), for the hand thread
+  // What the robot is doing, from core_, for the scripted source on the hand thread: one value,
+  // so the hand thread never sees half of an update.
+  struct RobotActivity {
+    bool busy = false;        // core_.robot_busy()
+    bool arm_moving = false;  // core_.arm_moving()
+  };
+  std::atomic<RobotActivity> robot_activity_{RobotActivity{}};
+  static_assert(std::atomic<RobotActivity>::is_always_lock_free);
   std::int64_t next_hand_sample_us_ = 0;
   std::int64_t next_robot_hint_us_ = 0;  // 0 until the first cycle: first hint one period on
 
