@@ -80,7 +80,7 @@ Qos QosFor(Role role, const RoleTiming& timing = {});
 
 // The partition of the watchers' copies. The peer reads the target and telemetry streams
 // (roles kTarget, kTelemetry) in the default partition; monitoring tools read a second copy,
-// written here after the peer's and off the control thread (watcher_relay.h), so the
+// written here after the peer's and off the control thread (watched_writer.h), so the
 // number of watchers never delays the control path.
 inline constexpr const char* kWatcherPartition = "handpick.watchers";
 
