@@ -1,12 +1,15 @@
-// The real-time class in tests and benches: whether this machine lets a process use it, and the
-// benches' flag for the priority they pass to the programs they start.
+// The real-time class in tests and benches: whether this machine lets a process use it, the
+// benches' flag for the priority they pass to the programs they start, and CPUs kept awake.
 #pragma once
 
 #include <pthread.h>
 #include <sched.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <memory>
 #include <thread>
+#include <vector>
 
 namespace handpick::testing {
 
@@ -30,5 +33,43 @@ inline void AddProgramsRealtimePriorityFlag(CLI::App& app, int& priority) {
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
 }
+
+// While it lives, a thread on each CPU this process may use spins in SCHED_IDLE, so no CPU ever
+// halts: any other thread takes it at once, and a real-time thread woken on it need not wait
+// for a halted virtual CPU to be run again. On this 2-CPU VM about one bench run in four with
+// idle CPUs had a p99 of several ms, none with the CPUs kept awake. The spinners take only what
+// nothing else wants (SCHED_IDLE's weight is 3, against 1024 at nice 0).
+class AwakeCpus {
+ public:
+  AwakeCpus() {
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    sched_getaffinity(0, sizeof(allowed), &allowed);
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(cpu, &allowed)) spinners_.emplace_back([this, cpu] { Spin(cpu); });
+    }
+  }
+  ~AwakeCpus() {
+    stop_.store(true, std::memory_order_relaxed);
+    for (std::thread& spinner : spinners_) spinner.join();
+  }
+  AwakeCpus(const AwakeCpus&) = delete;
+  AwakeCpus& operator=(const AwakeCpus&) = delete;
+
+ private:
+  void Spin(int cpu) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+    sched_param param{};
+    pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);
+    while (!stop_.load(std::memory_order_relaxed)) {
+    }
+  }
+
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> spinners_;
+};
 
 }  // namespace handpick::testing

@@ -12,6 +12,8 @@
 // frames running next to the pipeline, and without; --no-recorder leaves the recorder out,
 // --camera-viewer adds the live WebRTC stream to the dashboard's page in headless Chromium
 // (tests/js/camera_view.mjs) when on.
+// --keep-cpus-awake: every run beside a SCHED_IDLE spinner on each CPU (testing::AwakeCpus), so
+// a halted virtual CPU's wake-up is not part of the figure.
 #include <fmt/format.h>
 #include <signal.h>
 
@@ -48,6 +50,7 @@ struct BenchOptions {
   bool compare_camera = false;
   bool camera_viewer = false;
   bool camera_recorder = true;
+  bool keep_cpus_awake = false;
   int rounds = 3;                                         // off/on pairs of a comparison
   int realtime_priority = app::kServiceRealtimePriority;  // of robot_server and the station
 };
@@ -141,19 +144,25 @@ void Report(const BenchOptions& o, const json& summary, const Latency& pipe, con
   const bool met = pipe.samples > 0 && pipe.p50_ms <= kTargetP50Ms && pipe.p99_ms <= kTargetP99Ms &&
                    added_p50 <= kTargetAddedP50Ms;
   if (o.json) {
-    const json report = {{"rate_hz", o.rate_hz},      {"streamed_s", streamed_s},
-                         {"hardware", o.hardware},    {"realtime_priority", o.realtime_priority},
-                         {"pipeline", ToJson(pipe)},  {"dds_floor", ToJson(floor)},
-                         {"added_p50_ms", added_p50}, {"added_p99_ms", pipe.p99_ms - floor.p99_ms},
-                         {"targets_met", met},        {"seed_mean_ms", kSeedMeanMs},
+    const json report = {{"rate_hz", o.rate_hz},
+                         {"streamed_s", streamed_s},
+                         {"hardware", o.hardware},
+                         {"realtime_priority", o.realtime_priority},
+                         {"keep_cpus_awake", o.keep_cpus_awake},
+                         {"pipeline", ToJson(pipe)},
+                         {"dds_floor", ToJson(floor)},
+                         {"added_p50_ms", added_p50},
+                         {"added_p99_ms", pipe.p99_ms - floor.p99_ms},
+                         {"targets_met", met},
+                         {"seed_mean_ms", kSeedMeanMs},
                          {"station_summary", summary}};
     std::printf("%s\n", report.dump().c_str());
     return;
   }
   std::printf(
       "end-to-end latency, hand frame captured -> goal on the servo bus (%s, "
-      "--realtime-priority %d)\n",
-      o.hardware.c_str(), o.realtime_priority);
+      "--realtime-priority %d%s)\n",
+      o.hardware.c_str(), o.realtime_priority, o.keep_cpus_awake ? ", CPUs kept awake" : "");
   std::printf("%.0f frames/s streamed for %.1f s; floor %.1f s\n", o.rate_hz, streamed_s,
               o.floor_seconds);
   std::printf("%-28s %8s %9s %9s %9s\n", "", "samples", "p50 ms", "p99 ms", "max ms");
@@ -212,6 +221,7 @@ int CompareAlternately(const BenchOptions& o, const char* condition,
   if (o.json) {
     std::printf("%s\n", json({{"runs", runs},
                               {"realtime_priority", o.realtime_priority},
+                              {"keep_cpus_awake", o.keep_cpus_awake},
                               {"pair_p99_ratios_on_off", p99_ratios},
                               {"p50_ratio_on_off", p50},
                               {"p99_ratio_on_off", p99}})
@@ -220,8 +230,8 @@ int CompareAlternately(const BenchOptions& o, const char* condition,
   } else {
     std::printf(
         "on / off: p50 x%.2f, p99 x%.2f (medians of %d pairs; robot_server and the station at "
-        "--realtime-priority %d)\n",
-        p50, p99, o.rounds, o.realtime_priority);
+        "--realtime-priority %d%s)\n",
+        p50, p99, o.rounds, o.realtime_priority, o.keep_cpus_awake ? "; CPUs kept awake" : "");
   }
   return 0;
 }
@@ -308,7 +318,12 @@ int main(int argc, char** argv) {
   app.add_flag("--camera-viewer", o.camera_viewer,
                "With --compare-camera: also the live stream to the dashboard's page in headless "
                "Chromium while the camera is on");
+  app.add_flag("--keep-cpus-awake", o.keep_cpus_awake,
+               "Run beside a spinner in SCHED_IDLE on each CPU, so no CPU halts between the "
+               "control path's wake-ups (on a VM a halted virtual CPU can take ms to run again)");
   CLI11_PARSE(app, argc, argv);
+  std::unique_ptr<handpick::testing::AwakeCpus> awake;
+  if (o.keep_cpus_awake) awake = std::make_unique<handpick::testing::AwakeCpus>();
   setenv("HANDPICK_SOURCE_DIR", HANDPICK_SOURCE_DIR_DEFAULT, 0);  // the loopback profile
   try {
     if (o.compare_harvest_log) return CompareHarvestLog(o);

@@ -1,7 +1,7 @@
 // The real-time class of the control path: entered by the calling thread, inherited by the
 // threads it starts, left by the threads that serve people, and refused without the right
 // without stopping the program. Each case runs in a child process, so the class never leaks
-// into the test runner.
+// into the test runner. And the benches' CPUs kept awake.
 #include "shared/app/thread_priority.h"
 
 #include <gtest/gtest.h>
@@ -11,9 +11,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
+#include <set>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/support/realtime_class.h"
 
@@ -123,6 +128,48 @@ TEST(ThreadPriorityTest, LeavingIsANoOpInTheOrdinaryClass) {
   EXPECT_EQ(InChild([] {
               LeaveRealtimeClass();
               return Expect(ThisThread().policy == SCHED_OTHER, "still SCHED_OTHER");
+            }),
+            0);
+}
+
+// The threads of this process in SCHED_IDLE, each with the one CPU it may run on (-1: several).
+std::vector<int> IdleThreadsCpus() {
+  std::vector<int> cpus;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    const pid_t tid = std::stoi(task.path().filename().string());
+    if (sched_getscheduler(tid) != SCHED_IDLE) continue;
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    sched_getaffinity(tid, sizeof(allowed), &allowed);
+    int only = -1;
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(cpu, &allowed)) only = only == -1 ? cpu : -2;
+    }
+    cpus.push_back(only < 0 ? -1 : only);
+  }
+  return cpus;
+}
+
+TEST(AwakeCpusTest, OneIdleClassSpinnerPinnedToEachAllowedCpuWhileItLives) {
+  EXPECT_EQ(InChild([] {
+              cpu_set_t allowed;
+              sched_getaffinity(0, sizeof(allowed), &allowed);
+              const int cpus = CPU_COUNT(&allowed);
+              std::vector<int> seen;
+              {
+                handpick::testing::AwakeCpus awake;
+                // The spinners move themselves into the class: wait for them, up to 10 s.
+                for (int i = 0; i < 1000 && IdleThreadsCpus().size() < std::size_t(cpus); ++i)
+                  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                seen = IdleThreadsCpus();
+              }
+              const std::set<int> distinct(seen.begin(), seen.end());
+              int failures = Expect(seen.size() == std::size_t(cpus), "a spinner per CPU");
+              failures += Expect(distinct.size() == seen.size() && !distinct.contains(-1),
+                                 "each pinned to a CPU of its own");
+              failures += Expect(ThisThread().policy == SCHED_OTHER, "the caller's class kept");
+              failures += Expect(IdleThreadsCpus().empty(), "gone once it is destroyed");
+              return failures;
             }),
             0);
 }
