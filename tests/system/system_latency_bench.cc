@@ -322,10 +322,10 @@ int main(int argc, char** argv) {
                "Run beside a spinner in SCHED_IDLE on each CPU, so no CPU halts between the "
                "control path's wake-ups (on a VM a halted virtual CPU can take ms to run again)");
   CLI11_PARSE(app, argc, argv);
-  std::unique_ptr<handpick::testing::AwakeCpus> awake;
-  if (o.keep_cpus_awake) awake = std::make_unique<handpick::testing::AwakeCpus>();
   setenv("HANDPICK_SOURCE_DIR", HANDPICK_SOURCE_DIR_DEFAULT, 0);  // the loopback profile
   try {
+    std::unique_ptr<handpick::testing::AwakeCpus> awake;
+    if (o.keep_cpus_awake) awake = std::make_unique<handpick::testing::AwakeCpus>();
     if (o.compare_harvest_log) return CompareHarvestLog(o);
     if (o.compare_camera) return CompareCamera(o);
     const json summary = RunPipeline(o, handpick::testing::TestDomain(0));
