@@ -320,6 +320,19 @@ std::uint64_t RefusedPicks(const std::vector<json>& faults) {
   return refused;
 }
 
+// The scripted operator of a lossy session waits 1.2-1.5 s at each fruit after the double tap,
+// as a remote operator does until the arm starts the pick. The seed's 0.3-0.6 s pause is shorter
+// than a reliable gesture's rare worst case over 20 % loss each way (several heartbeat and
+// retransmission rounds); a gesture that arrives after the hand moved on is refused ("tap again
+// at the fruit"), rightly, and is not what these sessions measure.
+std::string PatientOperatorConfig() {
+  return system_testing::WriteTestFile(
+             "operator-patient.pbtxt",
+             "hand { source { scripted { min_pause_after_tap_s: 1.2 max_pause_after_tap_s: 1.5 } "
+             "} }\n")
+      .string();
+}
+
 // A scripted session over `link`: tracking never counts the link as lost, every command and
 // harvest gesture applies exactly once, the applied target never goes back or grows old, the
 // arm follows within its limits; prints the figure line.
@@ -334,7 +347,8 @@ void NetworkFaultTest::RunLossySession(const LossyLink& link, LossyRunReport* re
   // pick (the robot refuses speed changes during one); gestures share their sequence numbers.
   constexpr std::uint64_t kCommandsSent = 4;
   StartStationHost({"--fruits", "3", "--auto-start", "--exit-when-done", "--duration", "100",
-                    "--json", "--commands", "0.3:speed=0.7,0.6:speed=1"});
+                    "--json", "--config", PatientOperatorConfig(), "--commands",
+                    "0.3:speed=0.7,0.6:speed=1"});
   const std::optional<json> summary = system_testing::ReadJsonLine(*station_, 130s);
   ASSERT_TRUE(summary.has_value()) << "operator_station printed no summary:\n"
                                    << station_->output();

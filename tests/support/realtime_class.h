@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <memory>
 #include <thread>
 #include <vector>
 
@@ -45,14 +44,16 @@ class AwakeCpus {
     cpu_set_t allowed;
     CPU_ZERO(&allowed);
     sched_getaffinity(0, sizeof(allowed), &allowed);
-    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
-      if (CPU_ISSET(cpu, &allowed)) spinners_.emplace_back([this, cpu] { Spin(cpu); });
+    try {
+      for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+        if (CPU_ISSET(cpu, &allowed)) spinners_.emplace_back([this, cpu] { Spin(cpu); });
+      }
+    } catch (...) {
+      StopAll();  // the ones already started, or their destruction would terminate
+      throw;
     }
   }
-  ~AwakeCpus() {
-    stop_.store(true, std::memory_order_relaxed);
-    for (std::thread& spinner : spinners_) spinner.join();
-  }
+  ~AwakeCpus() { StopAll(); }
   AwakeCpus(const AwakeCpus&) = delete;
   AwakeCpus& operator=(const AwakeCpus&) = delete;
 
@@ -66,6 +67,10 @@ class AwakeCpus {
     pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);
     while (!stop_.load(std::memory_order_relaxed)) {
     }
+  }
+  void StopAll() {
+    stop_.store(true, std::memory_order_relaxed);
+    for (std::thread& spinner : spinners_) spinner.join();
   }
 
   std::atomic<bool> stop_{false};

@@ -181,10 +181,17 @@ std::string DroppedFaultText(const json& state) {
   return "";
 }
 
+// The robot's status reader of a page can discover the writer after the flood (discovery is
+// not symmetric: the writer matched it earlier); the status is transient-local, so the last
+// believable one still arrives, then.
+bool ShowsBelievableRobot(const json& state) {
+  return ShowsBelievableArm(state) && state["robot"]["mode"] == "PICKING_READY";
+}
+
 void ExpectPageSurvives(web::testing::WsTestClient& client, const char* page) {
   const auto shown = WaitForState(
-      client, [](const json& s) { return ShowsBelievableArm(s); }, 30s);
-  ASSERT_TRUE(shown.has_value()) << page << " never showed the believable arm";
+      client, [](const json& s) { return ShowsBelievableRobot(s); }, 30s);
+  ASSERT_TRUE(shown.has_value()) << page << " never showed the believable arm and status";
   const auto faulted = WaitForState(
       client, [](const json& s) { return !DroppedFaultText(s).empty(); }, 30s);
   ASSERT_TRUE(faulted.has_value()) << page << " never showed the dropped samples";

@@ -1,7 +1,7 @@
 // The real-time class of the control path: entered by the calling thread, inherited by the
 // threads it starts, left by the threads that serve people, and refused without the right
 // without stopping the program. Each case runs in a child process, so the class never leaks
-// into the test runner. And the benches' CPUs kept awake.
+// into the test runner. Last, the benches' spinners that keep the CPUs awake.
 #include "shared/app/thread_priority.h"
 
 #include <gtest/gtest.h>
