@@ -142,10 +142,11 @@ std::vector<int> IdleThreadsCpus() {
     CPU_ZERO(&allowed);
     sched_getaffinity(tid, sizeof(allowed), &allowed);
     int only = -1;
-    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
-      if (CPU_ISSET(cpu, &allowed)) only = only == -1 ? cpu : -2;
+    if (CPU_COUNT(&allowed) == 1) {
+      while (!CPU_ISSET(++only, &allowed)) {
+      }
     }
-    cpus.push_back(only < 0 ? -1 : only);
+    cpus.push_back(only);
   }
   return cpus;
 }
